@@ -1,0 +1,1 @@
+# The inertigrasp command-line tool.

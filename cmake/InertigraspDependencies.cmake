@@ -1,0 +1,18 @@
+# Every third-party dependency, found once, from Debian 12's packages
+# (scripts/setup installs them). Targets are linked PRIVATE by the modules so
+# that CGAL's -frounding-math and the heavy headers do not spread.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(assimp 5.2 REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(CGAL 5.5 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+if(INERTIGRASP_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+if(INERTIGRASP_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()

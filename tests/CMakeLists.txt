@@ -1,0 +1,9 @@
+# Test support: where the shared third-party meshes live, and helpers to skip
+# cleanly when they are absent.
+add_library(inertigrasp_test_support INTERFACE)
+target_include_directories(inertigrasp_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(inertigrasp_test_support INTERFACE
+  INERTIGRASP_SHARED_MESHES="${INERTIGRASP_SHARED_MESHES}")
+target_link_libraries(inertigrasp_test_support INTERFACE GTest::gtest)
+
+add_subdirectory(geometry)

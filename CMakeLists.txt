@@ -30,6 +30,9 @@ include(InertigraspDependencies)
 include(InertigraspHelpers)
 
 add_subdirectory(geometry)
+add_subdirectory(wrench)
+add_subdirectory(closure)
+add_subdirectory(quality)
 add_subdirectory(apps)
 
 if(INERTIGRASP_BUILD_TESTS)

@@ -16,3 +16,13 @@ endif()
 if(INERTIGRASP_BUILD_BENCH)
   find_package(benchmark REQUIRED)
 endif()
+
+# Wrench-space hulls and linear programs (closure/, quality/).
+find_package(Qhull 8 REQUIRED)  # Qhull::qhull_r, the reentrant C API
+include(CGAL_Eigen3_support)    # CGAL::Eigen3_support, for the dD kernels
+# GLPK ships neither a CMake config nor a pkg-config file.
+find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
+find_library(GLPK_LIBRARY glpk REQUIRED)
+add_library(GLPK::glpk UNKNOWN IMPORTED)
+set_target_properties(GLPK::glpk PROPERTIES
+  IMPORTED_LOCATION "${GLPK_LIBRARY}" INTERFACE_INCLUDE_DIRECTORIES "${GLPK_INCLUDE_DIR}")

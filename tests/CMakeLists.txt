@@ -7,3 +7,6 @@ target_compile_definitions(inertigrasp_test_support INTERFACE
 target_link_libraries(inertigrasp_test_support INTERFACE GTest::gtest)
 
 add_subdirectory(geometry)
+add_subdirectory(wrench)
+add_subdirectory(closure)
+add_subdirectory(quality)

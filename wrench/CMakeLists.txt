@@ -1,3 +1,19 @@
-# inertigrasp::wrench (see its issue); sources are added as they land.
-add_library(inertigrasp_wrench INTERFACE)
+# inertigrasp::wrench — contacts, friction cones, torque scale, primitive
+# wrenches, the grasp matrix, and the wrench-space hulls shared by closure/
+# and quality/ (qhull_r and CGAL's exact dD kernel, each in its own .cpp).
+add_library(inertigrasp_wrench
+  src/contact.cpp
+  src/friction_cone.cpp
+  src/torque_scale.cpp
+  src/primitive_wrenches.cpp
+  src/grasp_matrix.cpp
+  # wrench hull
+)
 add_library(inertigrasp::wrench ALIAS inertigrasp_wrench)
+target_include_directories(inertigrasp_wrench PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(inertigrasp_wrench
+  PUBLIC inertigrasp::geometry Eigen3::Eigen
+  # wrench hull libraries
+)
+inertigrasp_warnings(inertigrasp_wrench)

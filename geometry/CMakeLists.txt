@@ -5,9 +5,15 @@
 add_library(inertigrasp_geometry
   src/triangle_mesh.cpp
   # mass properties
+  src/mass_properties.cpp
+  src/mass_mirtich.cpp
+  src/mass_tetrahedra.cpp
+  src/principal_frame.cpp
   # import
   # repair
   # queries
+  src/ray_scene_embree.cpp
+  src/aabb_reference_cgal.cpp
   # features
   # grasp object
 )

@@ -1,0 +1,413 @@
+// RayScene on Embree 3: float BVH traversal, double-precision answers.
+//
+// Embree finds a candidate triangle in float; the hit is then recomputed on
+// the double triangle (Moller & Trumbore, "Fast, minimum storage ray/triangle
+// intersection", JGT 1997). When the float answer lands just outside the
+// double triangle (a ray through an edge or vertex), the triangles sharing a
+// vertex with it are tried in double too, so the reported triangle is one the
+// double ray really crosses. Closest points are computed in double in the
+// point-query callback (region classification after Ericson, "Real-Time
+// Collision Detection", section 5.1.5); the float query radius is padded by a
+// few float ulps of the scene size so float culling cannot drop the true
+// nearest triangle.
+#include <inertigrasp/geometry/error.hpp>
+#include <inertigrasp/geometry/ray_scene.hpp>
+
+#include <embree3/rtcore.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace inertigrasp::geometry {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+[[noreturn]] void throw_embree(RTCDevice device, const char* during) {
+  const RTCError code = rtcGetDeviceError(device);
+  throw std::runtime_error(std::string("Embree error ") + std::to_string(static_cast<int>(code)) + " during " +
+                           during);
+}
+
+void check_embree(RTCDevice device, const char* during) {
+  if (rtcGetDeviceError(device) != RTC_ERROR_NONE) throw_embree(device, during);
+}
+
+// One device for the process: creating a device spins up Embree's thread
+// pool, far too costly per mesh. Never released (lives until exit).
+RTCDevice shared_device() {
+  static RTCDevice device = [] {
+    RTCDevice d = rtcNewDevice(nullptr);
+    if (d == nullptr) throw std::runtime_error("Embree: rtcNewDevice failed (unsupported CPU?)");
+    return d;
+  }();
+  return device;
+}
+
+// Double-precision ray/triangle intersection. Returns false for a ray parallel
+// to (or a triangle without) a plane. u, v, t are filled in either way they
+// are computable; inside says whether (u, v) lies in the closed triangle.
+struct Crossing {
+  double t, u, v;
+  bool inside;
+};
+
+bool intersect_plane(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eigen::Vector3d& a,
+                     const Eigen::Vector3d& b, const Eigen::Vector3d& c, Crossing& out) {
+  const Eigen::Vector3d e1 = b - a, e2 = c - a;
+  const Eigen::Vector3d pvec = d.cross(e2);
+  const double det = e1.dot(pvec);
+  // Scale-free parallel test: |det| = |d| |e1 x e2| |cos|; compare to the scale.
+  if (!(std::abs(det) > 1e-300) || std::abs(det) <= 1e-14 * d.norm() * e1.cross(e2).norm()) return false;
+  const double inv = 1.0 / det;
+  const Eigen::Vector3d tvec = o - a;
+  out.u = tvec.dot(pvec) * inv;
+  const Eigen::Vector3d qvec = tvec.cross(e1);
+  out.v = d.dot(qvec) * inv;
+  out.t = e2.dot(qvec) * inv;
+  out.inside = out.u >= 0.0 && out.v >= 0.0 && out.u + out.v <= 1.0;
+  return std::isfinite(out.t);
+}
+
+// Closest point to p on the closed triangle abc (Ericson 5.1.5 region tests),
+// with a fallback to the three edges for a zero-area triangle where the
+// barycentric division would be 0/0.
+Eigen::Vector3d closest_on_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  if (!(len2 > 0.0)) return a;
+  const double s = std::clamp((p - a).dot(ab) / len2, 0.0, 1.0);
+  return a + s * ab;
+}
+
+Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                    const Eigen::Vector3d& c) {
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0.0 && d2 <= 0.0) return a;
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0.0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return a + (d1 / (d1 - d3)) * ab;
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0.0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return a + (d2 / (d2 - d6)) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+  const double denom = va + vb + vc;
+  if (!(denom > 0.0) || ab.cross(ac).squaredNorm() <= 1e-30 * ab.squaredNorm() * ac.squaredNorm()) {
+    // Degenerate (needle or point) triangle: nearest of its three edges.
+    std::array<Eigen::Vector3d, 3> q = {closest_on_segment(p, a, b), closest_on_segment(p, b, c),
+                                        closest_on_segment(p, c, a)};
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < 3; ++i)
+      if ((q[i] - p).squaredNorm() < (q[best] - p).squaredNorm()) best = i;
+    return q[best];
+  }
+  const double v = vb / denom, w = vc / denom;
+  return a + v * ab + w * ac;
+}
+
+void check_point(const Eigen::Vector3d& p, const char* what) {
+  if (!p.allFinite()) throw InputError(std::string(what) + ": query point has a non-finite coordinate (NaN or inf)");
+}
+
+float round_down(double x) {
+  const float f = static_cast<float>(x);
+  return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+}
+
+float round_up(double x) {
+  const float f = static_cast<float>(x);
+  return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+}
+
+}  // namespace
+
+void validate(const Ray& ray) {
+  if (!ray.origin.allFinite())
+    throw InputError("Ray: origin has a non-finite coordinate (NaN or inf); a finite point is required");
+  if (!ray.direction.allFinite() || !(ray.direction.squaredNorm() > 0.0))
+    throw InputError("Ray: direction must be finite and non-zero");
+  if (!(ray.tmin >= 0.0) || std::isinf(ray.tmin))
+    throw InputError("Ray: tmin = " + std::to_string(ray.tmin) + " must be finite and >= 0");
+  if (!(ray.tmax >= ray.tmin))
+    throw InputError("Ray: tmax = " + std::to_string(ray.tmax) + " must be >= tmin = " + std::to_string(ray.tmin));
+}
+
+struct RayScene::Impl {
+  TriangleMesh mesh;
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  // Triangles around each vertex (CSR), used when the float hit falls just
+  // outside the double triangle.
+  std::vector<std::uint32_t> vertex_start, vertex_faces;
+  // Absolute float rounding of the scene: a few ulps of its largest coordinate.
+  double float_pad = 0.0;
+  double scale = 1.0;  // bounding-box diagonal, for the parity stepping
+
+  ~Impl() {
+    if (scene != nullptr) rtcReleaseScene(scene);
+  }
+
+  std::optional<RayHit> refine(const Ray& ray, std::uint32_t f) const;
+  std::optional<RayHit> first_hit(const Ray& ray) const;
+  std::optional<ClosestPoint> closest(const Eigen::Vector3d& p, double max_distance) const;
+};
+
+namespace {
+
+struct ClosestQuery {
+  const TriangleMesh* mesh;
+  Eigen::Vector3d p;
+  double pad;
+  double best_d2 = kInf;
+  std::uint32_t best_f = 0;
+  Eigen::Vector3d best_point = Eigen::Vector3d::Zero();
+};
+
+bool closest_point_callback(RTCPointQueryFunctionArguments* args) {
+  auto& q = *static_cast<ClosestQuery*>(args->userPtr);
+  const std::uint32_t f = args->primID;
+  const TriangleMesh& m = *q.mesh;
+  const Eigen::Vector3d c = closest_on_triangle(q.p, m.corner(f, 0), m.corner(f, 1), m.corner(f, 2));
+  const double d2 = (c - q.p).squaredNorm();
+  if (!(d2 < q.best_d2)) return false;
+  q.best_d2 = d2;
+  q.best_f = f;
+  q.best_point = c;
+  const float radius = round_up(std::sqrt(d2) * (1.0 + 1e-6) + q.pad);
+  if (radius < args->query->radius) {
+    args->query->radius = radius;
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::optional<RayHit> RayScene::Impl::refine(const Ray& ray, std::uint32_t f) const {
+  auto make_hit = [&](std::uint32_t tri, const Crossing& x) {
+    RayHit hit;
+    hit.triangle = tri;
+    hit.t = x.t;
+    hit.point = ray.origin + x.t * ray.direction;
+    hit.normal = unit_normal(mesh, tri);
+    hit.distance = x.t * ray.direction.norm();
+    hit.u = x.u;
+    hit.v = x.v;
+    return hit;
+  };
+  Crossing x{};
+  const bool has_plane = intersect_plane(ray.origin, ray.direction, mesh.corner(f, 0), mesh.corner(f, 1),
+                                         mesh.corner(f, 2), x);
+  if (has_plane && x.inside) return make_hit(f, x);
+  // The float hit is on an edge or vertex neighbourhood: try the triangles
+  // sharing a vertex with f and keep the nearest one the double ray crosses.
+  std::optional<RayHit> best;
+  for (Index vtx : mesh.triangles[f]) {
+    for (std::uint32_t k = vertex_start[vtx]; k < vertex_start[vtx + 1]; ++k) {
+      const std::uint32_t g = vertex_faces[k];
+      Crossing y{};
+      if (!intersect_plane(ray.origin, ray.direction, mesh.corner(g, 0), mesh.corner(g, 1), mesh.corner(g, 2), y) ||
+          !y.inside || y.t < ray.tmin || y.t > ray.tmax)
+        continue;
+      if (!best || y.t < best->t) best = make_hit(g, y);
+    }
+  }
+  if (best) return best;
+  // No neighbour contains the double hit (it slipped through a float crack
+  // no wider than the float rounding): report f's plane point, which is within
+  // that rounding of the surface.
+  if (has_plane) {
+    x.u = std::clamp(x.u, 0.0, 1.0);
+    x.v = std::clamp(x.v, 0.0, 1.0 - x.u);
+    return make_hit(f, x);
+  }
+  return std::nullopt;
+}
+
+std::optional<RayHit> RayScene::Impl::first_hit(const Ray& ray) const {
+  validate(ray);
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  float tnear = round_down(ray.tmin);
+  const float tfar = std::isinf(ray.tmax) ? std::numeric_limits<float>::infinity() : round_up(ray.tmax);
+  // A float hit whose double refinement falls outside [tmin, tmax] is skipped
+  // by restarting just past it; a few rounds suffice (each passes a hit).
+  for (int round = 0; round < 8; ++round) {
+    RTCRayHit rh;
+    rh.ray.org_x = static_cast<float>(ray.origin.x());
+    rh.ray.org_y = static_cast<float>(ray.origin.y());
+    rh.ray.org_z = static_cast<float>(ray.origin.z());
+    rh.ray.dir_x = static_cast<float>(ray.direction.x());
+    rh.ray.dir_y = static_cast<float>(ray.direction.y());
+    rh.ray.dir_z = static_cast<float>(ray.direction.z());
+    rh.ray.tnear = tnear;
+    rh.ray.tfar = tfar;
+    rh.ray.time = 0.0f;
+    rh.ray.mask = 0xFFFFFFFFu;
+    rh.ray.id = 0;
+    rh.ray.flags = 0;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(scene, &context, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+    std::optional<RayHit> hit = refine(ray, rh.hit.primID);
+    if (hit && hit->t >= ray.tmin && hit->t <= ray.tmax) return hit;
+    if (hit && hit->t > ray.tmax) return std::nullopt;
+    tnear = std::nextafter(rh.ray.tfar, std::numeric_limits<float>::infinity());
+    if (!(tnear <= tfar)) return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+std::optional<ClosestPoint> RayScene::Impl::closest(const Eigen::Vector3d& p, double max_distance) const {
+  ClosestQuery q{&mesh, p, float_pad};
+  RTCPointQuery query;
+  query.x = static_cast<float>(p.x());
+  query.y = static_cast<float>(p.y());
+  query.z = static_cast<float>(p.z());
+  query.time = 0.0f;
+  // The float query point is off by up to an ulp of |p|: pad for it as well.
+  const double pad = float_pad + 4.0 * std::numeric_limits<float>::epsilon() * p.cwiseAbs().maxCoeff();
+  q.pad = pad;
+  query.radius = std::isinf(max_distance) ? std::numeric_limits<float>::infinity()
+                                          : round_up(max_distance * (1.0 + 1e-6) + pad);
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  rtcPointQuery(scene, &query, &context, closest_point_callback, &q);
+  if (!(q.best_d2 < kInf)) return std::nullopt;
+  const double d = std::sqrt(q.best_d2);
+  if (d > max_distance) return std::nullopt;
+  return ClosestPoint{q.best_point, q.best_f, d};
+}
+
+RayScene::RayScene(TriangleMesh mesh, BuildQuality quality) : impl_(std::make_unique<Impl>()) {
+  validate(mesh, "RayScene mesh");
+  if (mesh.triangles.empty()) throw InputError("RayScene mesh: has no triangles; at least one is required");
+  if (mesh.triangles.size() >= RTC_INVALID_GEOMETRY_ID)
+    throw InputError("RayScene mesh: " + std::to_string(mesh.triangles.size()) + " triangles exceed Embree's limit");
+  Impl& s = *impl_;
+  s.mesh = std::move(mesh);
+  const TriangleMesh& m = s.mesh;
+
+  const Box3 box = bounding_box(m);
+  const double max_abs = std::max(box.min.cwiseAbs().maxCoeff(), box.max.cwiseAbs().maxCoeff());
+  s.float_pad = 8.0 * std::numeric_limits<float>::epsilon() * max_abs;
+  s.scale = std::max(box.diagonal(), std::numeric_limits<double>::min());
+
+  s.vertex_start.assign(m.vertices.size() + 1, 0);
+  for (const Triangle& t : m.triangles)
+    for (Index v : t) ++s.vertex_start[v + 1];
+  for (std::size_t i = 1; i < s.vertex_start.size(); ++i) s.vertex_start[i] += s.vertex_start[i - 1];
+  s.vertex_faces.resize(3 * m.triangles.size());
+  std::vector<std::uint32_t> fill(s.vertex_start.begin(), s.vertex_start.end() - 1);
+  for (std::size_t f = 0; f < m.triangles.size(); ++f)
+    for (Index v : m.triangles[f]) s.vertex_faces[fill[v]++] = static_cast<std::uint32_t>(f);
+
+  s.device = shared_device();
+  s.scene = rtcNewScene(s.device);
+  if (s.scene == nullptr) throw_embree(s.device, "rtcNewScene");
+  // ROBUST: watertight traversal, no float shortcuts that drop hits on edges.
+  rtcSetSceneFlags(s.scene, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneBuildQuality(s.scene, quality == BuildQuality::high ? RTC_BUILD_QUALITY_HIGH : RTC_BUILD_QUALITY_MEDIUM);
+  RTCGeometry geom = rtcNewGeometry(s.device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  if (geom == nullptr) throw_embree(s.device, "rtcNewGeometry");
+  // Embree reads vertex buffers with 16-byte loads: one padding float.
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                               3 * sizeof(float), m.vertices.size() + 1));
+  auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                 3 * sizeof(unsigned), m.triangles.size()));
+  if (vertices == nullptr || indices == nullptr) {
+    rtcReleaseGeometry(geom);
+    throw_embree(s.device, "rtcSetNewGeometryBuffer");
+  }
+  for (std::size_t i = 0; i < m.vertices.size(); ++i)
+    for (int k = 0; k < 3; ++k) vertices[3 * i + static_cast<std::size_t>(k)] = static_cast<float>(m.vertices[i][k]);
+  for (int k = 0; k < 3; ++k) vertices[3 * m.vertices.size() + static_cast<std::size_t>(k)] = 0.0f;
+  for (std::size_t f = 0; f < m.triangles.size(); ++f)
+    for (int k = 0; k < 3; ++k) indices[3 * f + static_cast<std::size_t>(k)] = m.triangles[f][static_cast<std::size_t>(k)];
+  rtcCommitGeometry(geom);
+  rtcAttachGeometry(s.scene, geom);
+  rtcReleaseGeometry(geom);
+  rtcCommitScene(s.scene);
+  check_embree(s.device, "building the ray scene");
+}
+
+RayScene::~RayScene() = default;
+RayScene::RayScene(RayScene&&) noexcept = default;
+RayScene& RayScene::operator=(RayScene&&) noexcept = default;
+
+const TriangleMesh& RayScene::mesh() const { return impl_->mesh; }
+
+std::optional<RayHit> RayScene::first_hit(const Ray& ray) const { return impl_->first_hit(ray); }
+
+void RayScene::first_hits(std::span<const Ray> rays, std::span<std::optional<RayHit>> hits, bool parallel) const {
+  if (rays.size() != hits.size())
+    throw InputError("RayScene::first_hits: " + std::to_string(rays.size()) + " rays but " +
+                     std::to_string(hits.size()) + " result slots; the spans must have the same length");
+  if (!parallel) {
+    for (std::size_t i = 0; i < rays.size(); ++i) hits[i] = impl_->first_hit(rays[i]);
+    return;
+  }
+  // Exceptions thrown inside TBB tasks are re-thrown by parallel_for in the
+  // calling thread; each ray is independent, so no locking is needed.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rays.size(), 256),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t i = r.begin(); i != r.end(); ++i) hits[i] = impl_->first_hit(rays[i]);
+                    });
+}
+
+ClosestPoint RayScene::closest_point(const Eigen::Vector3d& p) const {
+  check_point(p, "RayScene::closest_point");
+  std::optional<ClosestPoint> c = impl_->closest(p, kInf);
+  // Every non-empty mesh has a closest point; a miss is an internal bug.
+  if (!c) throw std::logic_error("RayScene::closest_point: Embree point query visited no triangle");
+  return *c;
+}
+
+std::optional<ClosestPoint> RayScene::closest_point_within(const Eigen::Vector3d& p, double max_distance) const {
+  check_point(p, "RayScene::closest_point_within");
+  if (!(max_distance >= 0.0))
+    throw InputError("RayScene::closest_point_within: max_distance = " + std::to_string(max_distance) +
+                     " must be >= 0");
+  return impl_->closest(p, max_distance);
+}
+
+bool RayScene::contains(const Eigen::Vector3d& p) const {
+  check_point(p, "RayScene::contains");
+  // Three fixed, mutually skew directions that are unlikely to be aligned
+  // with modelled features (axis-aligned faces, symmetric tessellations).
+  static const std::array<Eigen::Vector3d, 3> directions = {
+      Eigen::Vector3d(0.5773, 0.6123, 0.5403).normalized(), Eigen::Vector3d(-0.7071, 0.2357, 0.6667).normalized(),
+      Eigen::Vector3d(0.1233, -0.9411, -0.3149).normalized()};
+  const double step = 1e-10 * impl_->scale;
+  int inside_votes = 0;
+  for (const Eigen::Vector3d& d : directions) {
+    Ray ray{p, d, 0.0, kInf};
+    int crossings = 0;
+    const std::size_t limit = 2 * impl_->mesh.triangles.size() + 8;
+    for (std::size_t k = 0; k < limit; ++k) {
+      const std::optional<RayHit> hit = impl_->first_hit(ray);
+      if (!hit) break;
+      ++crossings;
+      ray.tmin = hit->t + step;
+    }
+    if (crossings % 2 == 1) ++inside_votes;
+  }
+  return inside_votes >= 2;
+}
+
+}  // namespace inertigrasp::geometry

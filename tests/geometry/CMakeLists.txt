@@ -1,2 +1,5 @@
 # Tests of inertigrasp::geometry, one executable per source file under test.
 inertigrasp_add_test(NAME triangle_mesh_test SOURCES triangle_mesh_test.cpp LIBS inertigrasp::geometry)
+inertigrasp_add_test(NAME ray_scene_test SOURCES ray_scene_test.cpp LIBS inertigrasp::geometry)
+inertigrasp_add_test(NAME mass_properties_test SOURCES mass_properties_test.cpp LIBS inertigrasp::geometry)
+inertigrasp_add_test(NAME principal_frame_test SOURCES principal_frame_test.cpp LIBS inertigrasp::geometry)

@@ -1,0 +1,372 @@
+// RayScene (Embree + double refinement) against closed forms on a box and a
+// sphere, and against the independent CGAL AABB reference on random rays and
+// points, analytic meshes and the real bunny of ../shared/meshes.
+#include <inertigrasp/geometry/aabb_reference.hpp>
+#include <inertigrasp/geometry/error.hpp>
+#include <inertigrasp/geometry/ray_scene.hpp>
+
+#include <shared_meshes.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace inertigrasp::geometry {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Axis-aligned box [lo, hi], 12 triangles, counter-clockwise from outside.
+TriangleMesh box_mesh(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  TriangleMesh m;
+  for (int i = 0; i < 8; ++i)
+    m.vertices.emplace_back((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(), (i & 4) ? hi.z() : lo.z());
+  m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  return m;
+}
+
+// Icosphere of radius r: an icosahedron subdivided `levels` times, vertices
+// pushed to the sphere. 20 * 4^levels triangles, outward.
+TriangleMesh icosphere(double r, int levels) {
+  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+  TriangleMesh m;
+  m.vertices = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  m.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+                 {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+                 {3, 8, 9},  {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+  for (int level = 0; level < levels; ++level) {
+    std::map<std::pair<Index, Index>, Index> midpoint;
+    auto mid = [&](Index a, Index b) {
+      const auto key = std::minmax(a, b);
+      auto it = midpoint.find(key);
+      if (it != midpoint.end()) return it->second;
+      m.vertices.push_back(0.5 * (m.vertices[a] + m.vertices[b]));
+      const Index id = static_cast<Index>(m.vertices.size() - 1);
+      midpoint.emplace(key, id);
+      return id;
+    };
+    std::vector<Triangle> next;
+    for (const Triangle& f : m.triangles) {
+      const Index ab = mid(f[0], f[1]), bc = mid(f[1], f[2]), ca = mid(f[2], f[0]);
+      next.push_back({f[0], ab, ca});
+      next.push_back({f[1], bc, ab});
+      next.push_back({f[2], ca, bc});
+      next.push_back({ab, bc, ca});
+    }
+    m.triangles = std::move(next);
+  }
+  for (Eigen::Vector3d& v : m.vertices) v = r * v.normalized();
+  return m;
+}
+
+// Minimal ASCII OFF reader (fan-triangulates polygons), so this test does not
+// depend on the assimp importer.
+TriangleMesh read_off(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::string header;
+  in >> header;
+  std::size_t nv = 0, nf = 0, ne = 0;
+  in >> nv >> nf >> ne;
+  TriangleMesh m;
+  m.vertices.resize(nv);
+  for (auto& v : m.vertices) in >> v.x() >> v.y() >> v.z();
+  for (std::size_t f = 0; f < nf; ++f) {
+    std::size_t n = 0;
+    in >> n;
+    std::vector<Index> ids(n);
+    for (auto& i : ids) in >> i;
+    for (std::size_t k = 1; k + 1 < n; ++k) m.triangles.push_back({ids[0], ids[k], ids[k + 1]});
+  }
+  return m;
+}
+
+Eigen::Vector3d random_unit(std::mt19937_64& rng) {
+  std::normal_distribution<double> g;
+  Eigen::Vector3d d;
+  do d = Eigen::Vector3d(g(rng), g(rng), g(rng));
+  while (d.norm() < 1e-6);
+  return d.normalized();
+}
+
+// ---------------------------------------------------------------- closed forms
+
+TEST(RayScene, BoxHitFromOutsideAndInside) {
+  const RayScene scene(box_mesh({0, 0, 0}, {1, 2, 3}));
+  // Straight down onto the top face z = 3 from z = 5.
+  auto hit = scene.first_hit({{0.25, 0.5, 5.0}, {0, 0, -1}});
+  ASSERT_TRUE(hit);
+  EXPECT_NEAR(hit->t, 2.0, 1e-15);
+  EXPECT_NEAR(hit->distance, 2.0, 1e-15);
+  EXPECT_NEAR((hit->point - Eigen::Vector3d(0.25, 0.5, 3.0)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((hit->normal - Eigen::Vector3d(0, 0, 1)).norm(), 0.0, 1e-15);
+  EXPECT_TRUE(hit->triangle == 2 || hit->triangle == 3);
+  // From inside, along +x with a non-unit direction: x = 1 at t = 0.3 / 2.
+  hit = scene.first_hit({{0.7, 1.0, 1.5}, {2, 0, 0}});
+  ASSERT_TRUE(hit);
+  EXPECT_NEAR(hit->t, 0.15, 1e-15);
+  EXPECT_NEAR(hit->distance, 0.3, 1e-15);
+  EXPECT_NEAR((hit->normal - Eigen::Vector3d(1, 0, 0)).norm(), 0.0, 1e-15);  // outward, not facing the ray
+  // Oblique ray, checked against the plane intersection by hand: from
+  // (-1, 0.5, 1) towards (1, 0.7, 1.3), the entry is x = 0 at t = 1/2.
+  hit = scene.first_hit({{-1, 0.5, 1}, {2, 0.2, 0.3}});
+  ASSERT_TRUE(hit);
+  EXPECT_NEAR(hit->t, 0.5, 1e-15);
+  EXPECT_NEAR((hit->point - Eigen::Vector3d(0, 0.6, 1.15)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((hit->normal - Eigen::Vector3d(-1, 0, 0)).norm(), 0.0, 1e-15);
+}
+
+TEST(RayScene, TminTmaxSelectAlongTheRay) {
+  const RayScene scene(box_mesh({0, 0, 0}, {1, 1, 1}));
+  const Eigen::Vector3d o(0.5, 0.5, -1.0), d(0, 0, 1);
+  EXPECT_NEAR(scene.first_hit({o, d})->t, 1.0, 1e-15);            // entry z = 0
+  EXPECT_NEAR(scene.first_hit({o, d, 1.5})->t, 2.0, 1e-15);       // exit z = 1
+  EXPECT_FALSE(scene.first_hit({o, d, 0.0, 0.999}));              // stops short
+  EXPECT_FALSE(scene.first_hit({o, d, 2.001}));                   // past the box
+  EXPECT_TRUE(scene.first_hit({o, d, 0.0, 1.0}));                 // tmax inclusive
+  EXPECT_FALSE(scene.first_hit({o, -d}));                         // points away
+  EXPECT_FALSE(scene.first_hit({{5, 5, 5}, {1, 0, 0}}));          // misses
+}
+
+TEST(RayScene, SphereHitsFromTheCentreLieBetweenInradiusAndRadius) {
+  const double r = 2.5;
+  const TriangleMesh mesh = icosphere(r, 3);
+  const RayScene scene(mesh);
+  std::mt19937_64 rng(7);
+  for (int i = 0; i < 200; ++i) {
+    const Eigen::Vector3d d = random_unit(rng);
+    const auto hit = scene.first_hit({Eigen::Vector3d::Zero(), d});
+    ASSERT_TRUE(hit);
+    EXPECT_LE(hit->distance, r + 1e-12);
+    EXPECT_GE(hit->distance, 0.99 * r);  // 1280 triangles: inradius > 0.99 r
+    // The hit lies on the plane of its triangle, and the normal points outward.
+    EXPECT_NEAR(hit->normal.dot(hit->point - mesh.corner(hit->triangle, 0)), 0.0, 1e-14);
+    EXPECT_GT(hit->normal.dot(d), 0.0);
+  }
+}
+
+TEST(RayScene, ClosestPointOnBoxMatchesClosedForm) {
+  const RayScene scene(box_mesh({0, 0, 0}, {1, 2, 3}));
+  ClosestPoint c = scene.closest_point({0.5, 1.0, 3.4});  // above the top face
+  EXPECT_NEAR(c.distance, 0.4, 1e-15);
+  EXPECT_NEAR((c.point - Eigen::Vector3d(0.5, 1.0, 3.0)).norm(), 0.0, 1e-15);
+  c = scene.closest_point({-1, -1, -1});  // beyond the corner at the origin
+  EXPECT_NEAR(c.distance, std::sqrt(3.0), 1e-15);
+  EXPECT_NEAR(c.point.norm(), 0.0, 1e-15);
+  c = scene.closest_point({1.5, 1.0, 4.0});  // beyond the edge x = 1, z = 3
+  EXPECT_NEAR(c.distance, std::sqrt(0.25 + 1.0), 1e-15);
+  c = scene.closest_point({0.9, 1.0, 1.5});  // inside, nearest face x = 1
+  EXPECT_NEAR(c.distance, 0.1, 1e-15);
+  EXPECT_FALSE(scene.closest_point_within({0.5, 1.0, 3.4}, 0.39));
+  EXPECT_TRUE(scene.closest_point_within({0.5, 1.0, 3.4}, 0.41));
+}
+
+TEST(RayScene, ContainsOnBoxAndSphere) {
+  const RayScene box(box_mesh({0, 0, 0}, {1, 2, 3}));
+  EXPECT_TRUE(box.contains({0.5, 1.0, 1.5}));
+  EXPECT_TRUE(box.contains({0.01, 0.01, 2.99}));
+  EXPECT_FALSE(box.contains({1.5, 1.0, 1.5}));
+  EXPECT_FALSE(box.contains({-0.01, 1.0, 1.5}));
+  const RayScene sphere(icosphere(1.0, 2));
+  std::mt19937_64 rng(3);
+  for (int i = 0; i < 100; ++i) {
+    const Eigen::Vector3d d = random_unit(rng);
+    EXPECT_TRUE(sphere.contains(0.9 * d));
+    EXPECT_FALSE(sphere.contains(1.05 * d));
+  }
+}
+
+// ------------------------------------------------------------------ bad input
+
+TEST(RayScene, RejectsBadRaysAndMeshes) {
+  const RayScene scene(box_mesh({0, 0, 0}, {1, 1, 1}));
+  EXPECT_THROW((void)scene.first_hit({{kNaN, 0, 0}, {1, 0, 0}}), InputError);
+  EXPECT_THROW((void)scene.first_hit({{0, 0, 0}, {0, 0, 0}}), InputError);
+  EXPECT_THROW((void)scene.first_hit({{0, 0, 0}, {kInf, 0, 0}}), InputError);
+  EXPECT_THROW((void)scene.first_hit({{0, 0, 0}, {1, 0, 0}, -1.0}), InputError);
+  EXPECT_THROW((void)scene.first_hit({{0, 0, 0}, {1, 0, 0}, 2.0, 1.0}), InputError);
+  EXPECT_THROW((void)scene.first_hit({{0, 0, 0}, {1, 0, 0}, 0.0, kNaN}), InputError);
+  EXPECT_THROW((void)scene.closest_point({kNaN, 0, 0}), InputError);
+  EXPECT_THROW((void)scene.closest_point_within({0, 0, 0}, -1.0), InputError);
+  EXPECT_THROW((void)scene.contains({0, kInf, 0}), InputError);
+  std::vector<Ray> rays(2);
+  std::vector<std::optional<RayHit>> hits(1);
+  EXPECT_THROW(scene.first_hits(rays, hits), InputError);
+
+  EXPECT_THROW(RayScene(TriangleMesh{}), InputError);
+  TriangleMesh bad = box_mesh({0, 0, 0}, {1, 1, 1});
+  bad.vertices[3].y() = kNaN;
+  EXPECT_THROW(RayScene{bad}, InputError);
+  EXPECT_THROW(AabbReference{bad}, InputError);
+  bad = box_mesh({0, 0, 0}, {1, 1, 1});
+  bad.triangles[0][1] = 99;
+  EXPECT_THROW(RayScene{bad}, InputError);
+}
+
+TEST(RayScene, DegenerateTrianglesAreNeverHitButKeepTheirIds) {
+  TriangleMesh m = box_mesh({0, 0, 0}, {1, 1, 1});
+  m.triangles.insert(m.triangles.begin(), Triangle{0, 0, 1});  // zero area, id 0
+  const RayScene scene(m);
+  const AabbReference reference(m);
+  std::mt19937_64 rng(11);
+  for (int i = 0; i < 200; ++i) {
+    const Ray ray{Eigen::Vector3d(0.5, 0.5, 0.5), random_unit(rng)};
+    const auto a = scene.first_hit(ray);
+    const auto b = reference.first_hit(ray);
+    ASSERT_TRUE(a && b);
+    EXPECT_NE(a->triangle, 0u);
+    EXPECT_NEAR((a->point - b->point).norm(), 0.0, 1e-12);
+  }
+  // The zero-area triangle lies on the edge y = z = 0; its closest point is
+  // legitimately the same as that of the faces sharing that edge.
+  EXPECT_NEAR(scene.closest_point({0.5, -1, -1}).distance, std::sqrt(2.0), 1e-15);
+}
+
+// --------------------------------------------------- against the CGAL reference
+
+// Compares Embree and CGAL on `n` rays: from outside aimed near the object,
+// from inside the bounding box, and aimed at random surface points. A hit
+// agrees when both report the same triangle, or (a ray through an edge or
+// vertex) points within `tol`; t always within `tol`.
+void expect_rays_agree(const TriangleMesh& mesh, int n, double tol, std::uint64_t seed) {
+  const RayScene scene(mesh);
+  const AabbReference reference(mesh);
+  const Box3 box = bounding_box(mesh);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  std::uniform_int_distribution<std::size_t> pick(0, mesh.num_triangles() - 1);
+  auto in_box = [&](double grow) {
+    const Eigen::Vector3d e = box.extent() * grow;
+    const Eigen::Vector3d lo = box.center() - 0.5 * e;
+    return Eigen::Vector3d(lo.x() + u01(rng) * e.x(), lo.y() + u01(rng) * e.y(), lo.z() + u01(rng) * e.z());
+  };
+  int hits = 0, misses = 0, same_triangle = 0;
+  for (int i = 0; i < n; ++i) {
+    Ray ray;
+    switch (i % 3) {
+      case 0:  // from outside, towards a random point of the box
+        ray.origin = box.center() + 2.0 * box.diagonal() * random_unit(rng);
+        ray.direction = in_box(1.2) - ray.origin;
+        break;
+      case 1:  // from inside the box (inside or outside the object)
+        ray.origin = in_box(0.8);
+        ray.direction = random_unit(rng);
+        break;
+      default: {  // at a random point of a random triangle
+        const std::size_t f = pick(rng);
+        double a = u01(rng), b = u01(rng);
+        if (a + b > 1) a = 1 - a, b = 1 - b;
+        const Eigen::Vector3d target = mesh.corner(f, 0) + a * (mesh.corner(f, 1) - mesh.corner(f, 0)) +
+                                       b * (mesh.corner(f, 2) - mesh.corner(f, 0));
+        ray.origin = in_box(3.0);
+        ray.direction = target - ray.origin;
+      }
+    }
+    const auto fast = scene.first_hit(ray);
+    const auto slow = reference.first_hit(ray);
+    ASSERT_EQ(fast.has_value(), slow.has_value()) << "ray " << i;
+    if (!fast) {
+      ++misses;
+      continue;
+    }
+    ++hits;
+    if (fast->triangle == slow->triangle) ++same_triangle;
+    else
+      EXPECT_NEAR((fast->point - slow->point).norm(), 0.0, tol) << "ray " << i << ": triangles " << fast->triangle
+                                                                << " vs " << slow->triangle;
+    EXPECT_NEAR(fast->t, slow->t, tol * (1.0 + slow->t)) << "ray " << i;
+    EXPECT_NEAR((fast->point - slow->point).norm(), 0.0, tol) << "ray " << i;
+    EXPECT_NEAR((fast->normal - unit_normal(mesh, fast->triangle)).norm(), 0.0, 1e-15);
+  }
+  // Guard against a vacuous comparison: both outcomes occurred.
+  EXPECT_GT(hits, n / 4);
+  EXPECT_GT(misses, 0);
+  EXPECT_GT(same_triangle, hits * 9 / 10);
+}
+
+void expect_closest_points_agree(const TriangleMesh& mesh, int n, double tol, std::uint64_t seed) {
+  const RayScene scene(mesh);
+  const AabbReference reference(mesh);
+  const Box3 box = bounding_box(mesh);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-0.75, 0.75);
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d p = box.center() + Eigen::Vector3d(u(rng), u(rng), u(rng)).cwiseProduct(box.extent()) *
+                                                 (i % 2 == 0 ? 1.0 : 3.0);
+    const ClosestPoint fast = scene.closest_point(p);
+    const ClosestPoint slow = reference.closest_point(p);
+    EXPECT_NEAR(fast.distance, slow.distance, tol) << "point " << i;
+    EXPECT_NEAR((fast.point - slow.point).norm(), 0.0, tol) << "point " << i;
+    EXPECT_NEAR((fast.point - p).norm(), fast.distance, 1e-15 * (1 + fast.distance));
+    // A bounded query agrees with the unbounded one on either side of the distance.
+    EXPECT_TRUE(scene.closest_point_within(p, fast.distance * 1.001 + 1e-12));
+    EXPECT_FALSE(scene.closest_point_within(p, fast.distance * 0.999));
+  }
+}
+
+TEST(RaySceneVsCgal, RandomRaysOnSphere) { expect_rays_agree(icosphere(0.3, 4), 3000, 1e-9, 1); }
+
+TEST(RaySceneVsCgal, RandomRaysOnBoxFarFromOrigin) {
+  // Float rounding of coordinates near 1000 is 6e-5: the double refinement
+  // must still give 1e-9.
+  expect_rays_agree(box_mesh({1000, 1000, 1000}, {1001, 1002, 1003}), 3000, 1e-9, 2);
+}
+
+TEST(RaySceneVsCgal, ClosestPointsOnSphereAndBox) {
+  expect_closest_points_agree(icosphere(0.3, 4), 2000, 1e-9, 3);
+  expect_closest_points_agree(box_mesh({1000, 1000, 1000}, {1001, 1002, 1003}), 2000, 1e-9, 4);
+}
+
+TEST(RaySceneVsCgal, BunnyRaysAndClosestPoints) {
+  INERTIGRASP_SHARED_MESH_OR_SKIP(path, "bunny_decimated.off");
+  const TriangleMesh bunny = read_off(path);
+  ASSERT_EQ(bunny.num_triangles(), 6966u);
+  expect_rays_agree(bunny, 6000, 1e-9, 5);
+  expect_closest_points_agree(bunny, 3000, 1e-9, 6);
+}
+
+TEST(RayScene, BatchedAndParallelMatchSingleRays) {
+  const TriangleMesh mesh = icosphere(1.0, 4);
+  const RayScene scene(mesh);
+  const RayScene medium(mesh, BuildQuality::medium);
+  std::mt19937_64 rng(9);
+  std::vector<Ray> rays(5000);
+  for (Ray& r : rays) r = Ray{1.5 * random_unit(rng), random_unit(rng)};
+  std::vector<std::optional<RayHit>> serial(rays.size()), parallel(rays.size());
+  scene.first_hits(rays, serial, false);
+  scene.first_hits(rays, parallel, true);
+  int hits = 0;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const auto single = medium.first_hit(rays[i]);
+    ASSERT_EQ(serial[i].has_value(), parallel[i].has_value());
+    ASSERT_EQ(serial[i].has_value(), single.has_value());
+    if (!serial[i]) continue;
+    ++hits;
+    EXPECT_EQ(serial[i]->triangle, parallel[i]->triangle);
+    EXPECT_EQ(serial[i]->t, parallel[i]->t);
+    EXPECT_NEAR(serial[i]->t, single->t, 1e-12);
+  }
+  EXPECT_GT(hits, 400);  // about 12.7% of these rays hit a unit sphere seen from 1.5
+  // A bad ray inside the batch surfaces as InputError from the parallel path.
+  rays[1234].direction.setZero();
+  EXPECT_THROW(scene.first_hits(rays, parallel, true), InputError);
+}
+
+TEST(RayScene, MovedSceneStillAnswers) {
+  RayScene a(box_mesh({0, 0, 0}, {1, 1, 1}));
+  RayScene b(std::move(a));
+  EXPECT_NEAR(b.first_hit({{0.5, 0.5, -1}, {0, 0, 1}})->t, 1.0, 1e-15);
+  EXPECT_EQ(b.mesh().num_triangles(), 12u);
+}
+
+}  // namespace
+}  // namespace inertigrasp::geometry

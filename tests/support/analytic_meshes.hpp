@@ -1,0 +1,135 @@
+// Closed test solids with known mass properties, for any test or benchmark:
+// axis-aligned boxes, the corner and the regular tetrahedron, regular N-gon
+// prisms, plus a rigid transform, an orientation flip and random rotations.
+// Every generator returns a closed, manifold geometry::TriangleMesh with
+// triangles counter-clockwise seen from outside (outward normals). Closed
+// forms of their volumes and inertia tensors: ALGORITHMS.md section 1.
+// Header-only so that inertigrasp_test_support stays an INTERFACE target.
+#pragma once
+
+#include <inertigrasp/geometry/triangle_mesh.hpp>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+#include <utility>
+
+namespace inertigrasp::test {
+
+/// The box [min, max] (min < max componentwise): 8 vertices, 12 triangles.
+/// A zero extent on some axis gives a flat, closed "box" of zero volume.
+inline geometry::TriangleMesh box_mesh(const Eigen::Vector3d& min, const Eigen::Vector3d& max) {
+  geometry::TriangleMesh mesh;
+  // Vertex i has x from bit 0, y from bit 1, z from bit 2.
+  for (int i = 0; i < 8; ++i)
+    mesh.vertices.emplace_back((i & 1) ? max.x() : min.x(), (i & 2) ? max.y() : min.y(),
+                               (i & 4) ? max.z() : min.z());
+  // Two triangles per face, each quad listed counter-clockwise from outside.
+  const geometry::Index quads[6][4] = {
+      {0, 2, 3, 1},  // z = min, normal -z
+      {4, 5, 7, 6},  // z = max, normal +z
+      {0, 1, 5, 4},  // y = min, normal -y
+      {2, 6, 7, 3},  // y = max, normal +y
+      {0, 4, 6, 2},  // x = min, normal -x
+      {1, 3, 7, 5},  // x = max, normal +x
+  };
+  for (const auto& q : quads) {
+    mesh.triangles.push_back({q[0], q[1], q[2]});
+    mesh.triangles.push_back({q[0], q[2], q[3]});
+  }
+  return mesh;
+}
+
+/// Box of the given size centred on the origin.
+inline geometry::TriangleMesh centered_box_mesh(const Eigen::Vector3d& size) {
+  return box_mesh(-0.5 * size, 0.5 * size);
+}
+
+/// The tetrahedron (0, s e_x, s e_y, s e_z).
+inline geometry::TriangleMesh corner_tetrahedron_mesh(double scale = 1.0) {
+  geometry::TriangleMesh mesh;
+  mesh.vertices = {{0, 0, 0}, {scale, 0, 0}, {0, scale, 0}, {0, 0, scale}};
+  mesh.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  return mesh;
+}
+
+/// Regular tetrahedron of edge length `edge`, centred on the origin
+/// (alternate corners of a cube).
+inline geometry::TriangleMesh regular_tetrahedron_mesh(double edge = 1.0) {
+  const double h = edge / (2.0 * std::numbers::sqrt2);
+  geometry::TriangleMesh mesh;
+  mesh.vertices = {{h, h, h}, {h, -h, -h}, {-h, h, -h}, {-h, -h, h}};
+  mesh.triangles = {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}};
+  return mesh;
+}
+
+/// Right prism over the regular N-gon (N >= 3) of circumradius `radius` in
+/// the xy-plane, vertex k at angle 2 pi k / N, axis z, z in [-h/2, h/2].
+/// `layers` >= 1 splits the sides into that many stacked rings; each cap is
+/// a fan around its centre. Triangles: 2 N layers + 2 N.
+inline geometry::TriangleMesh prism_mesh(int sides, double radius, double height, int layers = 1) {
+  if (sides < 3 || layers < 1) throw std::invalid_argument("prism_mesh: needs sides >= 3 and layers >= 1");
+  const auto n = static_cast<geometry::Index>(sides);
+  const auto rings = static_cast<geometry::Index>(layers) + 1;
+  geometry::TriangleMesh mesh;
+  for (geometry::Index r = 0; r < rings; ++r) {
+    const double z = -0.5 * height + height * static_cast<double>(r) / static_cast<double>(layers);
+    for (geometry::Index k = 0; k < n; ++k) {
+      const double angle = 2.0 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(sides);
+      mesh.vertices.emplace_back(radius * std::cos(angle), radius * std::sin(angle), z);
+    }
+  }
+  const geometry::Index bottom_centre = rings * n, top_centre = rings * n + 1;
+  mesh.vertices.emplace_back(0.0, 0.0, -0.5 * height);
+  mesh.vertices.emplace_back(0.0, 0.0, 0.5 * height);
+  auto at = [n](geometry::Index ring, geometry::Index k) { return ring * n + k % n; };
+  for (geometry::Index r = 0; r + 1 < rings; ++r) {
+    for (geometry::Index k = 0; k < n; ++k) {
+      // Side quad (k, k+1) between rings r and r+1, counter-clockwise seen
+      // from outside: the vertices go round counter-clockwise seen from +z.
+      mesh.triangles.push_back({at(r, k), at(r, k + 1), at(r + 1, k + 1)});
+      mesh.triangles.push_back({at(r, k), at(r + 1, k + 1), at(r + 1, k)});
+    }
+  }
+  for (geometry::Index k = 0; k < n; ++k) {
+    mesh.triangles.push_back({bottom_centre, at(0, k + 1), at(0, k)});             // normal -z
+    mesh.triangles.push_back({top_centre, at(rings - 1, k), at(rings - 1, k + 1)});  // normal +z
+  }
+  return mesh;
+}
+
+/// `mesh` with every vertex mapped by the rigid transform X (x -> R x + t).
+inline geometry::TriangleMesh transformed(geometry::TriangleMesh mesh, const Eigen::Isometry3d& X) {
+  for (Eigen::Vector3d& v : mesh.vertices) v = X * v;
+  return mesh;
+}
+
+/// `mesh` with every triangle's orientation reversed (normals inward).
+inline geometry::TriangleMesh inverted(geometry::TriangleMesh mesh) {
+  for (geometry::Triangle& t : mesh.triangles) std::swap(t[1], t[2]);
+  return mesh;
+}
+
+/// A rotation uniformly distributed over SO(3) (normalised Gaussian quaternion).
+inline Eigen::Matrix3d random_rotation(std::mt19937_64& rng) {
+  std::normal_distribution<double> normal(0.0, 1.0);
+  Eigen::Quaterniond q(normal(rng), normal(rng), normal(rng), normal(rng));
+  q.normalize();
+  return q.toRotationMatrix();
+}
+
+/// A random rigid transform: uniform rotation, translation uniform in the
+/// cube [-max_offset, max_offset]^3.
+inline Eigen::Isometry3d random_rigid_transform(std::mt19937_64& rng, double max_offset) {
+  std::uniform_real_distribution<double> offset(-max_offset, max_offset);
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = random_rotation(rng);
+  X.translation() = Eigen::Vector3d(offset(rng), offset(rng), offset(rng));
+  return X;
+}
+
+}  // namespace inertigrasp::test

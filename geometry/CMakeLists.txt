@@ -10,12 +10,25 @@ add_library(inertigrasp_geometry
   src/mass_tetrahedra.cpp
   src/principal_frame.cpp
   # import
+  src/import_assimp.cpp
   # repair
+  src/repair_mesh.cpp
+  src/repair_soup.cpp
+  src/repair_diagnostics.cpp
+  src/repair_pmp.cpp
+  src/repair_holes.cpp
+  src/repair_self_intersections.cpp
+  src/repair_alpha_wrap.cpp
   # queries
   src/ray_scene_embree.cpp
   src/aabb_reference_cgal.cpp
   # features
+  src/feature_edges.cpp
+  src/facet_regions.cpp
+  src/feature_distance_embree.cpp
+  src/feature_distance.cpp
   # grasp object
+  src/grasp_object.cpp
 )
 add_library(inertigrasp::geometry ALIAS inertigrasp_geometry)
 target_include_directories(inertigrasp_geometry PUBLIC
@@ -24,3 +37,5 @@ target_link_libraries(inertigrasp_geometry
   PUBLIC Eigen3::Eigen
   PRIVATE assimp::assimp embree TBB::tbb CGAL::CGAL Threads::Threads)
 inertigrasp_warnings(inertigrasp_geometry)
+# repair: self_intersections runs in parallel through CGAL's TBB path (TBB::tbb is linked above).
+set_source_files_properties(src/repair_self_intersections.cpp PROPERTIES COMPILE_DEFINITIONS CGAL_LINKED_WITH_TBB)

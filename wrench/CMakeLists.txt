@@ -8,6 +8,8 @@ add_library(inertigrasp_wrench
   src/primitive_wrenches.cpp
   src/grasp_matrix.cpp
   # wrench hull
+  src/wrench_hull_qhull.cpp
+  src/wrench_hull_exact.cpp
 )
 add_library(inertigrasp::wrench ALIAS inertigrasp_wrench)
 target_include_directories(inertigrasp_wrench PUBLIC
@@ -15,5 +17,6 @@ target_include_directories(inertigrasp_wrench PUBLIC
 target_link_libraries(inertigrasp_wrench
   PUBLIC inertigrasp::geometry Eigen3::Eigen
   # wrench hull libraries
+  PRIVATE Qhull::qhull_r CGAL::CGAL CGAL::Eigen3_support
 )
 inertigrasp_warnings(inertigrasp_wrench)

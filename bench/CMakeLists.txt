@@ -1,1 +1,4 @@
 # Google Benchmark programs and the comparison harness.
+add_executable(mass_properties_bench mass_properties_bench.cpp)
+target_link_libraries(mass_properties_bench PRIVATE inertigrasp::geometry inertigrasp_test_support benchmark::benchmark_main)
+inertigrasp_warnings(mass_properties_bench)

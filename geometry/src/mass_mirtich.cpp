@@ -6,8 +6,8 @@
 // integrals by the divergence theorem, and each face integral becomes an
 // integral over the face's projection onto the coordinate plane that drops
 // the largest normal component (Green's theorem on the projected edges).
-// Dropping the largest component keeps 1/n_gamma bounded by sqrt(3), which
-// is what makes the method accurate on slivers.
+// Dropping the largest component keeps |n_alpha / n_gamma| and
+// |n_beta / n_gamma| <= 1, which is what makes the method accurate on slivers.
 #include <inertigrasp/geometry/mass_properties.hpp>
 
 #include <cmath>
@@ -21,7 +21,8 @@ struct ProjectionIntegrals {
   double p1 = 0, pa = 0, pb = 0, paa = 0, pab = 0, pbb = 0, paaa = 0, paab = 0, pabb = 0, pbbb = 0;
 };
 
-ProjectionIntegrals projection_integrals(const double (&a)[3], const double (&b)[3]) {
+// a[i], b[i]: the projected coordinates of corner i, in the face's order.
+inline ProjectionIntegrals projection_integrals(const double (&a)[3], const double (&b)[3]) {
   ProjectionIntegrals p;
   for (int i = 0; i < 3; ++i) {
     const int j = i == 2 ? 0 : i + 1;
@@ -51,86 +52,117 @@ ProjectionIntegrals projection_integrals(const double (&a)[3], const double (&b)
     p.paab += db * (b1 * caab + b0 * kaab);
     p.pabb += da * (a1 * cabb + a0 * kabb);
   }
-  p.p1 /= 2.0;
-  p.pa /= 6.0;
-  p.paa /= 12.0;
-  p.paaa /= 20.0;
-  p.pb /= -6.0;
-  p.pbb /= -12.0;
-  p.pbbb /= -20.0;
-  p.pab /= 24.0;
-  p.paab /= 60.0;
-  p.pabb /= -60.0;
+  // Mirtich divides by 2, 6, 12, ...; multiplying by the rounded reciprocals
+  // costs one ulp and saves eight divisions per face.
+  p.p1 *= 1.0 / 2.0;
+  p.pa *= 1.0 / 6.0;
+  p.paa *= 1.0 / 12.0;
+  p.paaa *= 1.0 / 20.0;
+  p.pb *= -1.0 / 6.0;
+  p.pbb *= -1.0 / 12.0;
+  p.pbbb *= -1.0 / 20.0;
+  p.pab *= 1.0 / 24.0;
+  p.paab *= 1.0 / 60.0;
+  p.pabb *= -1.0 / 60.0;
   return p;
+}
+
+// t1[k] = 2 int x_k, t2[k] = 3 int x_k^2, tp = 2 {int xy, int yz, int zx}
+// (the factors are divided out once at the end).
+struct Sums {
+  double t0 = 0.0;
+  double t1[3] = {0, 0, 0}, t2[3] = {0, 0, 0}, tp[3] = {0, 0, 0};
+};
+
+// One face whose normal's largest component is along axis C (gamma);
+// (alpha, beta, gamma) = (A, B, C) is a cyclic permutation of (x, y, z).
+// The axes are template parameters so that every index is a compile-time
+// constant and the sums stay in registers.
+//
+// Mirtich uses the unit normal n and the plane offset w = -n.p0; every face
+// term below is homogeneous of degree -1 in (n, w) and gets multiplied by a
+// component of n, so any non-zero multiple of the normal gives the same
+// result. We use m = (area normal) / (its gamma component): m_gamma = 1,
+// |m_alpha|, |m_beta| <= 1, so Mirtich's k1..k4 = 1/n_gamma^k are all 1, and
+// neither a square root nor an overflow on tiny faces can occur.
+template <int C>
+inline void add_face(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
+                     const Eigen::Vector3d& area_normal, Sums& sums) {
+  constexpr int A = (C + 1) % 3;
+  constexpr int B = (A + 1) % 3;
+  const double inv_nc = 1.0 / area_normal[C];
+  const double na = area_normal[A] * inv_nc, nb = area_normal[B] * inv_nc;  // m_gamma = 1
+  const double w = -(na * p0[A] + nb * p0[B] + p0[C]);
+
+  const double a[3] = {p0[A], p1[A], p2[A]};
+  const double b[3] = {p0[B], p1[B], p2[B]};
+  const ProjectionIntegrals p = projection_integrals(a, b);
+
+  // Mirtich's face integrals F with k1 = k2 = k3 = k4 = 1.
+  const double na2 = na * na, nb2 = nb * nb;
+  const double linear = na * p.pa + nb * p.pb;
+  const double quadratic = na2 * p.paa + 2 * na * nb * p.pab + nb2 * p.pbb;
+
+  const double fa = p.pa, fb = p.pb, fc = -(linear + w * p.p1);
+  const double faa = p.paa, fbb = p.pbb;
+  const double fcc = quadratic + w * (2 * linear + w * p.p1);
+  const double faaa = p.paaa, fbbb = p.pbbb;
+  const double fccc = -(na2 * na * p.paaa + 3 * na2 * nb * p.paab + 3 * na * nb2 * p.pabb + nb2 * nb * p.pbbb +
+                        3 * w * quadratic + w * w * (3 * linear + w * p.p1));
+  const double faab = p.paab;
+  const double fbbc = -(na * p.pabb + nb * p.pbbb + w * p.pbb);
+  const double fcca = na2 * p.paaa + 2 * na * nb * p.paab + nb2 * p.pabb + w * (2 * (na * p.paa + nb * p.pab) + w * p.pa);
+
+  // T0 = int_S x n_x dA: the x-component term, whichever axis x is here.
+  if constexpr (A == 0) {
+    sums.t0 += na * fa;
+  } else if constexpr (B == 0) {
+    sums.t0 += nb * fb;
+  } else {
+    sums.t0 += fc;
+  }
+  sums.t1[A] += na * faa;
+  sums.t1[B] += nb * fbb;
+  sums.t1[C] += fcc;
+  sums.t2[A] += na * faaa;
+  sums.t2[B] += nb * fbbb;
+  sums.t2[C] += fccc;
+  // tp[k] holds int x_k x_{k+1}: cyclic order sends alpha-beta, beta-gamma
+  // and gamma-alpha products to tp[A], tp[B], tp[C].
+  sums.tp[A] += na * faab;
+  sums.tp[B] += nb * fbbc;
+  sums.tp[C] += fcca;
 }
 
 }  // namespace
 
 VolumeIntegrals mirtich_volume_integrals(const TriangleMesh& mesh, const Eigen::Vector3d& origin) {
-  // t1[k] = int x_k, t2[k] = int x_k^2, tp = {int xy, int yz, int zx}.
-  double t0 = 0.0;
-  double t1[3] = {0, 0, 0}, t2[3] = {0, 0, 0}, tp[3] = {0, 0, 0};
+  Sums sums;
   Eigen::Vector3d twice_vector_area = Eigen::Vector3d::Zero();
 
   for (const Triangle& tri : mesh.triangles) {
     const Eigen::Vector3d p0 = mesh.vertices[tri[0]] - origin;
     const Eigen::Vector3d p1 = mesh.vertices[tri[1]] - origin;
     const Eigen::Vector3d p2 = mesh.vertices[tri[2]] - origin;
-    const Eigen::Vector3d area_normal = (p1 - p0).cross(p2 - p0);
-    twice_vector_area += area_normal;
-    const double length = area_normal.norm();
-    if (length == 0.0) continue;  // zero-area face: no normal, no contribution
-    const Eigen::Vector3d n = area_normal / length;
-    const double w = -n.dot(p0);  // plane: n . x + w = 0
-
-    // gamma = the dropped axis (largest |n_k|); (alpha, beta, gamma) cyclic.
-    const Eigen::Vector3d abs_n = n.cwiseAbs();
-    const int c = abs_n.x() > abs_n.y() ? (abs_n.x() > abs_n.z() ? 0 : 2) : (abs_n.y() > abs_n.z() ? 1 : 2);
-    const int a = c == 2 ? 0 : c + 1;
-    const int b = a == 2 ? 0 : a + 1;
-
-    const double pa_coords[3] = {p0[a], p1[a], p2[a]};
-    const double pb_coords[3] = {p0[b], p1[b], p2[b]};
-    const ProjectionIntegrals p = projection_integrals(pa_coords, pb_coords);
-
-    // Face integrals (Mirtich's F terms) from the projection integrals.
-    const double na = n[a], nb = n[b], nc = n[c];
-    const double k1 = 1.0 / nc, k2 = k1 * k1, k3 = k2 * k1, k4 = k3 * k1;
-    const double na2 = na * na, nb2 = nb * nb;
-    const double linear = na * p.pa + nb * p.pb + w * p.p1;
-    const double quadratic = na2 * p.paa + 2 * na * nb * p.pab + nb2 * p.pbb;
-
-    const double fa = k1 * p.pa, fb = k1 * p.pb, fc = -k2 * linear;
-    const double faa = k1 * p.paa, fbb = k1 * p.pbb;
-    const double fcc = k3 * (quadratic + w * (2 * (na * p.pa + nb * p.pb) + w * p.p1));
-    const double faaa = k1 * p.paaa, fbbb = k1 * p.pbbb;
-    const double fccc = -k4 * (na2 * na * p.paaa + 3 * na2 * nb * p.paab + 3 * na * nb2 * p.pabb +
-                               nb2 * nb * p.pbbb + 3 * w * quadratic +
-                               w * w * (3 * (na * p.pa + nb * p.pb) + w * p.p1));
-    const double faab = k1 * p.paab;
-    const double fbbc = -k2 * (na * p.pabb + nb * p.pbbb + w * p.pbb);
-    const double fcca = k3 * (na2 * p.paaa + 2 * na * nb * p.paab + nb2 * p.pabb +
-                              w * (2 * (na * p.paa + nb * p.pab) + w * p.pa));
-
-    t0 += n.x() * (a == 0 ? fa : (b == 0 ? fb : fc));
-    t1[a] += na * faa;
-    t1[b] += nb * fbb;
-    t1[c] += nc * fcc;
-    t2[a] += na * faaa;
-    t2[b] += nb * fbbb;
-    t2[c] += nc * fccc;
-    // tp[k] is int x_k x_{k+1}: the cyclic order makes alpha->beta,
-    // beta->gamma and gamma->alpha land on the right entries.
-    tp[a] += na * faab;
-    tp[b] += nb * fbbc;
-    tp[c] += nc * fcca;
+    const Eigen::Vector3d n = (p1 - p0).cross(p2 - p0);
+    twice_vector_area += n;
+    // gamma = the dropped axis, the largest |n_k| (x on ties, then y).
+    const double ax = std::abs(n.x()), ay = std::abs(n.y()), az = std::abs(n.z());
+    if (ax >= ay && ax >= az) {
+      if (ax == 0.0) continue;  // zero-area face: no normal, no contribution
+      add_face<0>(p0, p1, p2, n, sums);
+    } else if (ay >= az) {
+      add_face<1>(p0, p1, p2, n, sums);
+    } else {
+      add_face<2>(p0, p1, p2, n, sums);
+    }
   }
 
   VolumeIntegrals out;
-  out.volume = t0;
-  out.first = Eigen::Vector3d(t1[0], t1[1], t1[2]) / 2.0;
-  const double xx = t2[0] / 3.0, yy = t2[1] / 3.0, zz = t2[2] / 3.0;
-  const double xy = tp[0] / 2.0, yz = tp[1] / 2.0, zx = tp[2] / 2.0;
+  out.volume = sums.t0;
+  out.first = Eigen::Vector3d(sums.t1[0], sums.t1[1], sums.t1[2]) / 2.0;
+  const double xx = sums.t2[0] / 3.0, yy = sums.t2[1] / 3.0, zz = sums.t2[2] / 3.0;
+  const double xy = sums.tp[0] / 2.0, yz = sums.tp[1] / 2.0, zx = sums.tp[2] / 2.0;
   out.second << xx, xy, zx, xy, yy, yz, zx, yz, zz;
   out.vector_area = twice_vector_area / 2.0;
   return out;

@@ -21,39 +21,49 @@ struct ProjectionIntegrals {
   double p1 = 0, pa = 0, pb = 0, paa = 0, pab = 0, pbb = 0, paaa = 0, paab = 0, pabb = 0, pbbb = 0;
 };
 
-// a[i], b[i]: the projected coordinates of corner i, in the face's order.
-inline ProjectionIntegrals projection_integrals(const double (&a)[3], const double (&b)[3]) {
+// Powers of one projected corner, shared by the two edges that meet there.
+struct CornerPowers {
+  double a, a2, a3, a4, b, b2, b3, b4;
+  CornerPowers(double a_, double b_)
+      : a(a_), a2(a_ * a_), a3(a2 * a_), a4(a3 * a_), b(b_), b2(b_ * b_), b3(b2 * b_), b4(b3 * b_) {}
+};
+
+// Green's-theorem terms of the projected edge from corner 0 to corner 1,
+// Mirtich's C and K polynomials, added to the running (unscaled) sums.
+inline void add_edge(const CornerPowers& c0, const CornerPowers& c1, ProjectionIntegrals& p) {
+  const double da = c1.a - c0.a, db = c1.b - c0.b;
+  const double a0 = c0.a, b0 = c0.b, a1 = c1.a, b1 = c1.b;
+
+  const double c_1 = a1 + a0;
+  const double ca = a1 * c_1 + c0.a2, caa = a1 * ca + c0.a3, caaa = a1 * caa + c0.a4;
+  const double cb = b1 * (b1 + b0) + c0.b2, cbb = b1 * cb + c0.b3, cbbb = b1 * cbb + c0.b4;
+  const double cab = 3 * c1.a2 + 2 * a1 * a0 + c0.a2, kab = c1.a2 + 2 * a1 * a0 + 3 * c0.a2;
+  const double caab = a0 * cab + 4 * c1.a3, kaab = a1 * kab + 4 * c0.a3;
+  const double cabb = 4 * c1.b3 + 3 * c1.b2 * b0 + 2 * b1 * c0.b2 + c0.b3;
+  const double kabb = c1.b3 + 2 * c1.b2 * b0 + 3 * b1 * c0.b2 + 4 * c0.b3;
+
+  p.p1 += db * c_1;
+  p.pa += db * ca;
+  p.paa += db * caa;
+  p.paaa += db * caaa;
+  p.pb += da * cb;
+  p.pbb += da * cbb;
+  p.pbbb += da * cbbb;
+  p.pab += db * (b1 * cab + b0 * kab);
+  p.paab += db * (b1 * caab + b0 * kaab);
+  p.pabb += da * (a1 * cabb + a0 * kabb);
+}
+
+// Projection integrals of the triangle whose projected corners are
+// (a[i], b[i]), in the face's order (Mirtich's compProjectionIntegrals).
+inline ProjectionIntegrals projection_integrals(double a0, double b0, double a1, double b1, double a2, double b2) {
+  const CornerPowers c0(a0, b0), c1(a1, b1), c2(a2, b2);
   ProjectionIntegrals p;
-  for (int i = 0; i < 3; ++i) {
-    const int j = i == 2 ? 0 : i + 1;
-    const double a0 = a[i], b0 = b[i], a1 = a[j], b1 = b[j];
-    const double da = a1 - a0, db = b1 - b0;
-    const double a0_2 = a0 * a0, a0_3 = a0_2 * a0, a0_4 = a0_3 * a0;
-    const double b0_2 = b0 * b0, b0_3 = b0_2 * b0, b0_4 = b0_3 * b0;
-    const double a1_2 = a1 * a1, a1_3 = a1_2 * a1;
-    const double b1_2 = b1 * b1, b1_3 = b1_2 * b1;
-
-    const double c1 = a1 + a0;
-    const double ca = a1 * c1 + a0_2, caa = a1 * ca + a0_3, caaa = a1 * caa + a0_4;
-    const double cb = b1 * (b1 + b0) + b0_2, cbb = b1 * cb + b0_3, cbbb = b1 * cbb + b0_4;
-    const double cab = 3 * a1_2 + 2 * a1 * a0 + a0_2, kab = a1_2 + 2 * a1 * a0 + 3 * a0_2;
-    const double caab = a0 * cab + 4 * a1_3, kaab = a1 * kab + 4 * a0_3;
-    const double cabb = 4 * b1_3 + 3 * b1_2 * b0 + 2 * b1 * b0_2 + b0_3;
-    const double kabb = b1_3 + 2 * b1_2 * b0 + 3 * b1 * b0_2 + 4 * b0_3;
-
-    p.p1 += db * c1;
-    p.pa += db * ca;
-    p.paa += db * caa;
-    p.paaa += db * caaa;
-    p.pb += da * cb;
-    p.pbb += da * cbb;
-    p.pbbb += da * cbbb;
-    p.pab += db * (b1 * cab + b0 * kab);
-    p.paab += db * (b1 * caab + b0 * kaab);
-    p.pabb += da * (a1 * cabb + a0 * kabb);
-  }
+  add_edge(c0, c1, p);
+  add_edge(c1, c2, p);
+  add_edge(c2, c0, p);
   // Mirtich divides by 2, 6, 12, ...; multiplying by the rounded reciprocals
-  // costs one ulp and saves eight divisions per face.
+  // costs one ulp and saves nine divisions per face.
   p.p1 *= 1.0 / 2.0;
   p.pa *= 1.0 / 6.0;
   p.paa *= 1.0 / 12.0;
@@ -94,9 +104,7 @@ inline void add_face(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const
   const double na = area_normal[A] * inv_nc, nb = area_normal[B] * inv_nc;  // m_gamma = 1
   const double w = -(na * p0[A] + nb * p0[B] + p0[C]);
 
-  const double a[3] = {p0[A], p1[A], p2[A]};
-  const double b[3] = {p0[B], p1[B], p2[B]};
-  const ProjectionIntegrals p = projection_integrals(a, b);
+  const ProjectionIntegrals p = projection_integrals(p0[A], p0[B], p1[A], p1[B], p2[A], p2[B]);
 
   // Mirtich's face integrals F with k1 = k2 = k3 = k4 = 1.
   const double na2 = na * na, nb2 = nb * nb;

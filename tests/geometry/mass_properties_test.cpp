@@ -330,6 +330,85 @@ TriangleMesh read_off(const std::filesystem::path& path) {
   return mesh;
 }
 
+// Minimal reader for binary little-endian PLY files whose vertices carry only
+// float properties (x, y, z first) and whose faces are "list uchar int"
+// (the shared horse). Anything else throws, failing the test loudly.
+TriangleMesh read_binary_ply(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  std::size_t nv = 0, nf = 0, vertex_floats = 0;
+  bool in_vertex = false, little_endian = false, face_list_ok = false;
+  while (std::getline(in, line) && line != "end_header") {
+    std::istringstream words(line);
+    std::string word;
+    words >> word;
+    if (word == "format") {
+      words >> word;
+      little_endian = word == "binary_little_endian";
+    } else if (word == "element") {
+      words >> word;
+      in_vertex = word == "vertex";
+      (in_vertex ? nv : nf) = 0;
+      words >> (in_vertex ? nv : nf);
+    } else if (word == "property") {
+      std::string type;
+      words >> type;
+      if (in_vertex) {
+        if (type != "float") throw std::runtime_error("read_binary_ply: non-float vertex property in " + path.string());
+        ++vertex_floats;
+      } else {
+        std::string count_type, index_type;
+        words >> count_type >> index_type;
+        face_list_ok = type == "list" && count_type == "uchar" && (index_type == "int" || index_type == "uint");
+      }
+    }
+  }
+  if (!little_endian || !face_list_ok || vertex_floats < 3)
+    throw std::runtime_error("read_binary_ply: unsupported layout in " + path.string());
+  TriangleMesh mesh;
+  mesh.vertices.resize(nv);
+  std::vector<float> record(vertex_floats);
+  for (auto& v : mesh.vertices) {
+    in.read(reinterpret_cast<char*>(record.data()), static_cast<std::streamsize>(record.size() * sizeof(float)));
+    v = Eigen::Vector3d(record[0], record[1], record[2]);
+  }
+  for (std::size_t f = 0; f < nf; ++f) {
+    unsigned char k = 0;
+    in.read(reinterpret_cast<char*>(&k), 1);
+    std::vector<std::uint32_t> ids(k);
+    in.read(reinterpret_cast<char*>(ids.data()), static_cast<std::streamsize>(k * sizeof(std::uint32_t)));
+    for (std::size_t i = 1; i + 1 < k; ++i) mesh.triangles.push_back({ids[0], ids[i], ids[i + 1]});
+  }
+  if (!in) throw std::runtime_error("read_binary_ply: truncated file " + path.string());
+  return mesh;
+}
+
+TEST(MassPropertiesSharedMeshes, HorseIsInwardFacing) {
+  // MANIFEST.tsv: closed and consistently oriented but globally inward.
+  INERTIGRASP_SHARED_MESH_OR_SKIP(path, "horse_gatech.ply");
+  const TriangleMesh horse = read_binary_ply(path);
+  ASSERT_EQ(horse.num_triangles(), 96966u);
+  expect_input_error_containing(horse, {}, "inverted (inward-facing) mesh");
+  const MassProperties outward = mass_properties(test::inverted(horse));
+  EXPECT_FALSE(outward.inverted);
+  MassOptions options;
+  options.allow_inverted = true;
+  for (const MassMethod method : kMethods) {
+    SCOPED_TRACE(to_string(method));
+    options.method = method;
+    const MassProperties flipped = mass_properties(horse, options);
+    EXPECT_TRUE(flipped.inverted);
+    EXPECT_LT(flipped.signed_volume, 0.0);
+    EXPECT_LE(std::abs(flipped.volume - outward.volume) / outward.volume, 1e-12);
+    EXPECT_LE(relative_error(flipped.inertia, outward.inertia), 1e-12);
+    EXPECT_LE((flipped.center_of_mass - outward.center_of_mass).norm() / bounding_box(horse).diagonal(), 1e-12);
+  }
+  // The CM of a horse lies inside its bounding box.
+  const Box3 box = bounding_box(horse);
+  EXPECT_TRUE((outward.center_of_mass.array() > box.min.array()).all());
+  EXPECT_TRUE((outward.center_of_mass.array() < box.max.array()).all());
+}
+
 void expect_methods_agree(const std::string& name) {
   INERTIGRASP_SHARED_MESH_OR_SKIP(path, name);
   const TriangleMesh mesh = read_off(path);

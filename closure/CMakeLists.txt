@@ -20,6 +20,7 @@ add_library(inertigrasp_closure
   src/li_geometric.cpp
   src/nguyen_antipodal.cpp
   src/lp_margin_glpk.cpp
+  src/hull_containment.cpp
 )
 add_library(inertigrasp::closure ALIAS inertigrasp_closure)
 target_include_directories(inertigrasp_closure PUBLIC

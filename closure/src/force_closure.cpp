@@ -25,9 +25,10 @@ std::optional<std::string> ForceClosureTest::why_not_applicable(std::span<const 
 std::span<const ForceClosureTest* const> force_closure_tests() {
   // Built on first use (thread-safe static initialisation): the instances live
   // in their own translation units, whose static-init order is unspecified.
-  static const std::array<const ForceClosureTest*, 5> registry{
+  static const std::array<const ForceClosureTest*, 7> registry{
       &detail::li_geometric_test(), &detail::li_geometric_coulomb_test(), &detail::nguyen_antipodal_test(),
-      &detail::lp_margin_test(),    &detail::lp_exact_test(),
+      &detail::lp_margin_test(),    &detail::lp_exact_test(),          &detail::hull_qhull_test(),
+      &detail::hull_exact_test(),
   };
   return registry;
 }

@@ -11,5 +11,7 @@ const ForceClosureTest& li_geometric_coulomb_test();
 const ForceClosureTest& nguyen_antipodal_test();
 const ForceClosureTest& lp_margin_test();
 const ForceClosureTest& lp_exact_test();
+const ForceClosureTest& hull_qhull_test();
+const ForceClosureTest& hull_exact_test();
 
 }  // namespace inertigrasp::closure::detail

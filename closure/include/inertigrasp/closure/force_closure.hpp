@@ -97,8 +97,8 @@ class ForceClosureTest {
 };
 
 /// Every registered test, in a fixed order, with stable ids:
-/// li-geometric, li-geometric-coulomb, nguyen-antipodal, lp-margin, lp-exact
-/// (and hull-qhull, hull-exact once wrench's hulls exist).
+/// li-geometric, li-geometric-coulomb, nguyen-antipodal, lp-margin, lp-exact,
+/// hull-qhull, hull-exact.
 [[nodiscard]] std::span<const ForceClosureTest* const> force_closure_tests();
 
 /// The registered test with this id, or nullptr.

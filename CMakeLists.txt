@@ -33,6 +33,7 @@ add_subdirectory(geometry)
 add_subdirectory(wrench)
 add_subdirectory(closure)
 add_subdirectory(quality)
+add_subdirectory(planner)
 add_subdirectory(apps)
 
 if(INERTIGRASP_BUILD_TESTS)

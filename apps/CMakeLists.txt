@@ -1,1 +1,9 @@
-# The inertigrasp command-line tool.
+# The inertigrasp command-line tool: one executable, one source file per
+# subcommand.
+add_executable(inertigrasp
+  main.cpp
+  inspect_command.cpp
+  json_conversions.cpp
+)
+target_link_libraries(inertigrasp PRIVATE inertigrasp::geometry CLI11::CLI11 nlohmann_json::nlohmann_json)
+inertigrasp_warnings(inertigrasp)

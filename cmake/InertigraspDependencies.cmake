@@ -26,3 +26,7 @@ find_library(GLPK_LIBRARY glpk REQUIRED)
 add_library(GLPK::glpk UNKNOWN IMPORTED)
 set_target_properties(GLPK::glpk PROPERTIES
   IMPORTED_LOCATION "${GLPK_LIBRARY}" INTERFACE_INCLUDE_DIRECTORIES "${GLPK_INCLUDE_DIR}")
+
+# The planner: collision checking (FCL 0.7), local refinement (NLopt).
+find_package(fcl 0.7 REQUIRED)       # target fcl
+find_package(NLopt 2.7 REQUIRED)     # NLopt::nlopt

@@ -1,0 +1,17 @@
+// The subcommands of the `inertigrasp` tool. Each registers its options on the
+// CLI11 app and returns the callback that runs it; main() turns exceptions
+// into a one-line message on stderr and a non-zero exit code.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace inertigrasp::apps {
+
+using CommandRun = std::function<int()>;
+
+/// `inertigrasp inspect MESH`: repair report and mass properties.
+CommandRun add_inspect_command(CLI::App& app);
+
+}  // namespace inertigrasp::apps

@@ -1,0 +1,39 @@
+// inertigrasp — command-line front end of the library. Subcommands live one
+// per file (see commands.hpp).
+#include "commands.hpp"
+
+#include <inertigrasp/geometry/error.hpp>
+
+#include <exception>
+#include <iostream>
+#include <map>
+#include <string>
+
+int main(int argc, char** argv) {
+  CLI::App app{"inertigrasp: grasp planning from inertial properties"};
+  app.require_subcommand(1);
+  std::map<const CLI::App*, inertigrasp::apps::CommandRun> runs;
+  auto add = [&](auto register_command) {
+    const std::size_t before = app.get_subcommands({}).size();
+    auto run = register_command(app);
+    runs[app.get_subcommands({}).at(before)] = std::move(run);
+  };
+  add(inertigrasp::apps::add_inspect_command);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    for (const auto& [command, run] : runs)
+      if (command->parsed()) return run();
+  } catch (const inertigrasp::InputError& e) {
+    std::cerr << "inertigrasp: " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "inertigrasp: internal error: " << e.what() << '\n';
+    return 3;
+  }
+  return 1;
+}

@@ -1,0 +1,19 @@
+# inertigrasp::planner — grippers, grasp generators (the seed paper's
+# inertia-guided one and the random baselines), reachability and collision
+# filters, NLopt refinement and the plan() pipeline.
+add_library(inertigrasp_planner
+  # gripper
+  src/gripper_kind.cpp
+  # collision
+  # generators
+  # pipeline
+)
+add_library(inertigrasp::planner ALIAS inertigrasp_planner)
+target_include_directories(inertigrasp_planner PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(inertigrasp_planner
+  PUBLIC inertigrasp::geometry inertigrasp::wrench inertigrasp::closure inertigrasp::quality
+  PRIVATE fcl NLopt::nlopt TBB::tbb nlohmann_json::nlohmann_json
+  # planner libraries
+)
+inertigrasp_warnings(inertigrasp_planner)

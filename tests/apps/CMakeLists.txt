@@ -1,0 +1,5 @@
+# End-to-end tests of the inertigrasp tool, driven by Debian's Python.
+find_package(Python 3.11 REQUIRED COMPONENTS Interpreter)
+add_test(NAME inspect_cli_test
+         COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/inspect_cli_test.py $<TARGET_FILE:inertigrasp>)
+set_tests_properties(inspect_cli_test PROPERTIES TIMEOUT 300)

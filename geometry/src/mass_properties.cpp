@@ -87,6 +87,9 @@ MassProperties mass_properties(const TriangleMesh& mesh, const MassOptions& opti
   if (!(options.max_closure_error >= 0.0))
     throw InputError("mass_properties: max_closure_error = " + format(options.max_closure_error) +
                      " is not accepted: it must be >= 0 (infinity disables the check)");
+  if (!(options.repeated_moment_tolerance >= 0.0 && options.repeated_moment_tolerance < 1.0))
+    throw InputError("mass_properties: repeated_moment_tolerance = " + format(options.repeated_moment_tolerance) +
+                     " is not accepted: it must be in [0, 1)");
   if (options.method != MassMethod::Mirtich && options.method != MassMethod::SignedTetrahedra)
     throw InputError("mass_properties: unknown MassMethod value " +
                      std::to_string(static_cast<int>(options.method)));

@@ -280,6 +280,22 @@ TEST(MassProperties, OpenOrMisorientedMeshIsAnError) {
   EXPECT_THROW((void)mass_properties(open, lenient), InputError);
 }
 
+TEST(MassProperties, BadOptionsAreErrors) {
+  const TriangleMesh cube = box_mesh(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones());
+  for (const double bad : {-1e-3, 1.0, std::numeric_limits<double>::quiet_NaN()}) {
+    MassOptions options;
+    options.repeated_moment_tolerance = bad;
+    expect_input_error_containing(cube, options, "repeated_moment_tolerance");
+  }
+  MassOptions options;
+  options.max_closure_error = std::numeric_limits<double>::quiet_NaN();
+  expect_input_error_containing(cube, options, "max_closure_error");
+  options = {};
+  options.method = static_cast<MassMethod>(7);
+  expect_input_error_containing(cube, options, "unknown MassMethod");
+  EXPECT_THROW((void)volume_integrals(cube, MassMethod::Mirtich, Eigen::Vector3d(0, std::nan(""), 0)), InputError);
+}
+
 TEST(MassProperties, ZeroAreaTrianglesContributeNothing) {
   // A repeated corner, a collinear triple whose cross product is only
   // rounding noise (a third of the way along the main diagonal), and a point

@@ -1,0 +1,81 @@
+// Private to the repair translation units: the stages of repair_mesh(), each
+// taking and returning plain TriangleMesh so that no CGAL type crosses a
+// translation-unit boundary (each CGAL facility compiles in its own .cpp).
+#pragma once
+
+#include <inertigrasp/geometry/triangle_mesh.hpp>
+
+#include <cstddef>
+
+namespace inertigrasp::geometry::repair_detail {
+
+// repair_soup.cpp -------------------------------------------------------------
+struct CleanSoup {
+  TriangleMesh mesh;  ///< only referenced vertices, exact duplicates welded
+  std::size_t merged_vertices = 0;
+  std::size_t unreferenced_vertices = 0;
+  std::size_t degenerate_faces_removed = 0;
+};
+/// Welds vertices with bitwise-equal positions (after -0 -> +0), drops
+/// unreferenced vertices and faces with a repeated index.
+CleanSoup clean_soup(const TriangleMesh& mesh);
+
+/// Removes faces with the vertex set of an earlier face (either orientation)
+/// and the vertices left unused; returns the number of faces removed.
+std::size_t remove_duplicate_faces(TriangleMesh& mesh);
+
+// repair_diagnostics.cpp ------------------------------------------------------
+struct SoupDiagnostics {
+  std::size_t components = 0;
+  std::size_t boundary_edges = 0;
+  std::size_t non_manifold_edges = 0;
+  std::size_t non_manifold_vertices = 0;
+  std::size_t misoriented_edges = 0;
+  std::size_t zero_area_faces = 0;
+};
+/// Topological counts on an indexed soup (see repair.hpp for definitions).
+SoupDiagnostics diagnose_soup(const TriangleMesh& mesh);
+
+// repair_pmp.cpp --------------------------------------------------------------
+struct OrientedMesh {
+  TriangleMesh mesh;
+  std::size_t vertices_split = 0;
+  std::size_t faces_flipped = 0;
+  std::size_t stitched_edges = 0;
+  std::size_t zero_area_faces_before = 0;
+  std::size_t zero_area_faces_after = 0;
+  std::size_t boundary_cycles = 0;
+  bool closed = false;
+};
+/// orient_polygon_soup -> Surface_mesh -> stitch_borders ->
+/// remove_degenerate_faces. Input: the output of clean_soup.
+OrientedMesh orient_soup(const TriangleMesh& clean);
+
+/// orient_to_bound_a_volume on a closed, oriented mesh; returns how many faces
+/// it reversed.
+std::size_t orient_to_bound_volume(TriangleMesh& closed_mesh);
+
+// repair_holes.cpp ------------------------------------------------------------
+struct HoleFilling {
+  std::size_t holes = 0;
+  std::size_t filled = 0;
+  std::size_t faces_added = 0;
+};
+/// Triangulates every boundary cycle whose vertices' bounding-box diagonal is
+/// <= max_hole_diagonal (absolute length).
+HoleFilling fill_small_holes(TriangleMesh& oriented, double max_hole_diagonal);
+
+// repair_self_intersections.cpp -----------------------------------------------
+struct SelfIntersections {
+  std::size_t intersecting_pairs = 0;  ///< counted: the pair shares no vertex position
+  std::size_t touching_pairs = 0;      ///< not counted: pairs that share a vertex position only
+  std::size_t between_components = 0;  ///< counted pairs whose faces lie in different components
+  double intersecting_area = 0.0;      ///< total area of the faces in counted pairs
+};
+SelfIntersections count_self_intersections(const TriangleMesh& oriented);
+
+// repair_alpha_wrap.cpp -------------------------------------------------------
+/// CGAL::alpha_wrap_3 of the triangle soup, alpha and offset absolute.
+TriangleMesh alpha_wrap(const TriangleMesh& soup, double alpha, double offset);
+
+}  // namespace inertigrasp::geometry::repair_detail

@@ -1,0 +1,122 @@
+// Step 1 of repair_mesh(): weld coincident vertices and drop what carries no
+// surface (unreferenced vertices, faces with a repeated vertex, repeated
+// faces). Exact comparison on purpose: a tolerance would have to be chosen
+// per file and can collapse thin features; the formats that duplicate
+// vertices (STL, per-face OBJ/OFF exports) duplicate them bit for bit.
+#include "repair_internal.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <limits>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace inertigrasp::geometry::repair_detail {
+namespace {
+
+struct PositionKey {
+  double x, y, z;
+  bool operator==(const PositionKey& o) const { return x == o.x && y == o.y && z == o.z; }
+};
+
+struct PositionHash {
+  std::size_t operator()(const PositionKey& k) const {
+    auto bits = [](double d) {
+      std::uint64_t b;
+      std::memcpy(&b, &d, sizeof b);
+      return b;
+    };
+    std::uint64_t h = bits(k.x) * 0x9E3779B97F4A7C15ull;
+    h ^= bits(k.y) + 0x632BE59BD9B4E019ull + (h << 6) + (h >> 2);
+    h ^= bits(k.z) + 0x85EBCA77C2B2AE63ull + (h << 6) + (h >> 2);
+    return static_cast<std::size_t>(h ^ (h >> 31));
+  }
+};
+
+struct FaceKeyHash {
+  std::size_t operator()(const Triangle& t) const {
+    std::uint64_t h = t[0];
+    h = h * 0x9E3779B97F4A7C15ull + t[1];
+    h = h * 0x9E3779B97F4A7C15ull + t[2];
+    return static_cast<std::size_t>(h ^ (h >> 29));
+  }
+};
+
+}  // namespace
+
+// Drops vertices no triangle uses and renumbers the rest in first-use order;
+// returns how many were dropped.
+std::size_t compact_vertices(TriangleMesh& mesh) {
+  constexpr Index unused = std::numeric_limits<Index>::max();
+  std::vector<Index> used(mesh.vertices.size(), unused);
+  std::vector<Eigen::Vector3d> kept;
+  kept.reserve(mesh.vertices.size());
+  for (Triangle& t : mesh.triangles)
+    for (Index& v : t) {
+      if (used[v] == unused) {
+        used[v] = static_cast<Index>(kept.size());
+        kept.push_back(mesh.vertices[v]);
+      }
+      v = used[v];
+    }
+  const std::size_t dropped = mesh.vertices.size() - kept.size();
+  mesh.vertices = std::move(kept);
+  return dropped;
+}
+
+CleanSoup clean_soup(const TriangleMesh& mesh) {
+  CleanSoup out;
+  // Keep the first vertex at each position, in input order.
+  std::vector<Index> remap(mesh.vertices.size());
+  std::unordered_map<PositionKey, Index, PositionHash> first_at;
+  first_at.reserve(mesh.vertices.size());
+  out.mesh.vertices.reserve(mesh.vertices.size());
+  std::vector<bool> referenced(mesh.vertices.size(), false);
+  for (const Triangle& t : mesh.triangles)
+    for (Index v : t) referenced[v] = true;
+  for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
+    if (!referenced[v]) continue;  // counted by compact_vertices below
+    const Eigen::Vector3d& p = mesh.vertices[v];
+    const PositionKey key{p.x() + 0.0, p.y() + 0.0, p.z() + 0.0};  // + 0.0 turns -0 into +0
+    const auto [it, inserted] = first_at.try_emplace(key, static_cast<Index>(out.mesh.vertices.size()));
+    if (inserted)
+      out.mesh.vertices.push_back(p);
+    else
+      ++out.merged_vertices;
+    remap[v] = it->second;
+  }
+  const std::size_t referenced_count = static_cast<std::size_t>(std::count(referenced.begin(), referenced.end(), true));
+  out.unreferenced_vertices = mesh.vertices.size() - referenced_count;
+
+  out.mesh.triangles.reserve(mesh.triangles.size());
+  for (const Triangle& t : mesh.triangles) {
+    const Triangle w{remap[t[0]], remap[t[1]], remap[t[2]]};
+    if (w[0] == w[1] || w[1] == w[2] || w[0] == w[2])
+      ++out.degenerate_faces_removed;
+    else
+      out.mesh.triangles.push_back(w);
+  }
+  out.unreferenced_vertices += compact_vertices(out.mesh);  // vertices only degenerate faces used
+  return out;
+}
+
+std::size_t remove_duplicate_faces(TriangleMesh& mesh) {
+  std::unordered_set<Triangle, FaceKeyHash> seen;
+  seen.reserve(mesh.triangles.size());
+  std::size_t removed = 0;
+  std::vector<Triangle> kept;
+  kept.reserve(mesh.triangles.size());
+  for (const Triangle& t : mesh.triangles) {
+    Triangle sorted = t;
+    std::sort(sorted.begin(), sorted.end());
+    if (seen.insert(sorted).second)
+      kept.push_back(t);
+    else
+      ++removed;
+  }
+  mesh.triangles = std::move(kept);
+  if (removed > 0) compact_vertices(mesh);
+  return removed;
+}
+
+}  // namespace inertigrasp::geometry::repair_detail

@@ -1,0 +1,387 @@
+// Tests of repair_mesh(): generated meshes with known defects and closed-form
+// volumes (cubes: inward, per-face vertices, a flipped face, duplicate and
+// degenerate faces, an open box, nested, overlapping and edge-touching cubes),
+// bad input, and the dirty meshes of ../shared/meshes with the counts their
+// MANIFEST.tsv gives.
+#include <inertigrasp/geometry/error.hpp>
+#include <inertigrasp/geometry/import.hpp>
+#include <inertigrasp/geometry/repair.hpp>
+
+#include <shared_meshes.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <string>
+
+namespace ig = inertigrasp::geometry;
+using ig::RepairOptions;
+using ig::WrapPolicy;
+
+namespace {
+
+// Axis-aligned cube [o, o + s]^3, 12 outward triangles, appended to `mesh`.
+void add_cube(ig::TriangleMesh& mesh, const Eigen::Vector3d& o, double s) {
+  const auto base = static_cast<ig::Index>(mesh.vertices.size());
+  for (int i = 0; i < 8; ++i)
+    mesh.vertices.push_back(o + s * Eigen::Vector3d((i & 1) ? 1 : 0, (i & 2) ? 1 : 0, (i & 4) ? 1 : 0));
+  // Quads counter-clockwise seen from outside, on the bit-coded corners.
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {1, 3, 7, 5}, {0, 4, 6, 2}};
+  for (const auto& q : quads) {
+    mesh.triangles.push_back({base + q[0], base + q[1], base + q[2]});
+    mesh.triangles.push_back({base + q[0], base + q[2], base + q[3]});
+  }
+}
+
+ig::TriangleMesh cube(double s = 1.0, const Eigen::Vector3d& o = Eigen::Vector3d::Zero()) {
+  ig::TriangleMesh m;
+  add_cube(m, o, s);
+  return m;
+}
+
+// Every triangle with its own three vertices, as STL stores them.
+ig::TriangleMesh unindexed(const ig::TriangleMesh& in) {
+  ig::TriangleMesh out;
+  for (std::size_t f = 0; f < in.triangles.size(); ++f) {
+    const auto base = static_cast<ig::Index>(out.vertices.size());
+    for (int k = 0; k < 3; ++k) out.vertices.push_back(in.corner(f, k));
+    out.triangles.push_back({base, base + 1, base + 2});
+  }
+  return out;
+}
+
+void flip(ig::Triangle& t) { std::swap(t[1], t[2]); }
+
+RepairOptions never_wrap(bool require_closed = true) {
+  RepairOptions o;
+  o.wrap = WrapPolicy::Never;
+  o.require_closed = require_closed;
+  return o;
+}
+
+}  // namespace
+
+TEST(Repair, CleanCubeIsLeftAlone) {
+  const ig::RepairedMesh r = ig::repair_mesh(cube());
+  EXPECT_TRUE(r.report.closed);
+  EXPECT_TRUE(r.report.outward);
+  EXPECT_TRUE(r.report.volume_valid);
+  EXPECT_FALSE(r.report.wrapped);
+  EXPECT_FALSE(r.report.orientation_reversed);
+  EXPECT_EQ(r.report.components, 1u);
+  EXPECT_EQ(r.report.boundary_edges + r.report.non_manifold_edges + r.report.misoriented_edges, 0u);
+  EXPECT_TRUE(r.report.self_intersections_checked);
+  EXPECT_EQ(r.report.self_intersections, 0u);
+  EXPECT_EQ(r.mesh.num_triangles(), 12u);
+  EXPECT_NEAR(r.report.signed_volume_after, 1.0, 1e-14);
+}
+
+TEST(Repair, InwardCubeIsReversed) {
+  ig::TriangleMesh m = cube(2.0);
+  for (ig::Triangle& t : m.triangles) flip(t);
+  const ig::RepairedMesh r = ig::repair_mesh(m);
+  EXPECT_NEAR(r.report.signed_volume_before, -8.0, 1e-13);
+  EXPECT_TRUE(r.report.orientation_reversed);
+  EXPECT_EQ(r.report.faces_reversed_to_bound_volume, 12u);
+  EXPECT_EQ(r.report.misoriented_edges, 0u);  // consistent, only globally inward
+  EXPECT_NEAR(r.report.signed_volume_after, 8.0, 1e-13);
+  EXPECT_NEAR(ig::signed_volume(r.mesh), 8.0, 1e-13);
+}
+
+TEST(Repair, PerFaceVerticesAreWeldedAndAFlippedFaceFixed) {
+  ig::TriangleMesh m = unindexed(cube());
+  flip(m.triangles[7]);
+  const ig::RepairedMesh r = ig::repair_mesh(m);
+  EXPECT_EQ(r.report.input_vertices, 36u);
+  EXPECT_EQ(r.report.merged_vertices, 28u);
+  EXPECT_EQ(r.report.misoriented_edges, 3u);
+  // orient_polygon_soup keeps either orientation; if it flipped the 11
+  // others, orient_to_bound_a_volume reverses all 12 afterwards.
+  const std::size_t flipped = r.report.faces_flipped_for_consistency;
+  EXPECT_TRUE(flipped == 1 || (flipped == 11 && r.report.faces_reversed_to_bound_volume == 12)) << ig::to_text(r.report);
+  EXPECT_EQ(r.mesh.num_vertices(), 8u);
+  EXPECT_TRUE(r.report.volume_valid);
+  EXPECT_NEAR(r.report.signed_volume_after, 1.0, 1e-14);
+}
+
+TEST(Repair, DuplicateDegenerateAndUnreferencedAreRemoved) {
+  ig::TriangleMesh m = cube();
+  m.triangles.push_back(m.triangles[3]);            // exact duplicate
+  m.triangles.push_back({m.triangles[5][2], m.triangles[5][1], m.triangles[5][0]});  // reversed duplicate
+  m.triangles.push_back({0, 0, 6});                 // repeated vertex
+  m.vertices.emplace_back(5.0, 5.0, 5.0);           // used by nobody
+  const ig::RepairedMesh r = ig::repair_mesh(m);
+  EXPECT_EQ(r.report.duplicate_faces_removed, 2u);
+  EXPECT_EQ(r.report.degenerate_faces_removed, 1u);
+  EXPECT_EQ(r.report.unreferenced_vertices, 1u);
+  EXPECT_EQ(r.mesh.num_triangles(), 12u);
+  EXPECT_NEAR(r.report.signed_volume_after, 1.0, 1e-14);
+}
+
+TEST(Repair, OpenBoxIsRefusedAcceptedFlaggedFilledOrWrapped) {
+  ig::TriangleMesh open = cube();
+  open.triangles.resize(10);  // drop the +x face: one square hole
+  try {
+    (void)ig::repair_mesh(open, never_wrap());
+    ADD_FAILURE() << "open box accepted";
+  } catch (const inertigrasp::InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("not closed"), std::string::npos) << what;
+    EXPECT_NE(what.find("alpha-wrap"), std::string::npos) << what;
+  }
+
+  const ig::RepairedMesh flagged = ig::repair_mesh(open, never_wrap(/*require_closed=*/false));
+  EXPECT_FALSE(flagged.report.volume_valid);
+  EXPECT_FALSE(flagged.report.closed);
+  EXPECT_EQ(flagged.report.boundary_edges, 4u);
+  EXPECT_EQ(flagged.report.holes, 1u);
+
+  RepairOptions fill = never_wrap();
+  fill.fill_holes = true;
+  fill.max_hole_fraction = 0.01;  // hole diagonal sqrt(2) vs box sqrt(3): too big
+  EXPECT_THROW((void)ig::repair_mesh(open, fill), inertigrasp::InputError);
+  fill.max_hole_fraction = 0.9;
+  const ig::RepairedMesh filled = ig::repair_mesh(open, fill);
+  EXPECT_EQ(filled.report.holes_filled, 1u);
+  EXPECT_EQ(filled.report.hole_faces_added, 2u);
+  EXPECT_TRUE(filled.report.closed);
+  EXPECT_TRUE(filled.report.volume_valid);
+  EXPECT_NEAR(filled.report.signed_volume_after, 1.0, 1e-14);  // the planar square is refilled exactly
+
+  const ig::RepairedMesh wrapped = ig::repair_mesh(open);  // default: WhenNotClosed
+  EXPECT_TRUE(wrapped.report.wrapped);
+  EXPECT_TRUE(wrapped.report.volume_valid);
+  EXPECT_FALSE(wrapped.report.closed);  // the repaired mesh was not; the envelope is
+  const double d = wrapped.report.wrap_offset;
+  EXPECT_NEAR(d, std::sqrt(3.0) / 600.0, 1e-15);
+  // The envelope lies about d outside the unit cube: between the cube and the
+  // cube grown by d on every side (plus chord slack).
+  EXPECT_GT(wrapped.report.signed_volume_after, 1.0);
+  EXPECT_LT(wrapped.report.signed_volume_after, std::pow(1.0 + 2.0 * d, 3) * 1.01);
+}
+
+TEST(Repair, NestedCubesBoundTheShellBetweenThem) {
+  ig::TriangleMesh m = cube(3.0);
+  add_cube(m, Eigen::Vector3d::Constant(1.0), 1.0);  // inside, but outward: must be reversed
+  const ig::RepairedMesh r = ig::repair_mesh(m);
+  EXPECT_EQ(r.report.components, 2u);
+  EXPECT_EQ(r.report.faces_reversed_to_bound_volume, 12u);
+  EXPECT_NEAR(r.report.signed_volume_after, 27.0 - 1.0, 1e-12);
+  EXPECT_TRUE(r.report.volume_valid);
+}
+
+TEST(Repair, OverlappingCubesAreSelfIntersecting) {
+  ig::TriangleMesh m = cube();
+  add_cube(m, Eigen::Vector3d::Constant(0.5), 1.0);  // union volume 2 - 1/8
+  EXPECT_THROW((void)ig::repair_mesh(m, never_wrap()), inertigrasp::InputError);
+  const ig::RepairedMesh flagged = ig::repair_mesh(m, never_wrap(false));
+  EXPECT_TRUE(flagged.report.closed);
+  EXPECT_GT(flagged.report.self_intersections, 0u);
+  EXPECT_FALSE(flagged.report.volume_valid);
+  EXPECT_NEAR(flagged.report.signed_volume_after, 2.0, 1e-12);  // the double-counted, wrong volume
+
+  const ig::RepairedMesh wrapped = ig::repair_mesh(m);
+  EXPECT_TRUE(wrapped.report.wrapped);
+  EXPECT_GT(wrapped.report.signed_volume_after, 1.875);
+  EXPECT_LT(wrapped.report.signed_volume_after, 1.875 * 1.03);
+
+  RepairOptions unchecked = never_wrap();
+  unchecked.check_self_intersections = false;  // then a closed mesh is trusted
+  const ig::RepairedMesh trusted = ig::repair_mesh(m, unchecked);
+  EXPECT_FALSE(trusted.report.self_intersections_checked);
+  EXPECT_TRUE(trusted.report.volume_valid);
+}
+
+TEST(Repair, CubesTouchingAlongAnEdgeAreAValidSolid) {
+  ig::TriangleMesh m = cube();
+  add_cube(m, Eigen::Vector3d(1.0, 1.0, 0.0), 1.0);  // shares the edge x = y = 1
+  const ig::RepairedMesh r = ig::repair_mesh(m);
+  EXPECT_EQ(r.report.merged_vertices, 2u);
+  EXPECT_EQ(r.report.non_manifold_edges, 1u);
+  EXPECT_GE(r.report.vertices_split_to_orient, 2u);
+  EXPECT_EQ(r.report.self_intersections, 0u);
+  EXPECT_TRUE(r.report.volume_valid);
+  EXPECT_FALSE(r.report.wrapped);
+  EXPECT_NEAR(r.report.signed_volume_after, 2.0, 1e-13);
+}
+
+TEST(Repair, AlwaysWrapReplacesEvenAValidMesh) {
+  RepairOptions o;
+  o.wrap = WrapPolicy::Always;
+  o.wrap_alpha = 0.1;
+  o.wrap_offset = 0.01;
+  const ig::RepairedMesh r = ig::repair_mesh(cube(), o);
+  EXPECT_TRUE(r.report.wrapped);
+  EXPECT_TRUE(r.report.closed);
+  EXPECT_NEAR(r.report.wrap_alpha, 0.1 * std::sqrt(3.0), 1e-15);
+  EXPECT_GT(r.report.signed_volume_after, 1.0);
+  EXPECT_LT(r.report.signed_volume_after, std::pow(1.0 + 2.0 * r.report.wrap_offset, 3) * 1.01);
+}
+
+TEST(Repair, BadInputIsRefused) {
+  EXPECT_THROW((void)ig::repair_mesh(ig::TriangleMesh{}), inertigrasp::InputError);
+  ig::TriangleMesh nan = cube();
+  nan.vertices[3].x() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW((void)ig::repair_mesh(nan), inertigrasp::InputError);
+  ig::TriangleMesh out_of_range = cube();
+  out_of_range.triangles[0][1] = 99;
+  EXPECT_THROW((void)ig::repair_mesh(out_of_range), inertigrasp::InputError);
+  ig::TriangleMesh point;
+  point.vertices.assign(3, Eigen::Vector3d(1, 2, 3));
+  point.triangles.push_back({0, 1, 2});
+  EXPECT_THROW((void)ig::repair_mesh(point), inertigrasp::InputError);
+  ig::TriangleMesh all_degenerate = cube();
+  for (ig::Triangle& t : all_degenerate.triangles) t[1] = t[0];
+  EXPECT_THROW((void)ig::repair_mesh(all_degenerate), inertigrasp::InputError);
+  RepairOptions bad;
+  bad.wrap_alpha = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW((void)ig::repair_mesh(cube(), bad), inertigrasp::InputError);
+  bad = {};
+  bad.max_hole_fraction = -1.0;
+  EXPECT_THROW((void)ig::repair_mesh(cube(), bad), inertigrasp::InputError);
+}
+
+TEST(Repair, TextReportNamesTheDefects) {
+  ig::TriangleMesh m = unindexed(cube());
+  for (ig::Triangle& t : m.triangles) flip(t);
+  const std::string text = ig::to_text(ig::repair_mesh(m).report);
+  EXPECT_NE(text.find("28 vertices welded"), std::string::npos) << text;
+  EXPECT_NE(text.find("orientation reversed: yes"), std::string::npos) << text;
+  EXPECT_NE(text.find("volume valid: yes"), std::string::npos) << text;
+}
+
+// ---- shared meshes (MANIFEST.tsv) -------------------------------------------
+
+namespace {
+ig::RepairedMesh repair_shared(const std::filesystem::path& path, const RepairOptions& o = {}) {
+  return ig::repair_mesh(ig::import_mesh(path), o);
+}
+}  // namespace
+
+TEST(RepairShared, BoeingDuplicatedPositionsAndFlippedFaces) {
+  INERTIGRASP_SHARED_MESH_OR_SKIP(path, "boeing.off");
+  const ig::RepairedMesh r = repair_shared(path, never_wrap());
+  EXPECT_EQ(r.report.merged_vertices, 1477u);
+  EXPECT_EQ(r.report.boundary_edges, 0u);  // closed after welding
+  EXPECT_EQ(r.report.misoriented_edges, 978u);
+  EXPECT_GT(r.report.faces_flipped_for_consistency, 0u);
+  EXPECT_TRUE(r.report.closed);
+  EXPECT_TRUE(r.report.volume_valid) << ig::to_text(r.report);
+  EXPECT_GT(r.report.signed_volume_after, 0.0);
+}
+
+TEST(RepairShared, HorseIsGloballyInward) {
+  INERTIGRASP_SHARED_MESH_OR_SKIP(path, "horse_gatech.ply");
+  const ig::RepairedMesh r = repair_shared(path, never_wrap());
+  EXPECT_LT(r.report.signed_volume_before, 0.0);
+  EXPECT_TRUE(r.report.orientation_reversed);
+  EXPECT_EQ(r.report.faces_reversed_to_bound_volume, 96966u);
+  EXPECT_EQ(r.report.misoriented_edges, 0u);
+  EXPECT_EQ(r.report.boundary_edges, 0u);
+  EXPECT_TRUE(r.report.volume_valid) << ig::to_text(r.report);
+  EXPECT_NEAR(r.report.signed_volume_after, -r.report.signed_volume_before, 1e-12 * std::abs(r.report.signed_volume_before) + 1e-15);
+}
+
+TEST(RepairShared, WusonInwardWithBoundaryIsRefusedOrWrapped) {
+  INERTIGRASP_SHARED_MESH_OR_SKIP(path, "wuson.off");
+  EXPECT_THROW((void)repair_shared(path, never_wrap()), inertigrasp::InputError);
+  const ig::RepairedMesh r = repair_shared(path);
+  EXPECT_EQ(r.report.merged_vertices, 1088u);
+  EXPECT_EQ(r.report.components, 54u);
+  EXPECT_EQ(r.report.boundary_edges, 412u);
+  EXPECT_GT(r.report.non_manifold_vertices, 0u);
+  EXPECT_LT(r.report.signed_volume_before, 0.0);
+  EXPECT_TRUE(r.report.wrapped);
+  EXPECT_TRUE(r.report.volume_valid);
+  EXPECT_GT(r.report.signed_volume_after, 0.0);
+}
+
+TEST(RepairShared, SphereWithHoleIsClosedByHoleFilling) {
+  INERTIGRASP_SHARED_MESH_OR_SKIP(path, "sphereWithHole.stl");
+  EXPECT_THROW((void)repair_shared(path, never_wrap()), inertigrasp::InputError);
+  RepairOptions o = never_wrap();
+  o.fill_holes = true;
+  o.max_hole_fraction = 0.5;
+  const ig::RepairedMesh r = repair_shared(path, o);
+  EXPECT_EQ(r.report.boundary_edges, 9u);
+  EXPECT_EQ(r.report.non_manifold_vertices, 2u);
+  EXPECT_GE(r.report.holes_filled, 1u);
+  EXPECT_TRUE(r.report.closed);
+  EXPECT_TRUE(r.report.volume_valid) << ig::to_text(r.report);
+  // A coarse polyhedral sphere of diameter 3 (bbox 3 x 3 x 3): inscribed, so a
+  // little less than 4/3 pi 1.5^3.
+  const double sphere = 4.0 / 3.0 * std::numbers::pi * 1.5 * 1.5 * 1.5;
+  EXPECT_LT(r.report.signed_volume_after, sphere);
+  EXPECT_GT(r.report.signed_volume_after, 0.85 * sphere);
+}
+
+TEST(RepairShared, DirtyMeshesAreRefusedOrWrapped) {
+  // Scans with holes, open seams, touching/overlapping pieces: no closed
+  // solid by repair alone.
+  for (const char* name : {"spider_binary.stl", "teapot_newell.obj", "sofa_sh3d.obj", "ycb_025_mug_vhacd.stl",
+                           "dragon_vrip_res4.ply", "gl117_fighter_gl-29.3ds"}) {
+    const std::filesystem::path path = inertigrasp::test::shared_mesh(name);
+    if (path.empty()) continue;
+    EXPECT_THROW((void)repair_shared(path, never_wrap()), inertigrasp::InputError) << name;
+    const ig::RepairedMesh r = repair_shared(path);
+    EXPECT_TRUE(r.report.wrapped) << name;
+    EXPECT_TRUE(r.report.volume_valid) << name;
+    EXPECT_GT(r.report.signed_volume_after, 0.0) << name;
+  }
+}
+
+TEST(RepairShared, ManifestCountsOfDirtyMeshes) {
+  struct Expect {
+    const char* name;
+    std::size_t boundary, non_manifold_edges, non_manifold_vertices, misoriented, components;
+  };
+  constexpr std::size_t any = std::numeric_limits<std::size_t>::max();
+  const Expect expected[] = {
+      {"dragon_vrip_res4.ply", any, 803, 7, 1606, 5},
+      {"teapot_newell.obj", 160, any, any, any, 4},
+      {"sofa_sh3d.obj", 274, any, 1, any, 5},
+      {"spider_binary.stl", 72, 16, any, any, 18},
+      {"sofa2_sh3d.obj", 0, 26, any, any, any},
+      {"ycb_025_mug_vhacd.stl", any, 73, any, any, any},
+  };
+  for (const Expect& e : expected) {
+    const std::filesystem::path path = inertigrasp::test::shared_mesh(e.name);
+    if (path.empty()) continue;
+    const ig::RepairReport r = repair_shared(path, never_wrap(false)).report;
+    if (e.boundary != any) {
+      EXPECT_EQ(r.boundary_edges, e.boundary) << e.name;
+    }
+    if (e.non_manifold_edges != any) {
+      EXPECT_EQ(r.non_manifold_edges, e.non_manifold_edges) << e.name;
+    }
+    if (e.non_manifold_vertices != any) {
+      EXPECT_EQ(r.non_manifold_vertices, e.non_manifold_vertices) << e.name;
+    }
+    if (e.misoriented != any) {
+      EXPECT_EQ(r.misoriented_edges, e.misoriented) << e.name;
+    }
+    if (e.components != any) {
+      EXPECT_EQ(r.components, e.components) << e.name;
+    }
+  }
+}
+
+TEST(RepairShared, EveryFileRepairsOrIsRefusedAndWrapsByDefault) {
+  if (!inertigrasp::test::have_shared_meshes()) GTEST_SKIP() << "no shared meshes";
+  for (const std::filesystem::path& path : inertigrasp::test::all_shared_meshes()) {
+    if (path.extension() == ".iv") continue;
+    const ig::TriangleMesh mesh = ig::import_mesh(path);
+    try {
+      const ig::RepairedMesh strict = ig::repair_mesh(mesh, never_wrap());
+      EXPECT_TRUE(strict.report.closed && strict.report.outward && strict.report.volume_valid) << path;
+      EXPECT_GT(strict.report.signed_volume_after, 0.0) << path;
+    } catch (const inertigrasp::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("does not bound a volume"), std::string::npos) << path << ": " << e.what();
+    }
+    const ig::RepairedMesh r = ig::repair_mesh(mesh);
+    EXPECT_TRUE(r.report.volume_valid) << path;
+    EXPECT_GT(r.report.signed_volume_after, 0.0) << path;
+  }
+}

@@ -63,6 +63,8 @@ std::vector<AnalyticSolid> analytic_solids() {
   solids.push_back(prism_solid(5, 0.8, 0.4, 2));
   solids.push_back(prism_solid(6, 1.1, 2.5, 3));
   solids.push_back(prism_solid(17, 0.6, 0.9));
+  // A thin disc of 400 sides: long sliver triangles in the sides and caps.
+  solids.push_back(prism_solid(400, 0.5, 0.02));
   return solids;
 }
 

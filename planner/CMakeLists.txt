@@ -4,8 +4,21 @@
 add_library(inertigrasp_planner
   # gripper
   src/gripper_kind.cpp
+  src/gripper_description.cpp
+  src/gripper_json.cpp
+  src/gripper_body.cpp
+  src/environment.cpp
+  src/reachability.cpp
   # collision
+  src/collision_world.cpp
+  src/collision_fcl.cpp
+  src/collision_embree.cpp
   # generators
+  src/generator_registry.cpp
+  src/fingertip_placement.cpp
+  src/inertia_generator.cpp
+  src/borst_random_generator.cpp
+  src/surface_random_generator.cpp
   # pipeline
 )
 add_library(inertigrasp::planner ALIAS inertigrasp_planner)

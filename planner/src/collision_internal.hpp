@@ -1,0 +1,37 @@
+// Internal to the collision filter: the per-backend primitive queries that
+// collision_world.cpp combines. FCL lives only in collision_fcl.cpp, the
+// Embree sphere covers only in collision_embree.cpp.
+#pragma once
+
+#include <inertigrasp/geometry/ray_scene.hpp>
+#include <inertigrasp/geometry/triangle_mesh.hpp>
+#include <inertigrasp/planner/gripper_body.hpp>
+
+#include <memory>
+
+namespace inertigrasp::planner::detail {
+
+/// An FCL BVHModel<OBBRSS> of one mesh, in the object frame. Immutable.
+struct FclMesh;
+[[nodiscard]] std::shared_ptr<const FclMesh> make_fcl_mesh(const geometry::TriangleMesh& mesh);
+
+// True when the solid part intersects a triangle of the mesh.
+[[nodiscard]] bool fcl_intersects(const FclMesh& mesh, const Sphere& sphere);
+[[nodiscard]] bool fcl_intersects(const FclMesh& mesh, const Capsule& capsule);
+[[nodiscard]] bool fcl_intersects(const FclMesh& mesh, const OrientedBox& box);
+
+// Distance from the part to the mesh's triangles; only meaningful when the
+// part does not intersect the mesh (FCL leaves it undefined otherwise).
+[[nodiscard]] double fcl_distance(const FclMesh& mesh, const Sphere& sphere);
+[[nodiscard]] double fcl_distance(const FclMesh& mesh, const Capsule& capsule);
+[[nodiscard]] double fcl_distance(const FclMesh& mesh, const OrientedBox& box);
+
+// Embree closest-point tests: exact for a sphere, a sphere cover bulging at
+// most `excess` (relative) out of a capsule, and an adaptive subdivision of
+// a box down to cells whose half-diagonal is `excess` times the box's
+// smallest half-extent: a cell near the surface that small counts as a hit.
+[[nodiscard]] bool embree_intersects(const geometry::RayScene& scene, const Sphere& sphere);
+[[nodiscard]] bool embree_intersects(const geometry::RayScene& scene, const Capsule& capsule, double excess);
+[[nodiscard]] bool embree_intersects(const geometry::RayScene& scene, const OrientedBox& box, double excess);
+
+}  // namespace inertigrasp::planner::detail

@@ -1,0 +1,234 @@
+// The CollisionWorld (collision.hpp): builds the BVHs once, then combines the
+// primitive queries of collision_fcl.cpp / collision_embree.cpp per part.
+#include "collision_internal.hpp"
+
+#include <inertigrasp/geometry/error.hpp>
+#include <inertigrasp/planner/collision.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+namespace inertigrasp::planner {
+
+const char* to_string(CollisionBackend backend) {
+  switch (backend) {
+    case CollisionBackend::Fcl: return "fcl";
+    case CollisionBackend::EmbreeSpheres: return "embree-spheres";
+    case CollisionBackend::Hybrid: return "hybrid";
+  }
+  return "unknown";
+}
+
+const char* to_string(CollisionTarget target) {
+  switch (target) {
+    case CollisionTarget::Object: return "object";
+    case CollisionTarget::Obstacle: return "obstacle";
+    case CollisionTarget::Table: return "table";
+  }
+  return "unknown";
+}
+
+std::string CollisionResult::describe(const Environment& environment) const {
+  if (hits.empty()) return "collision-free";
+  std::string text;
+  for (const auto& hit : hits) {
+    if (!text.empty()) text += "; ";
+    // Appends one piece at a time (g++ 12 warns falsely, -Wrestrict, on
+    // "literal" + std::string temporaries).
+    text.append(to_string(hit.part)).append(" hits the ").append(to_string(hit.target));
+    if (hit.target == CollisionTarget::Obstacle) {
+      text.append(" ").append(std::to_string(hit.obstacle));
+      const auto i = static_cast<std::size_t>(hit.obstacle);
+      if (i < environment.obstacles.size() && !environment.obstacles[i].name.empty())
+        text.append(" '").append(environment.obstacles[i].name).append("'");
+    }
+  }
+  return text;
+}
+
+namespace {
+
+// Closed surface: every undirected edge is shared by exactly two triangles.
+bool is_closed(const geometry::TriangleMesh& mesh) {
+  std::unordered_map<std::uint64_t, int> edges;
+  edges.reserve(3 * mesh.triangles.size());
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) {
+      std::uint64_t a = t[static_cast<std::size_t>(k)], b = t[static_cast<std::size_t>((k + 1) % 3)];
+      if (a > b) std::swap(a, b);
+      ++edges[(a << 32) | b];
+    }
+  return std::all_of(edges.begin(), edges.end(), [](const auto& e) { return e.second == 2; });
+}
+
+double lowest_z(const Sphere& s) { return s.center.z() - s.radius; }
+double lowest_z(const Capsule& c) { return std::min(c.a.z(), c.b.z()) - c.radius; }
+double lowest_z(const OrientedBox& b) {
+  return b.X_OB.translation().z() - b.X_OB.linear().row(2).cwiseAbs().dot(b.half_extents);
+}
+
+// One mesh as both backends see it.
+struct Target {
+  const detail::FclMesh* fcl;
+  const geometry::RayScene* rays;
+  bool closed;
+};
+
+bool intersects(const Target& t, const Sphere& s, CollisionBackend backend, double) {
+  return backend == CollisionBackend::Fcl ? detail::fcl_intersects(*t.fcl, s) : detail::embree_intersects(*t.rays, s);
+}
+bool intersects(const Target& t, const Capsule& c, CollisionBackend backend, double excess) {
+  return backend == CollisionBackend::EmbreeSpheres ? detail::embree_intersects(*t.rays, c, excess)
+                                                    : detail::fcl_intersects(*t.fcl, c);
+}
+bool intersects(const Target& t, const OrientedBox& b, CollisionBackend backend, double excess) {
+  return backend == CollisionBackend::EmbreeSpheres ? detail::embree_intersects(*t.rays, b, excess)
+                                                    : detail::fcl_intersects(*t.fcl, b);
+}
+
+void check_options(const GripperBody& body, const CollisionOptions& options) {
+  double smallest_tip = std::numeric_limits<double>::infinity();
+  for (const auto& s : body.fingertips) smallest_tip = std::min(smallest_tip, s.radius);
+  if (!std::isfinite(options.fingertip_tolerance) || options.fingertip_tolerance < 0.0 ||
+      (!body.fingertips.empty() && options.fingertip_tolerance >= smallest_tip))
+    throw InputError("collision: fingertip_tolerance = " + std::to_string(options.fingertip_tolerance) +
+                     " is not accepted; a length in [0, fingertip radius) is");
+  if (!std::isfinite(options.cover_excess) || options.cover_excess <= 0.0)
+    throw InputError("collision: cover_excess = " + std::to_string(options.cover_excess) +
+                     " is not accepted; a finite value > 0 is");
+}
+
+}  // namespace
+
+struct CollisionWorld::Impl {
+  std::shared_ptr<const geometry::GraspObject> object;
+  Environment environment;
+  std::shared_ptr<const detail::FclMesh> object_fcl;
+  std::vector<std::shared_ptr<const detail::FclMesh>> obstacle_fcl;
+  std::vector<std::unique_ptr<geometry::RayScene>> obstacle_rays;
+  std::vector<bool> obstacle_closed;
+
+  [[nodiscard]] Target object_target() const { return {object_fcl.get(), &object->rays(), true}; }
+  [[nodiscard]] Target obstacle_target(std::size_t i) const {
+    return {obstacle_fcl[i].get(), obstacle_rays[i].get(), obstacle_closed[i]};
+  }
+};
+
+CollisionWorld::CollisionWorld(std::shared_ptr<const geometry::GraspObject> object, Environment environment)
+    : impl_(std::make_unique<Impl>()) {
+  if (!object) throw InputError("CollisionWorld: the object is null");
+  validate(environment);
+  impl_->object = std::move(object);
+  impl_->object_fcl = detail::make_fcl_mesh(impl_->object->mesh());
+  for (const auto& obstacle : environment.obstacles) {
+    geometry::TriangleMesh mesh = mesh_in_object_frame(obstacle);
+    impl_->obstacle_fcl.push_back(detail::make_fcl_mesh(mesh));
+    impl_->obstacle_closed.push_back(is_closed(mesh));
+    impl_->obstacle_rays.push_back(std::make_unique<geometry::RayScene>(std::move(mesh)));
+  }
+  impl_->environment = std::move(environment);
+}
+
+CollisionWorld::~CollisionWorld() = default;
+CollisionWorld::CollisionWorld(CollisionWorld&&) noexcept = default;
+CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
+
+const geometry::GraspObject& CollisionWorld::object() const { return *impl_->object; }
+const Environment& CollisionWorld::environment() const { return impl_->environment; }
+bool CollisionWorld::obstacle_is_closed(std::size_t i) const { return impl_->obstacle_closed.at(i); }
+
+CollisionResult CollisionWorld::check(const GripperDescription& gripper, const Grasp& grasp,
+                                      const CollisionOptions& options) const {
+  return check(gripper_body(gripper, grasp), options);
+}
+
+CollisionResult CollisionWorld::check(const GripperBody& body, const CollisionOptions& options) const {
+  check_options(body, options);
+  CollisionResult result;
+  // Records a hit unless already listed; true when the caller should stop.
+  const auto add = [&](GripperPart part, CollisionTarget target, int obstacle) {
+    const bool listed = std::any_of(result.hits.begin(), result.hits.end(), [&](const CollisionHit& h) {
+      return h.part == part && h.target == target && h.obstacle == obstacle;
+    });
+    if (!listed) result.hits.push_back({part, target, obstacle});
+    return options.first_hit_only;
+  };
+  const auto tip = [](std::size_t i) { return GripperPart{GripperPartKind::Fingertip, static_cast<int>(i)}; };
+  const auto link = [](std::size_t i) { return GripperPart{GripperPartKind::Link, static_cast<int>(i)}; };
+  const GripperPart palm{GripperPartKind::Palm, 0};
+  const auto backend = options.backend;
+  const double excess = options.cover_excess;
+
+  // The table first: a few comparisons.
+  if (const auto& h = impl_->environment.table_height) {
+    for (std::size_t i = 0; i < body.fingertips.size(); ++i)
+      if (lowest_z(body.fingertips[i]) < *h && add(tip(i), CollisionTarget::Table, -1)) return result;
+    for (std::size_t i = 0; i < body.links.size(); ++i)
+      if (lowest_z(body.links[i]) < *h && add(link(i), CollisionTarget::Table, -1)) return result;
+    if (lowest_z(body.palm) < *h && add(palm, CollisionTarget::Table, -1)) return result;
+  }
+
+  // Against one mesh; `shrink` is subtracted from the fingertip radii.
+  const auto against = [&](const Target& target, CollisionTarget kind, int obstacle, double shrink) {
+    for (std::size_t i = 0; i < body.fingertips.size(); ++i) {
+      const Sphere s{body.fingertips[i].center, body.fingertips[i].radius - shrink};
+      if (intersects(target, s, backend, excess) && add(tip(i), kind, obstacle)) return true;
+    }
+    for (std::size_t i = 0; i < body.links.size(); ++i)
+      if (intersects(target, body.links[i], backend, excess) && add(link(i), kind, obstacle)) return true;
+    if (intersects(target, body.palm, backend, excess) && add(palm, kind, obstacle)) return true;
+    if (options.detect_enclosed && target.closed) {
+      // Each fingertip with its link, and the palm, is a connected piece: if
+      // it crosses no triangle it is wholly inside or wholly outside.
+      for (std::size_t i = 0; i < body.fingertips.size(); ++i)
+        if (target.rays->contains(body.fingertips[i].center) && add(tip(i), kind, obstacle)) return true;
+      if (target.rays->contains(body.palm.X_OB.translation()) && add(palm, kind, obstacle)) return true;
+    }
+    return false;
+  };
+  if (against(impl_->object_target(), CollisionTarget::Object, -1, options.fingertip_tolerance)) return result;
+  for (std::size_t i = 0; i < impl_->obstacle_fcl.size(); ++i)
+    if (against(impl_->obstacle_target(i), CollisionTarget::Obstacle, static_cast<int>(i), 0.0)) return result;
+  return result;
+}
+
+ClearanceResult CollisionWorld::clearance(const GripperDescription& gripper, const Grasp& grasp) const {
+  return clearance(gripper_body(gripper, grasp));
+}
+
+ClearanceResult CollisionWorld::clearance(const GripperBody& body) const {
+  ClearanceResult best;
+  const auto offer = [&](double distance, GripperPart part, CollisionTarget target, int obstacle) {
+    if (distance < best.distance) best = {std::max(0.0, distance), part, target, obstacle};
+  };
+  const auto tip = [](std::size_t i) { return GripperPart{GripperPartKind::Fingertip, static_cast<int>(i)}; };
+  const auto link = [](std::size_t i) { return GripperPart{GripperPartKind::Link, static_cast<int>(i)}; };
+  const GripperPart palm{GripperPartKind::Palm, 0};
+
+  if (const auto& h = impl_->environment.table_height) {
+    for (std::size_t i = 0; i < body.fingertips.size(); ++i)
+      offer(lowest_z(body.fingertips[i]) - *h, tip(i), CollisionTarget::Table, -1);
+    for (std::size_t i = 0; i < body.links.size(); ++i)
+      offer(lowest_z(body.links[i]) - *h, link(i), CollisionTarget::Table, -1);
+    offer(lowest_z(body.palm) - *h, palm, CollisionTarget::Table, -1);
+  }
+  for (std::size_t o = 0; o < impl_->obstacle_fcl.size(); ++o) {
+    const Target target = impl_->obstacle_target(o);
+    const int index = static_cast<int>(o);
+    // FCL's distance is undefined for intersecting pairs: test those first.
+    const auto part_distance = [&](const auto& shape, const Eigen::Vector3d& inner_point) {
+      if (detail::fcl_intersects(*target.fcl, shape)) return 0.0;
+      if (target.closed && target.rays->contains(inner_point)) return 0.0;
+      return detail::fcl_distance(*target.fcl, shape);
+    };
+    for (std::size_t i = 0; i < body.fingertips.size(); ++i)
+      offer(part_distance(body.fingertips[i], body.fingertips[i].center), tip(i), CollisionTarget::Obstacle, index);
+    for (std::size_t i = 0; i < body.links.size(); ++i)
+      offer(part_distance(body.links[i], body.links[i].a), link(i), CollisionTarget::Obstacle, index);
+    offer(part_distance(body.palm, body.palm.X_OB.translation()), palm, CollisionTarget::Obstacle, index);
+  }
+  return best;
+}
+
+}  // namespace inertigrasp::planner

@@ -3,7 +3,8 @@
 add_executable(inertigrasp
   main.cpp
   inspect_command.cpp
+  evaluate_command.cpp
   json_conversions.cpp
 )
-target_link_libraries(inertigrasp PRIVATE inertigrasp::geometry CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(inertigrasp PRIVATE inertigrasp::geometry inertigrasp::closure inertigrasp::quality CLI11::CLI11 nlohmann_json::nlohmann_json)
 inertigrasp_warnings(inertigrasp)

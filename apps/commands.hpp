@@ -14,4 +14,7 @@ using CommandRun = std::function<int()>;
 /// `inertigrasp inspect MESH`: repair report and mass properties.
 CommandRun add_inspect_command(CLI::App& app);
 
+/// `inertigrasp evaluate CONTACTS.json`: quality metrics and force-closure tests.
+CommandRun add_evaluate_command(CLI::App& app);
+
 }  // namespace inertigrasp::apps

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
     runs[app.get_subcommands({}).at(before)] = std::move(run);
   };
   add(inertigrasp::apps::add_inspect_command);
+  add(inertigrasp::apps::add_evaluate_command);
 
   try {
     app.parse(argc, argv);

@@ -24,6 +24,7 @@ add_library(inertigrasp_quality
   src/gm_ellipsoid_volume.cpp
   src/gm_isotropy.cpp
   src/combined_score.cpp
+  src/object_context.cpp
 )
 add_library(inertigrasp::quality ALIAS inertigrasp_quality)
 target_include_directories(inertigrasp_quality PUBLIC

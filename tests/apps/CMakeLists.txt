@@ -3,3 +3,6 @@ find_package(Python 3.11 REQUIRED COMPONENTS Interpreter)
 add_test(NAME inspect_cli_test
          COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/inspect_cli_test.py $<TARGET_FILE:inertigrasp>)
 set_tests_properties(inspect_cli_test PROPERTIES TIMEOUT 300)
+add_test(NAME evaluate_cli_test
+         COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/evaluate_cli_test.py $<TARGET_FILE:inertigrasp>)
+set_tests_properties(evaluate_cli_test PROPERTIES TIMEOUT 600)

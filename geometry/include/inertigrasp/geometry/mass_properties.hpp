@@ -17,6 +17,9 @@
 // - Both methods integrate about a point near the solid (the bbox centre) and
 //   shift the results back, so a solid far from the origin keeps ~1e-12
 //   relative accuracy (integrating about the origin loses 3-5 digits at 1e3).
+// - Cost: two O(F) passes (checks + bbox, then the integrals), no allocation.
+//   On 100k triangles (2-core VM, CPU time): Mirtich ~4.5 ms of integrals,
+//   signed tetrahedra ~1.2 ms (bench/mass_properties_bench.cpp).
 #pragma once
 
 #include <inertigrasp/geometry/triangle_mesh.hpp>
@@ -54,7 +57,9 @@ struct MassOptions {
   double max_closure_error = 1e-8;
 };
 
-/// Principal moments and axes of an inertia tensor.
+/// Principal moments and axes of an inertia tensor. `axes` is the rotation
+/// R_OP of the principal frame P in the object frame O: with the CM c,
+/// x_O = c + R_OP x_P, and R_OP^T I R_OP = diag(moments).
 struct PrincipalFrame {
   Eigen::Vector3d moments = Eigen::Vector3d::Zero();       ///< ascending
   Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();      ///< column k: axis of moments[k]; det = +1

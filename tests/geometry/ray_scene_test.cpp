@@ -16,6 +16,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace inertigrasp::geometry {
@@ -359,6 +360,27 @@ TEST(RayScene, BatchedAndParallelMatchSingleRays) {
   // A bad ray inside the batch surfaces as InputError from the parallel path.
   rays[1234].direction.setZero();
   EXPECT_THROW(scene.first_hits(rays, parallel, true), InputError);
+}
+
+TEST(RayScene, ConcurrentClosestPointsMatchSerial) {
+  // The scene is shared read-only by several threads (no per-call state
+  // outside the stack): results must be identical to the serial ones.
+  const RayScene scene(icosphere(1.0, 4));
+  std::mt19937_64 rng(13);
+  std::vector<Eigen::Vector3d> points(4000);
+  for (auto& p : points) p = 1.7 * std::uniform_real_distribution<double>(0, 1)(rng) * random_unit(rng);
+  std::vector<ClosestPoint> serial, threaded(points.size());
+  for (const auto& p : points) serial.push_back(scene.closest_point(p));
+  std::vector<std::thread> threads;
+  for (std::size_t t = 0; t < 4; ++t)
+    threads.emplace_back([&, t] {
+      for (std::size_t i = t; i < points.size(); i += 4) threaded[i] = scene.closest_point(points[i]);
+    });
+  for (auto& th : threads) th.join();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    EXPECT_EQ(serial[i].triangle, threaded[i].triangle);
+    EXPECT_EQ(serial[i].distance, threaded[i].distance);
+  }
 }
 
 TEST(RayScene, MovedSceneStillAnswers) {

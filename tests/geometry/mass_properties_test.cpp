@@ -446,6 +446,36 @@ void expect_methods_agree(const std::string& name) {
   EXPECT_LE(std::abs(far_volume - mirtich.volume) / mirtich.volume, 1e-10);
 }
 
+TEST(MassPropertiesSharedMeshes, IcosphereIsIsotropicOnlyUpToFileRounding) {
+  // sphere.off: a 320-triangle icosphere of radius 0.5 centred on the origin,
+  // stored with 4 significant digits. Its exact inertia would be isotropic;
+  // the rounding splits the moments by ~2e-4, so the default tolerance (1e-9)
+  // sees three distinct moments and a looser one sees one.
+  INERTIGRASP_SHARED_MESH_OR_SKIP(path, "sphere.off");
+  const TriangleMesh sphere = read_off(path);
+  const MassProperties props = mass_properties(sphere);
+  EXPECT_LT(props.center_of_mass.norm(), 1e-6);
+  const double inscribed = 4.0 / 3.0 * std::numbers::pi * 0.125;
+  EXPECT_LT(props.volume, inscribed);
+  EXPECT_GT(props.volume, 0.95 * inscribed);
+  const Eigen::Vector3d& l = props.principal.moments;
+  EXPECT_LT((l[2] - l[0]) / l[2], 1e-3);
+  EXPECT_EQ(props.principal.distinct_moments, 3);
+  MassOptions loose;
+  loose.repeated_moment_tolerance = 1e-3;
+  EXPECT_EQ(mass_properties(sphere, loose).principal.distinct_moments, 1);
+}
+
+TEST(MassPropertiesSharedMeshes, UnrepairedDirtyMeshesAreRefused) {
+  // MANIFEST.tsv: boeing.off has flipped faces and unwelded parts, wuson.off
+  // has boundary edges and is globally inward. Both must be refused, not
+  // given a number that depends on the integration origin.
+  for (const char* name : {"boeing.off", "wuson.off"}) {
+    INERTIGRASP_SHARED_MESH_OR_SKIP(path, name);
+    expect_input_error_containing(read_off(path), {}, "not closed");
+  }
+}
+
 TEST(MassPropertiesSharedMeshes, MethodsAgreeOnArmadillo) { expect_methods_agree("armadillo.off"); }
 TEST(MassPropertiesSharedMeshes, MethodsAgreeOnBunny) { expect_methods_agree("bunny_decimated.off"); }
 TEST(MassPropertiesSharedMeshes, MethodsAgreeOnCheburashka) { expect_methods_agree("cheburashka.off"); }

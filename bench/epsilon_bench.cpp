@@ -1,0 +1,121 @@
+// Per-grasp time of the three Ferrari-Canny Q1 implementations
+// (quality/epsilon.hpp): the equator grasp (3 contacts x 8 edges) and pools of
+// random grasps as the number of contacts and cone edges grow. Each benchmark
+// cycles through a fixed-seed pool of 64 grasps (force closure or not, as
+// they come), so one iteration is one grasp; wrenches are built beforehand.
+//   build-hull/bench/epsilon_bench --benchmark_min_time=0.2
+// Counters: interior = fraction of the pool that is force closure, iterations
+// and facets = the fast algorithm's work per grasp.
+#include <inertigrasp/quality/epsilon.hpp>
+#include <inertigrasp/wrench/primitive_wrenches.hpp>
+
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <vector>
+
+namespace {
+
+using inertigrasp::quality::EpsilonResult;
+using inertigrasp::wrench::Contact;
+using inertigrasp::wrench::WrenchMatrix;
+
+WrenchMatrix wrenches(const std::vector<Contact>& contacts, int edges) {
+  inertigrasp::wrench::WrenchConventions conventions;
+  conventions.cone.edges = edges;
+  return inertigrasp::wrench::primitive_wrenches(contacts, conventions).wrenches;
+}
+
+std::vector<Contact> equator_grasp() {
+  std::vector<Contact> contacts;
+  for (int k = 0; k < 3; ++k) {
+    const double a = 2.0 * std::numbers::pi * k / 3.0;
+    const Eigen::Vector3d p(std::cos(a), std::sin(a), 0.0);
+    contacts.push_back({p, -p, 0.5, inertigrasp::wrench::ContactModel::HardFinger, 0.0});
+  }
+  return contacts;
+}
+
+// Contacts on the unit sphere, inward normals with noise, mu in [0.1, 1]
+// (the distribution of tests/quality/epsilon_test.cpp).
+std::vector<Contact> random_grasp(std::mt19937& rng, int count) {
+  std::normal_distribution<double> gauss;
+  std::uniform_real_distribution<double> mu(0.1, 1.0);
+  std::vector<Contact> contacts;
+  for (int i = 0; i < count; ++i) {
+    const Eigen::Vector3d p = Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng)).normalized();
+    const Eigen::Vector3d noise(gauss(rng), gauss(rng), gauss(rng));
+    contacts.push_back({p, (-p + 0.6 * noise).normalized(), mu(rng), inertigrasp::wrench::ContactModel::HardFinger,
+                        0.0});
+  }
+  return contacts;
+}
+
+std::vector<WrenchMatrix> pool(int contacts, int edges, int size = 64) {
+  std::mt19937 rng(1000u * static_cast<unsigned>(contacts) + static_cast<unsigned>(edges));
+  std::vector<WrenchMatrix> grasps;
+  for (int i = 0; i < size; ++i) grasps.push_back(wrenches(random_grasp(rng, contacts), edges));
+  return grasps;
+}
+
+template <typename Function>
+void run(benchmark::State& state, const std::vector<WrenchMatrix>& grasps, Function epsilon) {
+  std::size_t i = 0;
+  double interior = 0, iterations = 0, facets = 0, count = 0;
+  for (auto _ : state) {
+    const EpsilonResult r = epsilon(grasps[i]);
+    benchmark::DoNotOptimize(r.value);
+    interior += r.origin_interior;
+    iterations += r.iterations;
+    facets += r.facets;
+    count += 1;
+    i = (i + 1) % grasps.size();
+  }
+  state.counters["interior"] = interior / count;
+  state.counters["iterations"] = iterations / count;
+  state.counters["facets"] = facets / count;
+  state.counters["points"] = static_cast<double>(grasps[0].cols());
+}
+
+EpsilonResult fast(const WrenchMatrix& w) { return inertigrasp::quality::epsilon_l1_fast(w); }
+EpsilonResult qhull(const WrenchMatrix& w) { return inertigrasp::quality::epsilon_l1_qhull(w); }
+EpsilonResult exact(const WrenchMatrix& w) { return inertigrasp::quality::epsilon_l1_exact(w); }
+
+void BM_EquatorFast(benchmark::State& state) {
+  run(state, {wrenches(equator_grasp(), static_cast<int>(state.range(0)))}, fast);
+}
+void BM_EquatorQhull(benchmark::State& state) {
+  run(state, {wrenches(equator_grasp(), static_cast<int>(state.range(0)))}, qhull);
+}
+void BM_EquatorExact(benchmark::State& state) {
+  run(state, {wrenches(equator_grasp(), static_cast<int>(state.range(0)))}, exact);
+}
+BENCHMARK(BM_EquatorFast)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EquatorQhull)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EquatorExact)->Arg(8)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+// Random pools: (contacts, edges).
+void sizes(benchmark::internal::Benchmark* b) {
+  for (auto [n, m] : {std::pair{3, 4}, {3, 8}, {3, 16}, {3, 32}, {4, 8}, {6, 8}, {8, 8}, {10, 8}, {6, 16}, {10, 16}})
+    b->Args({n, m});
+}
+void BM_RandomFast(benchmark::State& state) {
+  run(state, pool(static_cast<int>(state.range(0)), static_cast<int>(state.range(1))), fast);
+}
+void BM_RandomQhull(benchmark::State& state) {
+  run(state, pool(static_cast<int>(state.range(0)), static_cast<int>(state.range(1))), qhull);
+}
+void BM_RandomExact(benchmark::State& state) {
+  run(state, pool(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), 8), exact);
+}
+BENCHMARK(BM_RandomFast)->Apply(sizes)->Args({10, 32})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RandomQhull)->Apply(sizes)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RandomExact)->Args({3, 8})->Args({4, 8})->Unit(benchmark::kMillisecond)->Iterations(8);
+
+}  // namespace
+
+BENCHMARK_MAIN();

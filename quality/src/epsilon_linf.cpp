@@ -2,16 +2,28 @@
 // epsilon_linf.hpp. Also the 'epsilon-linf' metric.
 #include "metric_support.hpp"
 
+#include <inertigrasp/quality/epsilon.hpp>
 #include <inertigrasp/quality/epsilon_linf.hpp>
 #include <inertigrasp/wrench/wrench_hull.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <set>
 #include <vector>
 
 namespace inertigrasp::quality {
+
+const char* to_string(LinfMethod method) {
+  switch (method) {
+    case LinfMethod::Auto: return "auto";
+    case LinfMethod::EnumerateFast: return "enumerate-fast";
+    case LinfMethod::SupportPoints: return "support-points";
+    case LinfMethod::EnumerateQhull: return "enumerate-qhull";
+  }
+  return "unknown";
+}
 
 const char* to_string(LinfStatus status) {
   switch (status) {
@@ -26,6 +38,7 @@ const char* to_string(LinfStatus status) {
 namespace {
 
 using wrench::Wrench;
+constexpr std::size_t kFastPointLimit = 65535;  // epsilon_l1_fast handles K < 65536
 using Choice = std::vector<int>;  // per contact: a column of the wrench matrix, or -1 for the zero term
 
 /// The Minkowski summands: the wrench-matrix columns of each contact.
@@ -93,15 +106,21 @@ void take_min_facet(const wrench::WrenchHull& hull, EpsilonLinfResult& result) {
   result.direction = nearest->normal;
 }
 
-EpsilonLinfResult enumerate(const wrench::WrenchSet& set, const Summands& s, const LinfOptions& options) {
-  EpsilonLinfResult result;
+double sum_point_count(const Summands& s) {
   double count = 1.0;
   for (const auto& c : s.columns) count *= static_cast<double>(c.size() + 1);
-  if (count > static_cast<double>(options.max_enumerated_points)) {
+  return count;
+}
+
+/// Every sum point, or nothing with TooLarge set.
+std::optional<wrench::WrenchMatrix> sum_points(const wrench::WrenchSet& set, const Summands& s, std::size_t limit,
+                                               EpsilonLinfResult& result) {
+  const double count = sum_point_count(s);
+  if (count > static_cast<double>(limit)) {
     result.status = LinfStatus::TooLarge;
     result.reason = "the Minkowski sum has " + std::to_string(static_cast<long long>(count)) +
-                    " points (allowed: " + std::to_string(options.max_enumerated_points) + ")";
-    return result;
+                    " points (allowed: " + std::to_string(limit) + ")";
+    return std::nullopt;
   }
   const auto n = static_cast<Eigen::Index>(count);
   wrench::WrenchMatrix points = wrench::WrenchMatrix::Zero(6, n);
@@ -114,15 +133,41 @@ EpsilonLinfResult enumerate(const wrench::WrenchSet& set, const Summands& s, con
     }
     stride *= radix;
   }
-  const wrench::WrenchHull hull = wrench::wrench_hull_qhull(points);
-  result.iterations = 1;
   result.points = static_cast<std::size_t>(n);
+  return points;
+}
+
+EpsilonLinfResult enumerate_qhull(const wrench::WrenchSet& set, const Summands& s, const LinfOptions& options) {
+  EpsilonLinfResult result;
+  const auto points = sum_points(set, s, options.max_enumerated_points, result);
+  if (!points) return result;
+  const wrench::WrenchHull hull = wrench::wrench_hull_qhull(*points);
+  result.iterations = 1;
   if (!hull_usable(hull, result)) return result;
   result.status = LinfStatus::Ok;
   result.origin_interior = hull.origin_strictly_inside;
   if (!result.origin_interior) return result;
   take_min_facet(hull, result);
   result.upper_bound = result.value;
+  return result;
+}
+
+EpsilonLinfResult enumerate_fast(const wrench::WrenchSet& set, const Summands& s) {
+  EpsilonLinfResult result;
+  const auto points = sum_points(set, s, kFastPointLimit, result);
+  if (!points) return result;
+  const EpsilonResult q = epsilon_l1_fast(*points);
+  result.iterations = q.iterations;
+  switch (q.status) {
+    case EpsilonStatus::Ok: result.status = LinfStatus::Ok; break;
+    case EpsilonStatus::RankDeficient: result.status = LinfStatus::RankDeficient; break;
+    case EpsilonStatus::Failed: result.status = LinfStatus::Failed; break;
+  }
+  result.reason = q.reason;
+  result.origin_interior = q.origin_interior;
+  result.value = q.value;
+  result.upper_bound = q.value;
+  result.direction = q.direction;
   return result;
 }
 
@@ -174,12 +219,19 @@ EpsilonLinfResult support_points(const wrench::WrenchSet& set, const Summands& s
                       std::to_string(result.value) + " .. " + std::to_string(upper) + ")";
       return result;
     }
-    // Facets at least as far as U cannot hold the minimum; the others are
-    // refined by the points beyond them.
+    // Refine only near the minimum: the support points beyond the few
+    // nearest facets (facets at least as far as U cannot hold the minimum).
+    // Adding every violated facet's point grows the hull, and qhull's cost
+    // with it, far faster than it moves the bound.
+    std::vector<std::size_t> by_offset(hull.facets.size());
+    for (std::size_t f = 0; f < by_offset.size(); ++f) by_offset[f] = f;
+    std::sort(by_offset.begin(), by_offset.end(),
+              [&](std::size_t a, std::size_t b) { return hull.facets[a].offset < hull.facets[b].offset; });
     std::size_t added = 0;
-    for (std::size_t f = 0; f < hull.facets.size(); ++f)
-      if (hull.facets[f].offset < upper && h[f] - hull.facets[f].offset > tolerance)
-        added += chosen.insert(supports[f]).second ? 1 : 0;
+    for (std::size_t f : by_offset) {
+      if (added >= options.refine_per_iteration || hull.facets[f].offset >= upper) break;
+      if (h[f] - hull.facets[f].offset > tolerance) added += chosen.insert(supports[f]).second ? 1 : 0;
+    }
     if (added == 0) {  // round-off: the support points are all in V already
       result.status = LinfStatus::Ok;
       return result;
@@ -200,7 +252,17 @@ EpsilonLinfResult epsilon_linf(const wrench::WrenchSet& set, const LinfOptions& 
     return result;
   }
   const Summands s = summands_of(set);
-  return options.method == LinfMethod::Enumerate ? enumerate(set, s, options) : support_points(set, s, options);
+  LinfMethod method = options.method;
+  if (method == LinfMethod::Auto)
+    method = sum_point_count(s) <= static_cast<double>(kFastPointLimit) ? LinfMethod::EnumerateFast
+                                                                        : LinfMethod::SupportPoints;
+  switch (method) {
+    case LinfMethod::EnumerateFast: result = enumerate_fast(set, s); break;
+    case LinfMethod::EnumerateQhull: result = enumerate_qhull(set, s, options); break;
+    default: result = support_points(set, s, options); break;
+  }
+  result.method = method;
+  return result;
 }
 
 namespace detail {

@@ -1,0 +1,177 @@
+// Grasp generators: the "random generation" step of the seed paper's basic
+// planner (section III.1, step A). Each generator turns an object and a
+// gripper into a sequence of candidate grasps, candidate k being a pure
+// function of (object, gripper, options, k), so the planner can evaluate
+// candidates in parallel and get the same results as sequentially.
+//
+// Registered generators (ids are stable; the CLI's --generator takes them):
+// - `inertia` — the paper's sub-algorithm 1: grasp frames from the centre of
+//   mass (CM) and each principal axis of inertia as Z, rotated by a tilt about
+//   their X and Y axes, rolled about Z, and shifted along the axis; then the
+//   contact points of sub-algorithm 2 (fingertip_placement.hpp). A finite
+//   sequence ordered most central first (offset 0 and tilt 0 come first).
+// - `borst-random` — Borst, Fischer & Hirzinger (ICRA 1999): a uniformly
+//   random point inside the object (rejection sampling of the bounding box)
+//   and a uniformly random frame there; then the same placement as `inertia`
+//   from that frame (for the three-finger gripper that is exactly Borst's
+//   three rays at 120 degrees).
+// - `surface-random` — the Dex-Net-style baseline: an area-uniform random
+//   surface point p and a closing direction uniform in a cone about the
+//   inward normal there; the frame origin is the middle of the chord through
+//   p along that direction, its X axis points back at p, so the placement's
+//   first contact is p and the rest follows from the gripper's geometry.
+// Every generator yields the same grasp structure for a gripper (grasp.hpp):
+// X_OG, contacts (closest surface points to the fingertip centres, inward
+// normals), fingertip centres at distance R_f from the surface, and the
+// GraspOrigin that regenerates it.
+//
+// Randomness: candidate k of a random generator draws from its own RNG
+// seeded with splitmix64 of (seed, k); no generator shares state between
+// candidates, so any order of k gives the same candidates.
+//
+// Errors: unusable options or gripper numbers (non-finite, out of range)
+// throw inertigrasp::InputError from the GenerationSetup constructor. A
+// candidate that cannot be built (a ray misses, the object is too wide for
+// the opening, a fingertip would penetrate the object) is a Candidate with
+// an empty grasp and one of the `failure` reasons below; generate() does not
+// throw for such cases.
+#pragma once
+
+#include <inertigrasp/geometry/grasp_object.hpp>
+#include <inertigrasp/planner/grasp.hpp>
+#include <inertigrasp/planner/gripper.hpp>
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <numbers>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace inertigrasp::planner {
+
+/// Options shared by the generators. The seed paper names the parameters of
+/// sub-algorithm 1 (a tilt angle theta about X and Y, positions along the
+/// axes) but gives no values; the defaults below are ours and give
+/// 3 axes x 2 signs x 4 rolls x 5 x 5 tilts x 5 offsets = 3000 frames.
+struct GeneratorOptions {
+  std::uint64_t seed = 0;  ///< random generators only
+  /// Coulomb coefficient written into every contact (finite, >= 0);
+  /// nullopt = the gripper's own `mu` (its fingertip material).
+  std::optional<double> mu;
+
+  // --- inertia ---
+  double tilt_step = std::numbers::pi / 12.0;  ///< radians (15 deg) between tilts about X and about Y
+  int tilt_steps = 2;         ///< tilts i * tilt_step, i in [-tilt_steps, tilt_steps], about X and about Y (0..90)
+  int roll_steps = 4;         ///< rolls about Z: j * 2 pi / roll_steps, j in [0, roll_steps) (1..360)
+  int offset_steps = 2;       ///< shifts along the axis: m * offset_step * extent, m in [-offset_steps, offset_steps] (0..100)
+  double offset_step = 0.15;  ///< fraction of the object's extent along the axis (>= 0)
+  bool both_z_signs = true;   ///< also use -axis as Z (the gripper approaching from the other side)
+
+  // --- borst-random ---
+  int interior_attempts = 64;  ///< bounding-box samples tried for an interior point (1..10000)
+
+  // --- surface-random ---
+  /// Half-angle of the cone of closing directions about the inward normal,
+  /// radians in [0, pi/2); nullopt = atan(mu) (mu as used for the
+  /// contacts), the friction cone as in Dex-Net.
+  std::optional<double> approach_cone_half_angle;
+
+  /// A fingertip centre touches when |dist(centre, surface) - R_f| <= this
+  /// times R_f, and penetrates when dist < R_f (1 - this). In (0, 1e-3].
+  double touch_tolerance = 1e-9;
+};
+
+/// Why a candidate has no grasp. The planner counts candidates per reason.
+namespace failure {
+inline constexpr std::string_view unsupported_gripper = "gripper kind not supported";
+inline constexpr std::string_view first_ray_missed = "first ray missed";
+inline constexpr std::string_view penetrates = "fingertip penetrates the object";
+inline constexpr std::string_view no_second_contact = "no second contact on the circle";
+inline constexpr std::string_view closing_ray_missed = "closing ray misses the object";
+inline constexpr std::string_view opening_too_large = "opening exceeds the gripper";
+inline constexpr std::string_view opening_too_small = "opening below the gripper's minimum";
+inline constexpr std::string_view not_converged = "grazing contact did not converge";
+inline constexpr std::string_view no_interior_point = "no interior point found";
+inline constexpr std::string_view no_chord = "no exit behind the surface point";
+}  // namespace failure
+
+struct Candidate {
+  std::optional<Grasp> grasp;  ///< set on success
+  std::string_view failure;    ///< empty on success, else one of failure::*
+};
+
+/// The per-(object, gripper, options) data every candidate needs, computed
+/// once (O(F + V)) and then immutable, shared by all threads: validated
+/// options, the principal frame, the object's extent along each principal
+/// axis, the area table for surface sampling and the centrality order of
+/// the inertia generator's tilts. Holds a reference to the object: the
+/// object must outlive the setup.
+class GenerationSetup {
+ public:
+  /// Throws InputError for unusable options or gripper numbers, and (from
+  /// object.mass()) for an object without a volume.
+  GenerationSetup(const geometry::GraspObject& object, const GripperDescription& gripper,
+                  const GeneratorOptions& options);
+
+  [[nodiscard]] const geometry::GraspObject& object() const { return *object_; }
+  [[nodiscard]] const GripperDescription& gripper() const { return gripper_; }
+  [[nodiscard]] const GeneratorOptions& options() const { return options_; }
+  /// The contacts' Coulomb coefficient: options().mu, else gripper().mu.
+  [[nodiscard]] double mu() const { return mu_; }
+
+  /// Signed extent of the object along principal axis k, measured from the
+  /// CM: (min, max) of (v - CM) . axis_k over the vertices.
+  [[nodiscard]] std::pair<double, double> axis_extent(int k) const { return extents_[static_cast<std::size_t>(k)]; }
+  /// cumulative_area()[f] = total area of triangles 0..f (non-decreasing).
+  [[nodiscard]] const std::vector<double>& cumulative_area() const { return cumulative_area_; }
+  /// Tilt index pairs (i about X, j about Y) sorted most central first:
+  /// by |i| + |j|, then max(|i|, |j|), then i, then j.
+  [[nodiscard]] const std::vector<std::pair<int, int>>& tilt_order() const { return tilt_order_; }
+  /// The bounding-box diagonal, the length scale of ray tolerances.
+  [[nodiscard]] double scale() const { return scale_; }
+
+ private:
+  const geometry::GraspObject* object_;
+  GripperDescription gripper_;
+  GeneratorOptions options_;
+  std::array<std::pair<double, double>, 3> extents_{};
+  std::vector<double> cumulative_area_;
+  std::vector<std::pair<int, int>> tilt_order_;
+  double scale_ = 1.0;
+  double mu_ = 0.5;
+};
+
+/// One generator. Implementations are stateless and thread safe.
+class GraspGenerator {
+ public:
+  virtual ~GraspGenerator() = default;
+  [[nodiscard]] virtual std::string_view id() const = 0;
+  [[nodiscard]] virtual std::string_view summary() const = 0;
+  /// Every generator here supports the three gripper kinds.
+  [[nodiscard]] virtual bool supports(GripperKind kind) const;
+  /// Length of the finite candidate sequence, nullopt = unbounded (random).
+  [[nodiscard]] virtual std::optional<std::uint64_t> size(const geometry::GraspObject& object,
+                                                          const GripperDescription& gripper,
+                                                          const GeneratorOptions& options) const;
+  /// Candidate k; for a finite generator k must be < size() (else
+  /// InputError). The fast path: build the setup once, call this per k.
+  [[nodiscard]] virtual Candidate generate(const GenerationSetup& setup, std::uint64_t k) const = 0;
+  /// Convenience: builds a GenerationSetup (O(F + V)) and generates one
+  /// candidate. Same result as the setup overload.
+  [[nodiscard]] Candidate generate(const geometry::GraspObject& object, const GripperDescription& gripper,
+                                   const GeneratorOptions& options, std::uint64_t k) const;
+};
+
+/// Every registered generator, in a fixed order: inertia, borst-random,
+/// surface-random.
+[[nodiscard]] std::span<const GraspGenerator* const> grasp_generators();
+
+/// The registered generator with this id, or nullptr.
+[[nodiscard]] const GraspGenerator* find_grasp_generator(std::string_view id);
+
+}  // namespace inertigrasp::planner

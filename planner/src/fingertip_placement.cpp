@@ -1,0 +1,386 @@
+// Offset-surface queries and the seed paper's sub-algorithm 2 (see
+// fingertip_placement.hpp for the construction and its conventions).
+#include <inertigrasp/planner/fingertip_placement.hpp>
+
+#include <inertigrasp/geometry/error.hpp>
+
+#include "generator_internal.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+namespace inertigrasp::planner {
+
+namespace {
+
+constexpr int kMaxMarchSteps = 200;
+
+struct Segment {
+  Eigen::Vector3d from, dir;  // dir unit
+  [[nodiscard]] Eigen::Vector3d point(double s) const { return from + s * dir; }
+  [[nodiscard]] Eigen::Vector3d tangent(double) const { return dir; }
+};
+
+struct Arc {
+  Eigen::Vector3d center, u, v;
+  double radius;
+  [[nodiscard]] Eigen::Vector3d point(double psi) const {
+    return center + radius * (std::cos(psi) * u + std::sin(psi) * v);
+  }
+  [[nodiscard]] Eigen::Vector3d tangent(double psi) const {
+    return radius * (-std::sin(psi) * u + std::cos(psi) * v);
+  }
+};
+
+}  // namespace
+
+OffsetSurface::OffsetSurface(const geometry::RayScene& scene, double fingertip_radius, double relative_tolerance)
+    : scene_(&scene), radius_(fingertip_radius), tolerance_(relative_tolerance * fingertip_radius) {
+  if (!std::isfinite(fingertip_radius) || fingertip_radius <= 0.0)
+    throw InputError("OffsetSurface: fingertip radius " + std::to_string(fingertip_radius) +
+                     " must be finite and > 0");
+  if (!(relative_tolerance > 0.0 && relative_tolerance <= 1e-3))
+    throw InputError("OffsetSurface: relative tolerance " + std::to_string(relative_tolerance) +
+                     " must be in (0, 1e-3]");
+}
+
+double OffsetSurface::excess(const Eigen::Vector3d& x) const { return scene_->closest_point(x).distance - radius_; }
+
+// Conservative advancement along the curve (dist is 1-Lipschitz and the curve
+// moves at most `speed` per unit parameter, so a step of (dist - R_f) / speed
+// cannot pass a contact), Newton on f(u) = dist(c(u)) - R_f once close. The
+// Newton step is capped at 0.1 R_f of travel so a grazing approach cannot
+// leap over a contact further along; a tangent approach still converges
+// (Newton halves the distance to the tangent point each step).
+template <class Curve>
+Touch OffsetSurface::march(const Curve& curve, double speed, double length) const {
+  Touch touch;
+  const double newton_zone = 1e-3 * radius_;
+  const double max_newton_step = 0.1 * radius_ / speed;
+  double u = 0.0;
+  for (int step = 0; step < kMaxMarchSteps; ++step) {
+    const Eigen::Vector3d x = curve.point(u);
+    const double reach = radius_ + speed * (length - u) + 2.0 * tolerance_;
+    const std::optional<geometry::ClosestPoint> closest = scene_->closest_point_within(x, reach);
+    if (!closest) {
+      touch.status = TouchStatus::NoTouch;  // nothing within reach of the rest of the path
+      return touch;
+    }
+    const double f = closest->distance - radius_;
+    if (std::abs(f) <= tolerance_) {
+      touch = {TouchStatus::Touch, u, x, *closest};
+      return touch;
+    }
+    if (step == 0 && f < 0.0) {
+      touch = {TouchStatus::StartsInside, 0.0, x, *closest};
+      return touch;
+    }
+    double du = f / speed;  // the safe step (negative after a Newton overshoot: back off)
+    if (std::abs(f) < newton_zone && closest->distance > 0.0) {
+      const double slope = ((x - closest->point) / closest->distance).dot(curve.tangent(u));
+      if (slope < 0.0) du = std::clamp(-f / slope, -max_newton_step, max_newton_step);
+    }
+    u = std::max(0.0, u + du);
+    if (u > length) {
+      touch.status = TouchStatus::NoTouch;
+      return touch;
+    }
+  }
+  touch.status = TouchStatus::NotConverged;
+  return touch;
+}
+
+Touch OffsetSurface::first_touch_on_segment(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const {
+  const double length = (to - from).norm();
+  if (!std::isfinite(length)) throw InputError("first_touch_on_segment: non-finite end point");
+  if (length == 0.0) {
+    const geometry::ClosestPoint closest = scene_->closest_point(from);
+    const double f = closest.distance - radius_;
+    Touch touch{TouchStatus::NoTouch, 0.0, from, closest};
+    if (std::abs(f) <= tolerance_) touch.status = TouchStatus::Touch;
+    else if (f < 0.0) touch.status = TouchStatus::StartsInside;
+    return touch;
+  }
+  return march(Segment{from, (to - from) / length}, 1.0, length);
+}
+
+Touch OffsetSurface::first_touch_on_arc(const Eigen::Vector3d& center, const Eigen::Vector3d& u,
+                                        const Eigen::Vector3d& v, double radius, double max_angle) const {
+  if (!center.allFinite() || !u.allFinite() || !v.allFinite() || !std::isfinite(radius) || radius <= 0.0 ||
+      !std::isfinite(max_angle) || max_angle < 0.0)
+    throw InputError("first_touch_on_arc: needs a finite centre and axes, radius > 0 and max_angle >= 0");
+  return march(Arc{center, u, v, radius}, radius, max_angle);
+}
+
+std::vector<Eigen::Vector3d> offset_facet_circle_points(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                                        const Eigen::Vector3d& c, double fingertip_radius,
+                                                        const Eigen::Vector3d& plane_point,
+                                                        const Eigen::Vector3d& plane_normal,
+                                                        const Eigen::Vector3d& circle_center, double radius) {
+  std::vector<Eigen::Vector3d> points;
+  const Eigen::Vector3d area = (b - a).cross(c - a);
+  const double area_norm = area.norm();
+  const double plane_norm = plane_normal.norm();
+  if (!(area_norm > 0.0) || !(plane_norm > 0.0)) return points;
+  const Eigen::Vector3d n = area / area_norm, z = plane_normal / plane_norm;
+  // The offset facet, shifted along its own normal: the paper's facets
+  // "translated by a distance Rf in the facet normal direction".
+  const std::array<Eigen::Vector3d, 3> corner{a + fingertip_radius * n, b + fingertip_radius * n,
+                                              c + fingertip_radius * n};
+  std::array<double, 3> side{};
+  for (int i = 0; i < 3; ++i) side[static_cast<std::size_t>(i)] = (corner[static_cast<std::size_t>(i)] - plane_point).dot(z);
+  // A facet parallel to the plane (all sides equal) either misses it or lies
+  // in it; in both cases there is no segment to intersect.
+  const double size = std::max({(b - a).norm(), (c - a).norm(), (c - b).norm()});
+  if (std::abs(n.dot(z)) > 1.0 - 1e-14 || (std::abs(side[0] - side[1]) <= 1e-15 * size &&
+                                            std::abs(side[0] - side[2]) <= 1e-15 * size))
+    return points;
+  // The plane cuts the triangle in a segment [A, B]: the crossings of its edges.
+  std::vector<Eigen::Vector3d> ends;
+  for (int i = 0; i < 3; ++i) {
+    const auto si = static_cast<std::size_t>(i), sj = static_cast<std::size_t>((i + 1) % 3);
+    const double di = side[si], dj = side[sj];
+    if (di == 0.0) ends.push_back(corner[si]);
+    if ((di < 0.0 && dj > 0.0) || (di > 0.0 && dj < 0.0))
+      ends.push_back(corner[si] + (di / (di - dj)) * (corner[sj] - corner[si]));
+  }
+  if (ends.size() < 2) return points;
+  const Eigen::Vector3d A = ends[0], B = ends[1];
+  const Eigen::Vector3d d = B - A, f = A - circle_center;
+  const double qa = d.dot(d), half_b = f.dot(d), qc = f.dot(f) - radius * radius;
+  if (!(qa > 0.0)) return points;
+  // A tangent circle gives a discriminant that rounding can push either way
+  // of zero: within 1e-12 of the terms' size it is one (double) root.
+  const double disc = half_b * half_b - qa * qc;
+  const double terms = half_b * half_b + std::abs(qa * qc);
+  if (disc < -1e-12 * terms) return points;
+  const double root = disc <= 1e-12 * terms ? 0.0 : std::sqrt(disc);
+  // Stable roots of qa t^2 + 2 half_b t + qc = 0.
+  const double q = -(half_b + std::copysign(root, half_b));
+  std::array<double, 2> ts{q / qa, q != 0.0 ? qc / q : q / qa};
+  if (root == 0.0) ts[1] = ts[0];
+  constexpr double slack = 1e-12;
+  for (int i = 0; i < (root == 0.0 ? 1 : 2); ++i) {
+    const double t = ts[static_cast<std::size_t>(i)];
+    if (t >= -slack && t <= 1.0 + slack) points.push_back(A + std::clamp(t, 0.0, 1.0) * d);
+  }
+  return points;
+}
+
+namespace detail {
+
+std::optional<geometry::RayHit> first_exit(const geometry::RayScene& scene, const Eigen::Vector3d& origin,
+                                           const Eigen::Vector3d& dir, double tmin, double step_over) {
+  geometry::Ray ray{origin, dir, tmin, std::numeric_limits<double>::infinity()};
+  for (int i = 0; i < 64; ++i) {
+    const std::optional<geometry::RayHit> hit = scene.first_hit(ray);
+    if (!hit || hit->normal.dot(dir) > 0.0) return hit;
+    ray.tmin = hit->t + step_over;
+  }
+  return std::nullopt;
+}
+
+}  // namespace detail
+
+namespace {
+
+struct Closing {
+  Touch touch;
+  std::string_view failure;
+};
+
+// A fingertip closing from outside: it starts at `towards + travel * dir`
+// and moves to `towards`, stopping at its first touch. The start must be
+// outside the object: the first surface met walking back must be an entry.
+Closing close_from_outside(const OffsetSurface& offset, const Eigen::Vector3d& towards, const Eigen::Vector3d& dir,
+                           double travel) {
+  const Eigen::Vector3d start = towards + travel * dir;
+  const std::optional<geometry::RayHit> hit =
+      offset.scene().first_hit(geometry::Ray{start, -dir, 0.0, travel});
+  // No surface between start and target: both outside (the path misses the
+  // object) or both inside (the object is wider than the reach).
+  if (!hit) return {{}, offset.scene().contains(start) ? failure::opening_too_large : failure::closing_ray_missed};
+  if (hit->normal.dot(-dir) > 0.0) return {{}, failure::opening_too_large};  // the start is inside
+  Closing closing{offset.first_touch_on_segment(start, towards), {}};
+  switch (closing.touch.status) {
+    case TouchStatus::Touch: break;
+    case TouchStatus::StartsInside: closing.failure = failure::opening_too_large; break;
+    case TouchStatus::NoTouch: closing.failure = failure::closing_ray_missed; break;
+    case TouchStatus::NotConverged: closing.failure = failure::not_converged; break;
+  }
+  return closing;
+}
+
+std::string_view arc_failure(TouchStatus status) {
+  switch (status) {
+    case TouchStatus::Touch: return {};
+    case TouchStatus::StartsInside: return failure::penetrates;
+    case TouchStatus::NoTouch: return failure::no_second_contact;
+    case TouchStatus::NotConverged: return failure::not_converged;
+  }
+  return failure::no_second_contact;
+}
+
+// True when p lies strictly inside triangle f (not on an edge): the contact
+// of a centre above it is then on the offset facet, where the closed form
+// applies.
+bool strictly_inside_facet(const geometry::TriangleMesh& mesh, std::uint32_t f, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d a = mesh.corner(f, 0), b = mesh.corner(f, 1), c = mesh.corner(f, 2);
+  const Eigen::Vector3d n = (b - a).cross(c - a);
+  const double n2 = n.squaredNorm();
+  if (!(n2 > 0.0)) return false;
+  const double wa = (c - b).cross(p - b).dot(n) / n2, wb = (a - c).cross(p - c).dot(n) / n2;
+  const double wc = 1.0 - wa - wb;
+  constexpr double margin = 1e-9;
+  return wa > margin && wb > margin && wc > margin;
+}
+
+class Placer {
+ public:
+  Placer(const GenerationSetup& setup, const GraspOrigin& origin)
+      : setup_(setup),
+        gripper_(setup.gripper()),
+        scene_(setup.object().rays()),
+        offset_(scene_, gripper_.fingertip_radius, setup.options().touch_tolerance),
+        origin_(origin) {}
+
+  Candidate two_finger_three_contact(const PlacementFrame& frame) const {
+    const Eigen::Vector3d X = frame.axes.col(0), Y = frame.axes.col(1), Z = frame.axes.col(2);
+    const double Rf = gripper_.fingertip_radius, R = gripper_.finger_spacing;
+    // Step 2: P1 and P1'.
+    const std::optional<geometry::RayHit> hit = detail::first_exit(scene_, frame.origin, X, 0.0, step_over());
+    if (!hit) return fail(failure::first_ray_missed);
+    const Eigen::Vector3d p1c = hit->point + Rf * hit->normal;
+    const geometry::ClosestPoint c1 = scene_.closest_point(p1c);
+    if (c1.distance < Rf - offset_.tolerance()) return fail(failure::penetrates);
+    // Step 3: the second fingertip swings about P1' in the plane through P1'
+    // normal to Z, from beyond P1 (psi = 0) over the +Y side (eq. 4).
+    const Touch second = offset_.first_touch_on_arc(p1c, X, Y, R, std::numbers::pi);
+    if (second.status != TouchStatus::Touch) return fail(arc_failure(second.status));
+    Eigen::Vector3d p2c = second.center;
+    geometry::ClosestPoint c2 = second.closest;
+    snap_to_offset_facet(p1c, Z, R, p2c, c2);
+    // Step 4: relocate the frame (eqs. 5, 6).
+    const Eigen::Vector3d Yg = (p1c - p2c).normalized();
+    const Eigen::Vector3d Xg = Yg.cross(Z).normalized();
+    // Step 5: the thumb closes along X_G towards mid(P1', P2').
+    const Eigen::Vector3d mid = 0.5 * (p1c + p2c);
+    const Closing thumb = close_from_outside(offset_, mid, Xg, gripper_.max_opening);
+    if (!thumb.failure.empty()) return fail(thumb.failure);
+    const double opening = gripper_.max_opening - thumb.touch.parameter;
+    if (opening < gripper_.min_opening) return fail(failure::opening_too_small);
+    // Step 6: the new origin.
+    const Eigen::Vector3d origin = 0.5 * (thumb.touch.center + mid);
+    return finish(Xg, Yg, Z, origin, {{p1c, c1}, {p2c, c2}, {thumb.touch.center, thumb.touch.closest}});
+  }
+
+  Candidate parallel_jaw(const PlacementFrame& frame) const {
+    const Eigen::Vector3d X = frame.axes.col(0), Y = frame.axes.col(1), Z = frame.axes.col(2);
+    const double Rf = gripper_.fingertip_radius;
+    const std::optional<geometry::RayHit> hit = detail::first_exit(scene_, frame.origin, X, 0.0, step_over());
+    if (!hit) return fail(failure::first_ray_missed);
+    const Eigen::Vector3d p1c = hit->point + Rf * hit->normal;
+    const geometry::ClosestPoint c1 = scene_.closest_point(p1c);
+    if (c1.distance < Rf - offset_.tolerance()) return fail(failure::penetrates);
+    const Eigen::Vector3d Xg = -X;
+    const Closing jaw = close_from_outside(offset_, p1c, Xg, gripper_.max_opening);
+    if (!jaw.failure.empty()) return fail(jaw.failure);
+    const double opening = gripper_.max_opening - jaw.touch.parameter;
+    if (opening < gripper_.min_opening) return fail(failure::opening_too_small);
+    return finish(Xg, -Y, Z, 0.5 * (p1c + jaw.touch.center), {{p1c, c1}, {jaw.touch.center, jaw.touch.closest}});
+  }
+
+  Candidate three_finger(const PlacementFrame& frame) const {
+    const Eigen::Vector3d X = frame.axes.col(0), Y = frame.axes.col(1), Z = frame.axes.col(2);
+    const double reach = 0.5 * gripper_.max_opening;
+    std::vector<std::pair<Eigen::Vector3d, geometry::ClosestPoint>> tips;
+    for (int i = 0; i < 3; ++i) {
+      const double angle = 2.0 * std::numbers::pi * i / 3.0;
+      const Eigen::Vector3d dir = std::cos(angle) * X + std::sin(angle) * Y;
+      const Closing finger = close_from_outside(offset_, frame.origin, dir, reach);
+      if (!finger.failure.empty()) return fail(finger.failure);
+      tips.emplace_back(finger.touch.center, finger.touch.closest);
+    }
+    // The opening of a three-finger hand is the diameter of the circle
+    // through its fingertip centres (gripper.hpp).
+    const Eigen::Vector3d a = tips[0].first, b = tips[1].first, c = tips[2].first;
+    const double twice_area = (b - a).cross(c - a).norm();
+    if (!(twice_area > 0.0)) return fail(failure::opening_too_large);
+    const double diameter = (b - a).norm() * (c - b).norm() * (a - c).norm() / twice_area;
+    if (diameter > gripper_.max_opening) return fail(failure::opening_too_large);
+    if (diameter < gripper_.min_opening) return fail(failure::opening_too_small);
+    return finish(X, Y, Z, frame.origin, tips);
+  }
+
+ private:
+  [[nodiscard]] double step_over() const { return 1e-9 * setup_.scale(); }
+
+  [[nodiscard]] Candidate fail(std::string_view why) const { return Candidate{std::nullopt, why}; }
+
+  // On a facet the touch is the paper's closed-form point (eq. 4); the
+  // march found it to the touch tolerance, the closed form to rounding.
+  void snap_to_offset_facet(const Eigen::Vector3d& p1c, const Eigen::Vector3d& Z, double R, Eigen::Vector3d& p2c,
+                            geometry::ClosestPoint& c2) const {
+    const geometry::TriangleMesh& mesh = scene_.mesh();
+    if (!strictly_inside_facet(mesh, c2.triangle, c2.point)) return;
+    const std::vector<Eigen::Vector3d> exact =
+        offset_facet_circle_points(mesh.corner(c2.triangle, 0), mesh.corner(c2.triangle, 1),
+                                   mesh.corner(c2.triangle, 2), gripper_.fingertip_radius, p1c, Z, p1c, R);
+    for (const Eigen::Vector3d& x : exact) {
+      if ((x - p2c).norm() <= 1e3 * offset_.tolerance()) {
+        const Eigen::Vector3d n = geometry::unit_normal(mesh, c2.triangle);
+        p2c = x;
+        c2.point = x - gripper_.fingertip_radius * n;
+        c2.distance = gripper_.fingertip_radius;
+        return;
+      }
+    }
+  }
+
+  Candidate finish(const Eigen::Vector3d& Xg, const Eigen::Vector3d& Yg, const Eigen::Vector3d& Zg,
+                   const Eigen::Vector3d& origin,
+                   const std::vector<std::pair<Eigen::Vector3d, geometry::ClosestPoint>>& tips) const {
+    Grasp grasp;
+    grasp.X_OG.linear().col(0) = Xg;
+    grasp.X_OG.linear().col(1) = Yg;
+    grasp.X_OG.linear().col(2) = Zg;
+    grasp.X_OG.translation() = origin;
+    const double Rf = gripper_.fingertip_radius;
+    for (const auto& [center, closest] : tips) {
+      if (closest.distance < Rf - offset_.tolerance()) return fail(failure::penetrates);
+      wrench::Contact contact;
+      contact.position = closest.point;
+      contact.normal = (closest.point - center) / closest.distance;
+      contact.mu = setup_.mu();
+      contact.model = gripper_.contact_model;
+      contact.torsional_mu = gripper_.torsional_mu;
+      grasp.contacts.push_back(contact);
+      grasp.fingertip_centers.push_back(center);
+    }
+    grasp.origin = origin_;
+    return Candidate{std::move(grasp), {}};
+  }
+
+  const GenerationSetup& setup_;
+  const GripperDescription& gripper_;
+  const geometry::RayScene& scene_;
+  OffsetSurface offset_;
+  const GraspOrigin& origin_;
+};
+
+}  // namespace
+
+Candidate place_fingertips(const GenerationSetup& setup, const PlacementFrame& frame, const GraspOrigin& origin) {
+  const Placer placer(setup, origin);
+  switch (setup.gripper().kind) {
+    case GripperKind::TwoFingerThreeContact: return placer.two_finger_three_contact(frame);
+    case GripperKind::ParallelJaw: return placer.parallel_jaw(frame);
+    case GripperKind::ThreeFinger: return placer.three_finger(frame);
+  }
+  return Candidate{std::nullopt, failure::unsupported_gripper};
+}
+
+}  // namespace inertigrasp::planner

@@ -1,0 +1,132 @@
+// The generator registry, the shared per-object setup and the validation of
+// options (generator.hpp).
+#include <inertigrasp/planner/generator.hpp>
+
+#include <inertigrasp/geometry/error.hpp>
+
+#include "generator_internal.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <string>
+
+namespace inertigrasp::planner {
+
+namespace detail {
+
+namespace {
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw InputError(what);
+}
+
+std::string number(double value) { return std::to_string(value); }
+
+}  // namespace
+
+void validate_generator_options(const GeneratorOptions& o) {
+  if (o.mu)
+    require(std::isfinite(*o.mu) && *o.mu >= 0.0, "generator option mu = " + number(*o.mu) + ": must be finite and >= 0");
+  require(std::isfinite(o.tilt_step), "generator option tilt_step = " + number(o.tilt_step) + ": must be finite (radians)");
+  require(o.tilt_steps >= 0 && o.tilt_steps <= 90,
+          "generator option tilt_steps = " + std::to_string(o.tilt_steps) + ": must be in [0, 90]");
+  require(o.roll_steps >= 1 && o.roll_steps <= 360,
+          "generator option roll_steps = " + std::to_string(o.roll_steps) + ": must be in [1, 360]");
+  require(o.offset_steps >= 0 && o.offset_steps <= 100,
+          "generator option offset_steps = " + std::to_string(o.offset_steps) + ": must be in [0, 100]");
+  require(std::isfinite(o.offset_step) && o.offset_step >= 0.0,
+          "generator option offset_step = " + number(o.offset_step) + ": must be finite and >= 0");
+  require(o.interior_attempts >= 1 && o.interior_attempts <= 10000,
+          "generator option interior_attempts = " + std::to_string(o.interior_attempts) + ": must be in [1, 10000]");
+  if (o.approach_cone_half_angle)
+    require(std::isfinite(*o.approach_cone_half_angle) && *o.approach_cone_half_angle >= 0.0 &&
+                *o.approach_cone_half_angle < std::numbers::pi / 2.0,
+            "generator option approach_cone_half_angle = " + number(*o.approach_cone_half_angle) +
+                ": must be in [0, pi/2) radians");
+  require(o.touch_tolerance > 0.0 && o.touch_tolerance <= 1e-3,
+          "generator option touch_tolerance = " + number(o.touch_tolerance) + ": must be in (0, 1e-3]");
+}
+
+void validate_gripper_for_generation(const GripperDescription& g) {
+  const std::string who = "gripper '" + g.name + "': ";
+  require(std::isfinite(g.fingertip_radius) && g.fingertip_radius > 0.0,
+          who + "fingertip_radius = " + number(g.fingertip_radius) + ": must be finite and > 0");
+  if (g.kind == GripperKind::TwoFingerThreeContact)
+    require(std::isfinite(g.finger_spacing) && g.finger_spacing > 0.0,
+            who + "finger_spacing = " + number(g.finger_spacing) + ": must be finite and > 0");
+  require(std::isfinite(g.mu) && g.mu >= 0.0, who + "mu = " + number(g.mu) + ": must be finite and >= 0");
+  require(std::isfinite(g.max_opening) && g.max_opening > 0.0,
+          who + "max_opening = " + number(g.max_opening) + ": must be finite and > 0");
+  require(std::isfinite(g.min_opening) && g.min_opening >= 0.0 && g.min_opening <= g.max_opening,
+          who + "min_opening = " + number(g.min_opening) + ": must be finite and in [0, max_opening]");
+}
+
+}  // namespace detail
+
+GenerationSetup::GenerationSetup(const geometry::GraspObject& object, const GripperDescription& gripper,
+                                 const GeneratorOptions& options)
+    : object_(&object), gripper_(gripper), options_(options) {
+  detail::validate_generator_options(options);
+  detail::validate_gripper_for_generation(gripper);
+  mu_ = options.mu.value_or(gripper.mu);
+  const geometry::MassProperties& mass = object.mass();
+  const geometry::TriangleMesh& mesh = object.mesh();
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d axis = mass.principal.axes.col(k);
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const geometry::Triangle& t : mesh.triangles)
+      for (geometry::Index v : t) {
+        const double s = (mesh.vertices[v] - mass.center_of_mass).dot(axis);
+        lo = std::min(lo, s);
+        hi = std::max(hi, s);
+      }
+    extents_[static_cast<std::size_t>(k)] = {lo, hi};
+  }
+  cumulative_area_.reserve(mesh.num_triangles());
+  double total = 0.0;
+  for (std::size_t f = 0; f < mesh.num_triangles(); ++f) {
+    total += 0.5 * geometry::area_vector(mesh, f).norm();
+    cumulative_area_.push_back(total);
+  }
+  for (int i = -options.tilt_steps; i <= options.tilt_steps; ++i)
+    for (int j = -options.tilt_steps; j <= options.tilt_steps; ++j) tilt_order_.emplace_back(i, j);
+  std::stable_sort(tilt_order_.begin(), tilt_order_.end(), [](const auto& a, const auto& b) {
+    const auto key = [](const std::pair<int, int>& t) {
+      return std::array<int, 4>{std::abs(t.first) + std::abs(t.second), std::max(std::abs(t.first), std::abs(t.second)),
+                                t.first, t.second};
+    };
+    return key(a) < key(b);
+  });
+  scale_ = object.bounds().diagonal();
+  if (!(scale_ > 0.0)) scale_ = 1.0;
+}
+
+bool GraspGenerator::supports(GripperKind) const { return true; }
+
+std::optional<std::uint64_t> GraspGenerator::size(const geometry::GraspObject&, const GripperDescription&,
+                                                  const GeneratorOptions&) const {
+  return std::nullopt;
+}
+
+Candidate GraspGenerator::generate(const geometry::GraspObject& object, const GripperDescription& gripper,
+                                   const GeneratorOptions& options, std::uint64_t k) const {
+  const GenerationSetup setup(object, gripper, options);
+  return generate(setup, k);
+}
+
+std::span<const GraspGenerator* const> grasp_generators() {
+  static const std::array<const GraspGenerator*, 3> all{&detail::inertia_generator(), &detail::borst_random_generator(),
+                                                       &detail::surface_random_generator()};
+  return all;
+}
+
+const GraspGenerator* find_grasp_generator(std::string_view id) {
+  for (const GraspGenerator* generator : grasp_generators())
+    if (generator->id() == id) return generator;
+  return nullptr;
+}
+
+}  // namespace inertigrasp::planner

@@ -6,6 +6,7 @@
 #include <inertigrasp/geometry/triangle_mesh.hpp>
 
 #include <cstddef>
+#include <vector>
 
 namespace inertigrasp::geometry::repair_detail {
 
@@ -20,9 +21,14 @@ struct CleanSoup {
 /// unreferenced vertices and faces with a repeated index.
 CleanSoup clean_soup(const TriangleMesh& mesh);
 
-/// Removes faces with the vertex set of an earlier face (either orientation)
-/// and the vertices left unused; returns the number of faces removed.
-std::size_t remove_duplicate_faces(TriangleMesh& mesh);
+struct DuplicateRemoval {
+  std::size_t removed = 0;                    ///< faces removed in all
+  std::size_t back_to_back_pairs_removed = 0;  ///< face + reversed twin, both removed
+};
+/// Removes faces with the vertex set of another face, either keeping one per
+/// set or cancelling face/reversed-twin pairs, whichever leaves fewer
+/// boundary and non-manifold edges; then drops the vertices left unused.
+DuplicateRemoval remove_duplicate_faces(TriangleMesh& mesh);
 
 // repair_diagnostics.cpp ------------------------------------------------------
 struct SoupDiagnostics {
@@ -61,9 +67,14 @@ struct HoleFilling {
   std::size_t filled = 0;
   std::size_t faces_added = 0;
 };
-/// Triangulates every boundary cycle whose vertices' bounding-box diagonal is
-/// <= max_hole_diagonal (absolute length).
-HoleFilling fill_small_holes(TriangleMesh& oriented, double max_hole_diagonal);
+/// Simple boundary loops of a soup (vertex cycles along edges used by one
+/// face), split where a loop visits a vertex twice.
+std::vector<std::vector<Index>> boundary_loops(const TriangleMesh& soup);
+
+/// Triangulates every boundary loop whose vertices' bounding-box diagonal is
+/// <= max_hole_diagonal (absolute length), adding faces to the soup (their
+/// orientation is left to orient_soup).
+HoleFilling fill_small_holes(TriangleMesh& soup, double max_hole_diagonal);
 
 // repair_self_intersections.cpp -----------------------------------------------
 struct SelfIntersections {

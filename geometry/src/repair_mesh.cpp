@@ -37,7 +37,7 @@ std::string defects_summary(const RepairReport& r) {
   std::ostringstream s;
   const char* sep = "";
   if (!r.closed) {
-    s << sep << "not closed (" << r.holes - r.holes_filled << " holes)";
+    s << sep << "not closed (" << r.open_boundary_cycles << " boundary cycles left)";
     sep = ", ";
   }
   if (r.self_intersections_spoil_volume) {
@@ -89,13 +89,28 @@ RepairedMesh repair_mesh(const TriangleMesh& input, const RepairOptions& options
   note_if(r, r.non_manifold_vertices, "non-manifold (pinched) vertices");
   note_if(r, r.misoriented_edges, "mis-oriented edges (inconsistently oriented faces)");
   note_if(r, r.zero_area_faces, "zero-area faces");
-  r.duplicate_faces_removed = remove_duplicate_faces(clean.mesh);
+  const DuplicateRemoval dup = remove_duplicate_faces(clean.mesh);
+  r.duplicate_faces_removed = dup.removed;
+  r.back_to_back_pairs_removed = dup.back_to_back_pairs_removed;
   note_if(r, r.duplicate_faces_removed, "duplicate faces removed");
+  note_if(r, r.back_to_back_pairs_removed, "back-to-back face pairs (zero-volume fins) removed among them");
 
-  // 3. orient, stitch, collapse degenerate faces, fill holes, bound a volume.
-  // A soup that is already a consistently oriented, closed 2-manifold without
-  // zero-area faces needs none of CGAL's orientation work (the common case,
-  // and the costly half of the repair time on 100k triangles).
+  // 3. fill small holes, orient, stitch, collapse degenerate faces, bound a
+  // volume. A soup that is already a consistently oriented, closed 2-manifold
+  // without zero-area faces needs none of CGAL's orientation work (the common
+  // case, and the costly half of the repair time on 100k triangles).
+  if (d.boundary_edges > 0) {
+    r.holes = boundary_loops(clean.mesh).size();
+    if (options.fill_holes) {
+      const HoleFilling filled = fill_small_holes(clean.mesh, options.max_hole_fraction * diagonal);
+      r.holes_filled = filled.filled;
+      r.hole_faces_added = filled.faces_added;
+      note_if(r, r.holes_filled, "holes filled with " + std::to_string(r.hole_faces_added) + " triangles");
+      if (filled.filled < filled.holes)
+        r.notes.push_back(std::to_string(filled.holes - filled.filled) +
+                          " holes left open (larger than max_hole_fraction or not triangulable)");
+    }
+  }
   const bool already_oriented_manifold = r.duplicate_faces_removed == 0 && d.boundary_edges == 0 &&
                                          d.non_manifold_edges == 0 && d.non_manifold_vertices == 0 &&
                                          d.misoriented_edges == 0 && d.zero_area_faces == 0;
@@ -110,24 +125,14 @@ RepairedMesh repair_mesh(const TriangleMesh& input, const RepairOptions& options
     r.faces_flipped_for_consistency = oriented.faces_flipped;
     r.stitched_edges = oriented.stitched_edges;
     r.zero_area_faces_removed = oriented.zero_area_faces_before - oriented.zero_area_faces_after;
-    r.holes = oriented.boundary_cycles;
     note_if(r, r.vertices_split_to_orient, "vertices split at non-manifold spots to orient the surface");
     note_if(r, r.faces_flipped_for_consistency, "faces flipped for a consistent orientation");
     note_if(r, r.stitched_edges, "border edge pairs stitched");
     note_if(r, r.zero_area_faces_removed, "zero-area faces collapsed");
     note_if(r, oriented.zero_area_faces_after, "zero-area faces could not be removed");
+    r.open_boundary_cycles = oriented.boundary_cycles;
     mesh = std::move(oriented.mesh);
     closed = oriented.closed;
-  }
-  if (options.fill_holes && r.holes > 0) {
-    const HoleFilling filled = fill_small_holes(mesh, options.max_hole_fraction * diagonal);
-    r.holes_filled = filled.filled;
-    r.hole_faces_added = filled.faces_added;
-    note_if(r, r.holes_filled, "holes filled with " + std::to_string(r.hole_faces_added) + " triangles");
-    if (filled.filled < filled.holes)
-      r.notes.push_back(std::to_string(filled.holes - filled.filled) +
-                        " holes left open (larger than max_hole_fraction or not triangulable)");
-    closed = diagnose_soup(mesh).boundary_edges == 0;
   }
   r.closed = closed;
   if (closed) {
@@ -229,7 +234,8 @@ std::string to_text(const RepairReport& r) {
   s << "oriented: " << r.faces_flipped_for_consistency << " faces flipped, " << r.vertices_split_to_orient
     << " vertices split, " << r.stitched_edges << " edges stitched, " << r.zero_area_faces_removed
     << " zero-area faces collapsed\n";
-  s << "holes: " << r.holes << " found, " << r.holes_filled << " filled (" << r.hole_faces_added << " triangles)\n";
+  s << "holes: " << r.holes << " found, " << r.holes_filled << " filled (" << r.hole_faces_added << " triangles), "
+    << r.open_boundary_cycles << " boundary cycles left\n";
   s << "closed: " << (r.closed ? "yes" : "no") << ", outward: " << (r.outward ? "yes" : "no")
     << ", orientation reversed: " << (r.orientation_reversed ? "yes" : "no") << " (" << r.faces_reversed_to_bound_volume
     << " faces)\n";

@@ -100,23 +100,69 @@ CleanSoup clean_soup(const TriangleMesh& mesh) {
   return out;
 }
 
-std::size_t remove_duplicate_faces(TriangleMesh& mesh) {
-  std::unordered_set<Triangle, FaceKeyHash> seen;
-  seen.reserve(mesh.triangles.size());
-  std::size_t removed = 0;
-  std::vector<Triangle> kept;
-  kept.reserve(mesh.triangles.size());
-  for (const Triangle& t : mesh.triangles) {
-    Triangle sorted = t;
+namespace {
+
+// +1 when t is an even permutation of its sorted vertices, -1 when odd: two
+// faces on the same vertices have the same orientation iff the signs agree.
+int orientation_sign(const Triangle& t, const Triangle& sorted) {
+  for (int k = 0; k < 3; ++k)
+    if (t[0] == sorted[static_cast<std::size_t>(k)] && t[1] == sorted[static_cast<std::size_t>((k + 1) % 3)]) return 1;
+  return -1;
+}
+
+std::size_t open_or_non_manifold_edges(const TriangleMesh& mesh) {
+  const SoupDiagnostics d = diagnose_soup(mesh);
+  return d.boundary_edges + d.non_manifold_edges;
+}
+
+}  // namespace
+
+DuplicateRemoval remove_duplicate_faces(TriangleMesh& mesh) {
+  DuplicateRemoval result;
+  std::unordered_map<Triangle, std::vector<std::uint32_t>, FaceKeyHash> groups;
+  groups.reserve(mesh.triangles.size());
+  bool any_duplicate = false;
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+    Triangle sorted = mesh.triangles[f];
     std::sort(sorted.begin(), sorted.end());
-    if (seen.insert(sorted).second)
-      kept.push_back(t);
-    else
-      ++removed;
+    auto& group = groups[sorted];
+    group.push_back(static_cast<std::uint32_t>(f));
+    any_duplicate = any_duplicate || group.size() > 1;
   }
-  mesh.triangles = std::move(kept);
-  if (removed > 0) compact_vertices(mesh);
-  return removed;
+  if (!any_duplicate) return result;
+
+  // Two candidates. keep_one: one face per vertex set (right for doubled
+  // faces and for double-sided exports, where every face has a reversed
+  // twin). cancel_pairs: a face and a reversed twin cancel out, both removed
+  // (right for the zero-volume fins that welding a pinch leaves on a closed
+  // surface). Keep the candidate that leaves fewer open or non-manifold edges.
+  std::vector<bool> keep_one(mesh.triangles.size(), false), cancel_pairs(mesh.triangles.size(), false);
+  std::size_t cancelled_pairs = 0;
+  for (const auto& [sorted, faces] : groups) {
+    keep_one[faces.front()] = true;
+    std::vector<std::uint32_t> plus, minus;
+    for (std::uint32_t f : faces) (orientation_sign(mesh.triangles[f], sorted) > 0 ? plus : minus).push_back(f);
+    const std::size_t pairs = std::min(plus.size(), minus.size());
+    cancelled_pairs += pairs;
+    if (plus.size() > pairs) cancel_pairs[plus.front()] = true;
+    if (minus.size() > pairs) cancel_pairs[minus.front()] = true;
+  }
+  auto select = [&mesh](const std::vector<bool>& keep) {
+    TriangleMesh out;
+    out.vertices = mesh.vertices;
+    for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
+      if (keep[f]) out.triangles.push_back(mesh.triangles[f]);
+    return out;
+  };
+  TriangleMesh a = select(keep_one);
+  TriangleMesh b = select(cancel_pairs);
+  const bool use_cancel = cancelled_pairs > 0 && !b.empty() && open_or_non_manifold_edges(b) < open_or_non_manifold_edges(a);
+  TriangleMesh& chosen = use_cancel ? b : a;
+  result.removed = mesh.triangles.size() - chosen.triangles.size();
+  result.back_to_back_pairs_removed = use_cancel ? cancelled_pairs : 0;
+  mesh = std::move(chosen);
+  compact_vertices(mesh);
+  return result;
 }
 
 }  // namespace inertigrasp::geometry::repair_detail

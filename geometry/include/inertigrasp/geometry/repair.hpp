@@ -7,16 +7,23 @@
 // duplicated vertices and flipped faces, scans with holes, inward meshes,
 // furniture made of touching or overlapping shells. repair_mesh():
 //   1. welds exactly coincident vertices, drops unreferenced vertices,
-//      faces with a repeated vertex and duplicate faces (same vertex set);
+//      faces with a repeated vertex and duplicate faces (same vertex set:
+//      one is kept, or a face and its reversed twin both go when that
+//      leaves fewer open or non-manifold edges, as for the fin that welding
+//      a pinched vertex leaves);
 //   2. counts, on that welded soup: components (faces joined through shared
 //      edges), boundary edges, non-manifold edges (> 2 faces) and vertices
 //      (more than one fan of faces), mis-oriented edges (two faces using an
 //      edge in the same direction), zero-area faces;
-//   3. orients the soup (CGAL PMP orient_polygon_soup, which splits
+//   3. optionally fills small holes (triangulate_hole_polyline on each
+//      simple boundary loop, loops split where the rim touches itself),
+//      orients the soup (CGAL PMP orient_polygon_soup, which splits
 //      non-manifold vertices and edges), builds a halfedge mesh, stitches
-//      borders, removes zero-area faces, optionally fills small holes
-//      (triangulate_hole), and when the result is closed orients it to bound
-//      a volume (orient_to_bound_a_volume: outward, nested shells inverted);
+//      borders, collapses zero-area faces, and when the result is closed
+//      orients it to bound a volume (orient_to_bound_a_volume: outward,
+//      nested shells inverted). A soup that is already a consistently
+//      oriented closed 2-manifold skips the CGAL work (only its sign is
+//      checked);
 //   4. counts self-intersecting face pairs (optional; pairs that only touch
 //      at a shared vertex position or edge are not counted). Intersections
 //      between different components (overlapping shells: volume counted
@@ -88,7 +95,8 @@ struct RepairReport {
   std::size_t merged_vertices = 0;           ///< vertices welded onto an earlier one at the same position
   std::size_t unreferenced_vertices = 0;     ///< vertices no triangle used (removed)
   std::size_t degenerate_faces_removed = 0;  ///< faces with a repeated vertex after welding
-  std::size_t duplicate_faces_removed = 0;   ///< faces with the vertex set of an earlier face
+  std::size_t duplicate_faces_removed = 0;   ///< faces with the vertex set of another face
+  std::size_t back_to_back_pairs_removed = 0;  ///< of those: face + reversed twin both removed (fins)
 
   // Found on the welded soup (step 2), duplicate faces still in (so a file's
   // doubled faces show up as non-manifold or mis-oriented edges).
@@ -104,9 +112,10 @@ struct RepairReport {
   std::size_t faces_flipped_for_consistency = 0;
   std::size_t stitched_edges = 0;
   std::size_t zero_area_faces_removed = 0;
-  std::size_t holes = 0;  ///< boundary cycles of the oriented mesh, before filling
+  std::size_t holes = 0;  ///< simple boundary loops of the welded soup, before filling
   std::size_t holes_filled = 0;
   std::size_t hole_faces_added = 0;
+  std::size_t open_boundary_cycles = 0;  ///< boundary cycles left after orientation (0 when closed)
   std::size_t faces_reversed_to_bound_volume = 0;
   bool orientation_reversed = false;  ///< orient_to_bound_a_volume flipped faces (e.g. a globally inward mesh)
 

@@ -15,20 +15,29 @@
 namespace inertigrasp::geometry {
 namespace {
 
-// Makes the largest-magnitude component positive (lowest index on ties).
+// Components of a unit vector closer than this count as tied. Exact ties
+// are common (a box rotated by 45 degrees); without this, rounding noise in
+// the eigensolver would pick the index and flip axes between runs on
+// near-identical input.
+constexpr double kTie = 1e-9;
+
+// Makes the largest-magnitude component positive; among components tied
+// for largest, the lowest index decides.
 Eigen::Vector3d with_canonical_sign(const Eigen::Vector3d& axis) {
-  Eigen::Index largest = 0;
-  axis.cwiseAbs().maxCoeff(&largest);
-  return axis[largest] < 0.0 ? Eigen::Vector3d(-axis) : axis;
+  const double largest = axis.cwiseAbs().maxCoeff();
+  int k = 0;
+  while (std::abs(axis[k]) < largest - kTie) ++k;
+  return axis[k] < 0.0 ? Eigen::Vector3d(-axis) : axis;
 }
 
 // Unit vector of the plane orthogonal to `normal` (unit): the projection of
 // the world axis closest to that plane, i.e. the one with the smallest
-// |normal_k| (lowest index on ties).
+// |normal_k| (lowest index among ties).
 Eigen::Vector3d canonical_in_plane_axis(const Eigen::Vector3d& normal) {
-  Eigen::Index closest = 0;
-  normal.cwiseAbs().minCoeff(&closest);
-  const Eigen::Vector3d world = Eigen::Vector3d::Unit(closest);
+  const double smallest = normal.cwiseAbs().minCoeff();
+  int k = 0;
+  while (std::abs(normal[k]) > smallest + kTie) ++k;
+  const Eigen::Vector3d world = Eigen::Vector3d::Unit(k);
   return (world - world.dot(normal) * normal).normalized();
 }
 

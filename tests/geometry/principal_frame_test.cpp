@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -48,6 +49,26 @@ TEST(PrincipalFrame, BoxTensorGivesARotationNotAReflection) {
   EXPECT_TRUE(frame.axes.col(0).isApprox(Eigen::Vector3d::UnitZ()));
   EXPECT_TRUE(frame.axes.col(1).isApprox(Eigen::Vector3d::UnitY()));
   EXPECT_TRUE(frame.axes.col(2).isApprox(-Eigen::Vector3d::UnitX()));
+}
+
+TEST(PrincipalFrame, ExactTiesInAxisComponentsAreStable) {
+  // A 1x2x3 box turned 45 degrees about z: two axes are (1, +-1, 0)/sqrt 2,
+  // whose components tie in magnitude. Angles a rounding error away must
+  // give the same frame, with the tie resolved towards +x.
+  const Eigen::Matrix3d body = Eigen::Vector3d(6.5, 5.0, 2.5).asDiagonal();
+  PrincipalFrame reference;
+  bool first = true;
+  for (const double delta : {0.0, 1e-14, -1e-14, 3e-13, -3e-13}) {
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(std::numbers::pi / 4 + delta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Matrix3d tensor = R * body * R.transpose();
+    const PrincipalFrame frame = principal_frame(tensor);
+    expect_valid_frame(frame, tensor, 1e-14);
+    EXPECT_GT(frame.axes(0, 1), 0.0) << "tie not resolved towards +x";
+    EXPECT_GT(frame.axes(0, 2), 0.0) << "tie not resolved towards +x";
+    if (first) reference = frame;
+    first = false;
+    EXPECT_LE((frame.axes - reference.axes).norm(), 1e-12) << "delta " << delta;
+  }
 }
 
 TEST(PrincipalFrame, DistinctMomentsOfRandomTensors) {

@@ -99,8 +99,10 @@ struct MassProperties {
 /// that leaves det < 0. Moments with |l_i - l_j| <= relative_tolerance *
 /// max|l| count as one repeated moment, whose eigenspace has no preferred
 /// basis: a repeated pair gets the normalized projection of the world axis
-/// closest to its plane (lowest index on ties), then the vector completing a
-/// right-handed frame; three equal moments give the identity.
+/// closest to its plane, then the vector completing a right-handed frame;
+/// three equal moments give the identity. Components within 1e-9 of each
+/// other count as tied, and ties go to the lowest index (so a box turned by
+/// exactly 45 degrees gets stable axes).
 /// Throws InputError for a non-finite tensor or a tolerance outside [0, 1).
 [[nodiscard]] PrincipalFrame principal_frame(const Eigen::Matrix3d& inertia, double relative_tolerance = 1e-9);
 

@@ -150,6 +150,9 @@ MassProperties mass_properties(const TriangleMesh& mesh, const MassOptions& opti
   Eigen::Matrix3d second_about_cm = integrals.second - volume * offset * offset.transpose();
   second_about_cm = 0.5 * (second_about_cm + second_about_cm.transpose()).eval();
   result.inertia = result.density * (second_about_cm.trace() * Eigen::Matrix3d::Identity() - second_about_cm);
+  if (!(result.density > 0.0) || !std::isfinite(result.mass) || !result.inertia.allFinite())
+    throw InputError("mass_properties: density " + format(result.density) + " times volume " + format(volume) +
+                     " leaves double range (mass or inertia not finite, or density zero); use units closer to 1");
   result.principal = principal_frame(result.inertia, options.repeated_moment_tolerance);
   return result;
 }

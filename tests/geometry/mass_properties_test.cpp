@@ -73,6 +73,15 @@ double relative_error(const Eigen::Matrix3d& actual, const Eigen::Matrix3d& expe
   return (actual - expected).norm() / expected.norm();
 }
 
+void expect_input_error_containing(const TriangleMesh& mesh, const MassOptions& options, const std::string& text) {
+  try {
+    (void)mass_properties(mesh, options);
+    ADD_FAILURE() << "no InputError; expected one containing \"" << text << "\"";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
+  }
+}
+
 TEST(MassProperties, ClosedFormsUnderRigidMotionsBothMethods) {
   std::mt19937_64 rng(20261214);
   for (const AnalyticSolid& solid : analytic_solids()) {
@@ -194,6 +203,14 @@ TEST(MassProperties, DensityOrMassScalesEverything) {
   EXPECT_LE(relative_error(props.inertia, 0.5 * unit_inertia), 1e-14);
   EXPECT_NEAR(props.volume, 6.0, 1e-14);
 
+  // Finite inputs whose product leaves double range.
+  MassOptions huge;
+  huge.density = 1e308;  // mass 6e308 overflows
+  expect_input_error_containing(box, huge, "leaves double range");
+  MassOptions tiny;
+  tiny.mass = 1e-320;  // density = mass / 1e30 underflows to zero
+  EXPECT_THROW((void)mass_properties(test::centered_box_mesh(Eigen::Vector3d::Constant(1e10)), tiny), InputError);
+
   options.density = 1.0;  // both set
   EXPECT_THROW((void)mass_properties(box, options), InputError);
   for (const double bad : {-1.0, 0.0, std::numeric_limits<double>::quiet_NaN(),
@@ -204,15 +221,6 @@ TEST(MassProperties, DensityOrMassScalesEverything) {
     MassOptions by_mass;
     by_mass.mass = bad;
     EXPECT_THROW((void)mass_properties(box, by_mass), InputError) << "mass " << bad;
-  }
-}
-
-void expect_input_error_containing(const TriangleMesh& mesh, const MassOptions& options, const std::string& text) {
-  try {
-    (void)mass_properties(mesh, options);
-    ADD_FAILURE() << "no InputError; expected one containing \"" << text << "\"";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
   }
 }
 

@@ -24,3 +24,11 @@ inertigrasp_warnings(epsilon_bench)
 add_executable(epsilon_agreement epsilon_agreement.cpp)
 target_link_libraries(epsilon_agreement PRIVATE inertigrasp::quality)
 inertigrasp_warnings(epsilon_agreement)
+# Collision filter: FCL against Embree sphere covers and the hybrid (planner/collision.hpp).
+add_executable(collision_bench collision_bench.cpp)
+target_link_libraries(collision_bench PRIVATE inertigrasp::planner inertigrasp_test_support benchmark::benchmark)
+inertigrasp_warnings(collision_bench)
+# Import and repair (geometry/import.hpp, repair.hpp) on the shared meshes.
+add_executable(import_repair_bench import_repair_bench.cpp)
+target_link_libraries(import_repair_bench PRIVATE inertigrasp::geometry inertigrasp_test_support benchmark::benchmark)
+inertigrasp_warnings(import_repair_bench)

@@ -1,3 +1,10 @@
 # Tests of inertigrasp::planner.
+# gripper
+inertigrasp_add_test(NAME gripper_test SOURCES gripper_test.cpp LIBS inertigrasp::planner)
+target_compile_definitions(gripper_test PRIVATE INERTIGRASP_GRIPPERS_DIR="${PROJECT_SOURCE_DIR}/planner/grippers")
+inertigrasp_add_test(NAME collision_test SOURCES collision_test.cpp LIBS inertigrasp::planner)
+inertigrasp_add_test(NAME reachability_test SOURCES reachability_test.cpp LIBS inertigrasp::planner)
 # generators
 inertigrasp_add_test(NAME fingertip_placement_test SOURCES fingertip_placement_test.cpp LIBS inertigrasp::planner)
+inertigrasp_add_test(NAME inertia_generator_test SOURCES inertia_generator_test.cpp LIBS inertigrasp::planner)
+inertigrasp_add_test(NAME random_generators_test SOURCES random_generators_test.cpp LIBS inertigrasp::planner)

@@ -6,7 +6,7 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
-#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <cmath>
 #include <limits>
@@ -16,7 +16,10 @@
 namespace inertigrasp::geometry {
 namespace {
 
-using Kernel = CGAL::Simple_cartesian<double>;
+// Epick: exact predicates decide which triangles a ray crosses (a plain
+// double kernel skipped a sliver on the mannequin mesh), constructions in
+// double give the points.
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
 using Vector = Kernel::Vector_3;
 using CgalRay = Kernel::Ray_3;

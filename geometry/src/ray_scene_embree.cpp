@@ -218,9 +218,13 @@ std::optional<RayHit> RayScene::Impl::refine(const Ray& ray, std::uint32_t f) co
   Crossing x{};
   const bool has_plane = intersect_plane(ray.origin, ray.direction, mesh.corner(f, 0), mesh.corner(f, 1),
                                          mesh.corner(f, 2), x);
-  if (has_plane && x.inside) return make_hit(f, x);
-  // The float hit is on an edge or vertex neighbourhood: try the triangles
-  // sharing a vertex with f and keep the nearest one the double ray crosses.
+  // Well inside f: the float answer is the double answer.
+  constexpr double kNearEdge = 1e-4;
+  if (has_plane && x.inside && std::min({x.u, x.v, 1.0 - x.u - x.v}) > kNearEdge) return make_hit(f, x);
+  // The float hit is on or near an edge or vertex of f: the double ray may
+  // really cross a neighbour first (a fold of a scanned mesh, a sliver), or
+  // only a neighbour. Try every triangle sharing a vertex with f (f among
+  // them) and keep the nearest one the double ray crosses.
   std::optional<RayHit> best;
   for (Index vtx : mesh.triangles[f]) {
     for (std::uint32_t k = vertex_start[vtx]; k < vertex_start[vtx + 1]; ++k) {
@@ -233,6 +237,7 @@ std::optional<RayHit> RayScene::Impl::refine(const Ray& ray, std::uint32_t f) co
     }
   }
   if (best) return best;
+  if (has_plane && x.inside) return make_hit(f, x);  // outside [tmin, tmax]: first_hit moves on
   // No neighbour contains the double hit (it slipped through a float crack
   // no wider than the float rounding): report f's plane point, which is within
   // that rounding of the surface.

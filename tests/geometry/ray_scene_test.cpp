@@ -3,6 +3,7 @@
 // points, analytic meshes and the real bunny of ../shared/meshes.
 #include <inertigrasp/geometry/aabb_reference.hpp>
 #include <inertigrasp/geometry/error.hpp>
+#include <inertigrasp/geometry/import.hpp>
 #include <inertigrasp/geometry/ray_scene.hpp>
 
 #include <shared_meshes.hpp>
@@ -11,6 +12,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <limits>
 #include <map>
 #include <random>
@@ -238,7 +240,7 @@ TEST(RayScene, DegenerateTrianglesAreNeverHitButKeepTheirIds) {
 // from inside the bounding box, and aimed at random surface points. A hit
 // agrees when both report the same triangle, or (a ray through an edge or
 // vertex) points within `tol`; t always within `tol`.
-void expect_rays_agree(const TriangleMesh& mesh, int n, double tol, std::uint64_t seed) {
+int expect_rays_agree(const TriangleMesh& mesh, int n, double tol, std::uint64_t seed, int allowed = 0) {
   const RayScene scene(mesh);
   const AabbReference reference(mesh);
   const Box3 box = bounding_box(mesh);
@@ -250,7 +252,7 @@ void expect_rays_agree(const TriangleMesh& mesh, int n, double tol, std::uint64_
     const Eigen::Vector3d lo = box.center() - 0.5 * e;
     return Eigen::Vector3d(lo.x() + u01(rng) * e.x(), lo.y() + u01(rng) * e.y(), lo.z() + u01(rng) * e.z());
   };
-  int hits = 0, misses = 0, same_triangle = 0;
+  int hits = 0, misses = 0, same_triangle = 0, disagreements = 0;
   for (int i = 0; i < n; ++i) {
     Ray ray;
     switch (i % 3) {
@@ -263,7 +265,9 @@ void expect_rays_agree(const TriangleMesh& mesh, int n, double tol, std::uint64_
         ray.direction = random_unit(rng);
         break;
       default: {  // at a random point of a random triangle
-        const std::size_t f = pick(rng);
+        std::size_t f = pick(rng);
+        // A zero-area triangle has no interior to aim at (only an edge).
+        while (area_vector(mesh, f).norm() <= 1e-12 * box.diagonal() * box.diagonal()) f = pick(rng);
         double a = u01(rng), b = u01(rng);
         if (a + b > 1) a = 1 - a, b = 1 - b;
         const Eigen::Vector3d target = mesh.corner(f, 0) + a * (mesh.corner(f, 1) - mesh.corner(f, 0)) +
@@ -274,24 +278,38 @@ void expect_rays_agree(const TriangleMesh& mesh, int n, double tol, std::uint64_
     }
     const auto fast = scene.first_hit(ray);
     const auto slow = reference.first_hit(ray);
-    ASSERT_EQ(fast.has_value(), slow.has_value()) << "ray " << i;
+    // `allowed` disagreements are tolerated on dirty meshes (the sweep
+    // below): a float ray can slip past a silhouette or boundary edge the
+    // double ray grazes within float rounding. Each one is printed.
+    const bool disagree = fast.has_value() != slow.has_value() ||
+                          (fast && ((fast->point - slow->point).norm() > tol || std::abs(fast->t - slow->t) > tol * (1 + slow->t)));
+    if (disagree) {
+      ++disagreements;
+      const RayHit& h = fast ? *fast : *slow;
+      std::cout << "  disagreement, ray " << i << ": embree " << (fast ? "hit" : "miss") << ", cgal "
+                << (slow ? "hit" : "miss") << ", triangle " << h.triangle << " (u, v) = (" << h.u << ", " << h.v
+                << "), cos(normal, ray) = " << h.normal.dot(ray.direction.normalized()) << "\n";
+      if (allowed > 0) continue;
+    }
+    EXPECT_EQ(fast.has_value(), slow.has_value()) << "ray " << i;
+    if (fast.has_value() != slow.has_value()) continue;
     if (!fast) {
       ++misses;
       continue;
     }
     ++hits;
     if (fast->triangle == slow->triangle) ++same_triangle;
-    else
-      EXPECT_NEAR((fast->point - slow->point).norm(), 0.0, tol) << "ray " << i << ": triangles " << fast->triangle
-                                                                << " vs " << slow->triangle;
     EXPECT_NEAR(fast->t, slow->t, tol * (1.0 + slow->t)) << "ray " << i;
-    EXPECT_NEAR((fast->point - slow->point).norm(), 0.0, tol) << "ray " << i;
+    EXPECT_NEAR((fast->point - slow->point).norm(), 0.0, tol)
+        << "ray " << i << ": triangles " << fast->triangle << " vs " << slow->triangle;
     EXPECT_NEAR((fast->normal - unit_normal(mesh, fast->triangle)).norm(), 0.0, 1e-15);
   }
+  EXPECT_LE(disagreements, allowed);
   // Guard against a vacuous comparison: both outcomes occurred.
   EXPECT_GT(hits, n / 4);
   EXPECT_GT(misses, 0);
   EXPECT_GT(same_triangle, hits * 9 / 10);
+  return disagreements;
 }
 
 void expect_closest_points_agree(const TriangleMesh& mesh, int n, double tol, std::uint64_t seed) {
@@ -333,6 +351,37 @@ TEST(RaySceneVsCgal, BunnyRaysAndClosestPoints) {
   ASSERT_EQ(bunny.num_triangles(), 6966u);
   expect_rays_agree(bunny, 6000, 1e-9, 5);
   expect_closest_points_agree(bunny, 3000, 1e-9, 6);
+}
+
+TEST(RaySceneVsCgal, HorseThroughTheImporter) {
+  // 97k triangles, binary PLY, globally inward (normals then point inward:
+  // the scene reports the mesh's own winding, it does not repair).
+  INERTIGRASP_SHARED_MESH_OR_SKIP(path, "horse_gatech.ply");
+  const TriangleMesh horse = import_mesh(path);
+  ASSERT_GT(horse.num_triangles(), 90000u);
+  expect_rays_agree(horse, 3000, 1e-9, 7);
+  expect_closest_points_agree(horse, 500, 1e-9, 8);
+}
+
+// Slow sweep over every importable shared mesh (run with
+// --gtest_also_run_disabled_tests): dirty meshes included, since the scene
+// must agree with CGAL on any triangle soup.
+TEST(RaySceneVsCgal, DISABLED_EverySharedMesh) {
+  for (const auto& path : test::all_shared_meshes()) {
+    TriangleMesh mesh;
+    try {
+      mesh = import_mesh(path);
+    } catch (const InputError& e) {
+      std::cout << "skip " << path.filename() << ": " << e.what() << "\n";
+      continue;
+    }
+    SCOPED_TRACE(path.filename().string());
+    std::cout << path.filename() << " " << mesh.num_triangles() << " triangles\n";
+    const double tol = 1e-9 * std::max(1.0, bounding_box(mesh).diagonal());
+    const int disagreements = expect_rays_agree(mesh, 20000, tol, 100, 20);  // <= 1e-3 of the rays
+    std::cout << "  " << disagreements << " ray disagreements in 20000\n";
+    expect_closest_points_agree(mesh, 2000, tol, 101);
+  }
 }
 
 TEST(RayScene, BatchedAndParallelMatchSingleRays) {

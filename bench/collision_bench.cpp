@@ -93,11 +93,13 @@ void run(benchmark::State& state, CollisionBackend backend, bool enclosed) {
 void BM_CheckFcl(benchmark::State& s) { run(s, CollisionBackend::Fcl, true); }
 void BM_CheckFclSurfaceOnly(benchmark::State& s) { run(s, CollisionBackend::Fcl, false); }
 void BM_CheckEmbreeSpheres(benchmark::State& s) { run(s, CollisionBackend::EmbreeSpheres, true); }
+void BM_CheckEmbreeSpheresSurfaceOnly(benchmark::State& s) { run(s, CollisionBackend::EmbreeSpheres, false); }
 void BM_CheckHybrid(benchmark::State& s) { run(s, CollisionBackend::Hybrid, true); }
 void BM_CheckHybridSurfaceOnly(benchmark::State& s) { run(s, CollisionBackend::Hybrid, false); }
 BENCHMARK(BM_CheckFcl)->Arg(0)->Arg(1);
 BENCHMARK(BM_CheckFclSurfaceOnly)->Arg(0)->Arg(1);
 BENCHMARK(BM_CheckEmbreeSpheres)->Arg(0)->Arg(1);
+BENCHMARK(BM_CheckEmbreeSpheresSurfaceOnly)->Arg(0)->Arg(1);
 BENCHMARK(BM_CheckHybrid)->Arg(0)->Arg(1);
 BENCHMARK(BM_CheckHybridSurfaceOnly)->Arg(0)->Arg(1);
 

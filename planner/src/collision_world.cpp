@@ -169,6 +169,19 @@ CollisionResult CollisionWorld::check(const GripperBody& body, const CollisionOp
     if (lowest_z(body.palm) < *h && add(palm, CollisionTarget::Table, -1)) return result;
   }
 
+  // Link i joins the palm when its upper end lies on the palm's lower face
+  // (within the link radius) inside the face's rectangle.
+  std::vector<bool> joined(body.links.size());
+  if (options.detect_enclosed) {
+    const Eigen::Isometry3d X_BO = body.palm.X_OB.inverse(Eigen::Isometry);
+    const Eigen::Vector3d& h = body.palm.half_extents;
+    for (std::size_t i = 0; i < body.links.size(); ++i) {
+      const Eigen::Vector3d top_B = X_BO * body.links[i].b;
+      joined[i] = std::abs(top_B.x()) <= h.x() && std::abs(top_B.y()) <= h.y() &&
+                  std::abs(top_B.z() + h.z()) <= body.links[i].radius;
+    }
+  }
+
   // Against one mesh; `shrink` is subtracted from the fingertip radii.
   const auto against = [&](const Target& target, CollisionTarget kind, int obstacle, double shrink) {
     for (std::size_t i = 0; i < body.fingertips.size(); ++i) {
@@ -179,11 +192,16 @@ CollisionResult CollisionWorld::check(const GripperBody& body, const CollisionOp
       if (intersects(target, body.links[i], backend, excess) && add(link(i), kind, obstacle)) return true;
     if (intersects(target, body.palm, backend, excess) && add(palm, kind, obstacle)) return true;
     if (options.detect_enclosed && target.closed) {
-      // Each fingertip with its link, and the palm, is a connected piece: if
-      // it crosses no triangle it is wholly inside or wholly outside.
+      // A connected piece of the body that crosses no triangle is wholly
+      // inside or wholly outside, so one point per piece decides. Each
+      // fingertip with its link is a piece; it joins the palm when the link
+      // reaches the palm's lower face. Inside tests cost several rays each,
+      // so the common case (every link joined) tests only the palm centre.
+      const Eigen::Vector3d palm_center = body.palm.X_OB.translation();
       for (std::size_t i = 0; i < body.fingertips.size(); ++i)
-        if (target.rays->contains(body.fingertips[i].center) && add(tip(i), kind, obstacle)) return true;
-      if (target.rays->contains(body.palm.X_OB.translation()) && add(palm, kind, obstacle)) return true;
+        if (!joined[i] && target.rays->contains(body.fingertips[i].center) && add(tip(i), kind, obstacle))
+          return true;
+      if (target.rays->contains(palm_center) && add(palm, kind, obstacle)) return true;
     }
     return false;
   };

@@ -2,28 +2,27 @@
 // by the paper's gripper, with every part's position known by hand, plus
 // obstacles and a table at known gaps; pose validation; the backends against
 // each other on random grasps; thread safety.
-#include "analytic_meshes.hpp"
-
-#include <inertigrasp/geometry/error.hpp>
-#include <inertigrasp/planner/collision.hpp>
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <inertigrasp/geometry/error.hpp>
+#include <inertigrasp/planner/collision.hpp>
 #include <numbers>
 #include <random>
 #include <thread>
 
+#include "analytic_meshes.hpp"
+
 namespace inertigrasp::planner {
 namespace {
 
-constexpr double kHalf = 0.02;  // the object: the cube [-2 cm, 2 cm]^3
+constexpr double kHalf = 0.02;    // the object: the cube [-2 cm, 2 cm]^3
 const GripperDescription kPaper;  // R_f 8 mm, R 22 mm, links 6 mm, L 70 mm, palm 9 x 9 x 3 cm
 
 std::shared_ptr<const geometry::GraspObject> cube() {
-  static const auto object = geometry::GraspObject::from_mesh(
-      test::centered_box_mesh(Eigen::Vector3d::Constant(2 * kHalf)), {}, "cube");
+  static const auto object =
+      geometry::GraspObject::from_mesh(test::centered_box_mesh(Eigen::Vector3d::Constant(2 * kHalf)), {}, "cube");
   return object;
 }
 
@@ -69,8 +68,7 @@ bool has_hit(const CollisionResult& r, GripperPartKind kind, int index, Collisio
   });
 }
 
-const CollisionBackend kBackends[] = {CollisionBackend::Fcl, CollisionBackend::EmbreeSpheres,
-                                      CollisionBackend::Hybrid};
+const CollisionBackend kBackends[] = {CollisionBackend::Fcl, CollisionBackend::EmbreeSpheres, CollisionBackend::Hybrid};
 
 TEST(Collision, TouchingFingertipsAndAPalmAboveTheBoxAreFree) {
   const CollisionWorld world(cube(), {});
@@ -127,8 +125,19 @@ TEST(Collision, APalmInsideABigObjectIsFoundOnlyByTheEnclosureTest) {
   CollisionOptions surface_only = all_hits();
   surface_only.detect_enclosed = false;
   EXPECT_TRUE(world.check(kPaper, grasp, surface_only).collision_free());  // FCL meshes are surfaces
-  const auto r = world.check(kPaper, grasp, all_hits());
-  EXPECT_EQ(r.hits.size(), 4u) << r.describe(world.environment());  // 3 fingertips and the palm
+  // Every link reaches the palm, so the body is one piece and one inside
+  // test (the palm centre) decides for all of it.
+  for (const auto backend : kBackends) {
+    const auto r = world.check(kPaper, grasp, all_hits(backend));
+    EXPECT_EQ(r.hits.size(), 1u) << r.describe(world.environment());
+    EXPECT_TRUE(has_hit(r, GripperPartKind::Palm, 0, CollisionTarget::Object));
+  }
+  // Opened wider than the palm (9 cm), the opposing finger's link ends
+  // beside the palm: that finger is a piece of its own, tested by itself.
+  const Grasp wide = paper_grasp(Eigen::Isometry3d::Identity(), 0.03, 0.09);
+  const auto r = world.check(kPaper, wide, all_hits());
+  EXPECT_EQ(r.hits.size(), 2u) << r.describe(world.environment());
+  EXPECT_TRUE(has_hit(r, GripperPartKind::Fingertip, 2, CollisionTarget::Object));
   EXPECT_TRUE(has_hit(r, GripperPartKind::Palm, 0, CollisionTarget::Object));
 }
 
@@ -239,8 +248,8 @@ TEST(Collision, PosesAndOptionsAreValidated) {
   nan_pose.obstacles[0].X_OB.translation().x() = std::nan("");
   EXPECT_THROW(validate(nan_pose), InputError);
   Environment rotated = scaled;
-  rotated.obstacles[0].X_OB = frame(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix(),
-                                    {1, 2, 3});
+  rotated.obstacles[0].X_OB =
+      frame(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix(), {1, 2, 3});
   EXPECT_NO_THROW(validate(rotated));
   Eigen::Matrix4d m = rotated.obstacles[0].X_OB.matrix();
   EXPECT_TRUE(rigid_pose_from_matrix(m, "m").isApprox(rotated.obstacles[0].X_OB));
@@ -273,8 +282,8 @@ TEST(Collision, ObstaclePoseIsApplied) {
   Environment environment;
   Obstacle slab = box_obstacle({-0.01, -0.01, -0.001}, {0.01, 0.01, 0.001}, "slab");
   // Rotate the thin slab to stand in a vertical plane and place it on the palm.
-  slab.X_OB = frame(Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix(),
-                    {0.0, 0.0, 0.085});
+  slab.X_OB =
+      frame(Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix(), {0.0, 0.0, 0.085});
   environment.obstacles.push_back(slab);
   const CollisionWorld hit(cube(), environment);
   EXPECT_FALSE(hit.check(kPaper, top_grasp()).collision_free());
@@ -292,10 +301,11 @@ std::vector<Grasp> random_grasps(int count, unsigned seed) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   std::vector<Grasp> grasps;
   for (int i = 0; i < count; ++i) {
-    const Eigen::Quaterniond q = Eigen::Quaterniond(unit(random), unit(random), unit(random), unit(random)).normalized();
+    const Eigen::Quaterniond q =
+        Eigen::Quaterniond(unit(random), unit(random), unit(random), unit(random)).normalized();
     const Eigen::Vector3d origin(0.03 * unit(random), 0.03 * unit(random), 0.03 * unit(random));
-    grasps.push_back(paper_grasp(frame(q.toRotationMatrix(), origin), 0.028 + 0.02 * unit(random),
-                                 0.028 + 0.02 * unit(random)));
+    grasps.push_back(
+        paper_grasp(frame(q.toRotationMatrix(), origin), 0.028 + 0.02 * unit(random), 0.028 + 0.02 * unit(random)));
   }
   return grasps;
 }
@@ -340,28 +350,31 @@ TEST(Collision, ConcurrentQueriesMatchSerialOnes) {
   environment.table_height = -0.03;
   const CollisionWorld world(cube(), environment);
   const auto grasps = random_grasps(400, 11);
-  const auto serial = check_all(world, grasps, all_hits());
-  std::vector<double> serial_clearance;
-  for (const auto& g : grasps) serial_clearance.push_back(world.clearance(kPaper, g).distance);
+  for (const auto backend : {CollisionBackend::Fcl, CollisionBackend::EmbreeSpheres}) {
+    SCOPED_TRACE(to_string(backend));
+    const auto serial = check_all(world, grasps, all_hits(backend));
+    std::vector<double> serial_clearance;
+    for (const auto& g : grasps) serial_clearance.push_back(world.clearance(kPaper, g).distance);
 
-  std::vector<std::vector<CollisionHit>> parallel[2];
-  std::vector<double> parallel_clearance[2];
-  std::vector<std::thread> threads;
-  for (int t = 0; t < 2; ++t)
-    threads.emplace_back([&, t] {
-      for (int round = 0; round < 3; ++round) {  // repeat so that the threads overlap
-        parallel[t] = check_all(world, grasps, all_hits());
-        parallel_clearance[t].clear();
-        for (const auto& g : grasps) parallel_clearance[t].push_back(world.clearance(kPaper, g).distance);
+    std::vector<std::vector<CollisionHit>> parallel[2];
+    std::vector<double> parallel_clearance[2];
+    std::vector<std::thread> threads;
+    for (int t = 0; t < 2; ++t)
+      threads.emplace_back([&, t] {
+        for (int round = 0; round < 3; ++round) {  // repeat so that the threads overlap
+          parallel[t] = check_all(world, grasps, all_hits(backend));
+          parallel_clearance[t].clear();
+          for (const auto& g : grasps) parallel_clearance[t].push_back(world.clearance(kPaper, g).distance);
+        }
+      });
+    for (auto& thread : threads) thread.join();
+    for (int t = 0; t < 2; ++t) {
+      ASSERT_EQ(parallel[t].size(), serial.size());
+      for (std::size_t g = 0; g < grasps.size(); ++g) {
+        ASSERT_EQ(parallel[t][g].size(), serial[g].size()) << "thread " << t << " grasp " << g;
+        for (std::size_t h = 0; h < serial[g].size(); ++h) EXPECT_EQ(parallel[t][g][h].part, serial[g][h].part);
+        EXPECT_EQ(parallel_clearance[t][g], serial_clearance[g]) << "thread " << t << " grasp " << g;
       }
-    });
-  for (auto& thread : threads) thread.join();
-  for (int t = 0; t < 2; ++t) {
-    ASSERT_EQ(parallel[t].size(), serial.size());
-    for (std::size_t g = 0; g < grasps.size(); ++g) {
-      ASSERT_EQ(parallel[t][g].size(), serial[g].size()) << "thread " << t << " grasp " << g;
-      for (std::size_t h = 0; h < serial[g].size(); ++h) EXPECT_EQ(parallel[t][g][h].part, serial[g][h].part);
-      EXPECT_EQ(parallel_clearance[t][g], serial_clearance[g]) << "thread " << t << " grasp " << g;
     }
   }
 }

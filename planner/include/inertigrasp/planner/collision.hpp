@@ -21,18 +21,29 @@
 // palm centre) is also tested for inside-ness with Embree's crossing-parity
 // vote (RayScene::contains), for the object and for every closed obstacle.
 //
-// Backends (bench/collision_bench.cpp measures them; see the figures there):
+// Backends (bench/collision_bench.cpp measures them):
+// - EmbreeSpheres, the default: Embree closest-point queries
+//   (RayScene::closest_point_within) on the object's and each obstacle's
+//   scene. Exact for the fingertips; the links are covered by a chain of
+//   spheres and the palm by an adaptive subdivision into cells tested by
+//   their circumscribed spheres, so it is conservative: it never misses a
+//   collision and may report one when the surface passes within
+//   cover_excess x (link radius, or the palm's smallest half-extent) of a
+//   part (0.3 mm and 0.75 mm for the paper's gripper). Worst case: a surface
+//   parallel to a palm face within that margin makes the subdivision visit
+//   many cells (up to area / margin^2).
 // - Fcl: FCL 0.7 BVHModel<OBBRSS> of the object and of each obstacle (in O),
 //   spheres, capsules and a box against it; exact up to FCL's GJK tolerance.
-//   The default: the only backend exact for every part.
-// - EmbreeSpheres: Embree closest-point queries (closest_point_within) on the
-//   object's and each obstacle's RayScene; exact for fingertips, the links
-//   and the palm covered by spheres, so it is conservative (may report a
-//   collision up to `cover_excess` times the part's size outside the part),
-//   never misses one.
-// - Hybrid: fingertips by Embree (exact and a single point query), links and
-//   palm by FCL.
-// clearance() always uses FCL (and the plane distance for the table).
+// - Hybrid: fingertips by Embree, links and palm by FCL.
+// Why EmbreeSpheres: a fingertip touching a finely tessellated surface
+// overlaps the bounding volumes of hundreds of triangles, and FCL tests each
+// one, while the closest-point query prunes by distance. Measured on the
+// paper's gripper at touching grasps, one thread, CPU time per check, 2-core
+// VM under load (build-gripper/bench/collision_bench):
+//   horse (97k triangles, 12 cm): Fcl 1.5 ms, Hybrid 250 us, EmbreeSpheres 35 us;
+//   box (12 triangles):           Fcl 27 us,  Hybrid 15 us,  EmbreeSpheres 16 us.
+// Fcl stays for exact answers (and for checking the covers in the tests).
+// clearance() always uses FCL distances (and the plane distance for the table).
 #pragma once
 
 #include <inertigrasp/geometry/grasp_object.hpp>
@@ -60,7 +71,7 @@ struct CollisionOptions {
   bool first_hit_only = true;
   /// Also catch parts lying wholly inside the object or a closed obstacle.
   bool detect_enclosed = true;
-  CollisionBackend backend = CollisionBackend::Fcl;
+  CollisionBackend backend = CollisionBackend::EmbreeSpheres;
   /// EmbreeSpheres: how far (relative to the capsule radius, or to the
   /// palm's smallest half-extent) the sphere cover may bulge out of a part.
   double cover_excess = 0.05;

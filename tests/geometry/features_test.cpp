@@ -3,6 +3,7 @@
 // hand-made sheets, and nearest-edge queries against brute force.
 #include <inertigrasp/geometry/error.hpp>
 #include <inertigrasp/geometry/features.hpp>
+#include <inertigrasp/geometry/import.hpp>
 
 #include <shared_meshes.hpp>
 
@@ -11,6 +12,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <random>
 #include <set>
 #include <string>
@@ -333,6 +335,49 @@ TEST(FeaturesVsBruteForce, Bunny) {
   for (const Region& r : f.regions()) area += r.area;
   EXPECT_NEAR(area, surface_area(bunny), 1e-12 * area);
   expect_nearest_matches_brute_force(bunny, options, 300, 3, 1e-14);
+}
+
+// Welds vertices at exactly equal positions (importers split vertices where
+// per-corner normals differ, which would make every edge a boundary).
+TriangleMesh weld_exact(const TriangleMesh& in) {
+  TriangleMesh out;
+  std::map<std::array<double, 3>, Index> ids;
+  std::vector<Index> remap(in.vertices.size());
+  for (std::size_t i = 0; i < in.vertices.size(); ++i) {
+    const std::array<double, 3> key = {in.vertices[i].x(), in.vertices[i].y(), in.vertices[i].z()};
+    auto [it, added] = ids.emplace(key, static_cast<Index>(out.vertices.size()));
+    if (added) out.vertices.push_back(in.vertices[i]);
+    remap[i] = it->second;
+  }
+  for (const Triangle& t : in.triangles) out.triangles.push_back({remap[t[0]], remap[t[1]], remap[t[2]]});
+  return out;
+}
+
+TEST(FeaturesOnSharedMeshes, CubeOff) {
+  INERTIGRASP_SHARED_MESH_OR_SKIP(path, "cube.off");
+  const SurfaceFeatures f(weld_exact(import_mesh(path)));
+  EXPECT_EQ(f.count(EdgeKind::sharp_convex), 12u);
+  EXPECT_EQ(f.edges().size(), 12u);
+  EXPECT_EQ(f.regions().size(), 6u);
+  for (const Region& r : f.regions()) EXPECT_NEAR(r.area, 4.0, 1e-12);  // side 2
+  const Box3 box = bounding_box(weld_exact(import_mesh(path)));
+  const Eigen::Vector3d top_centre(box.center().x(), box.center().y(), box.max.z());
+  EXPECT_NEAR(f.distance_to_feature_edge(top_centre), 1.0, 1e-12);
+}
+
+TEST(FeaturesOnSharedMeshes, CylinderObj) {
+  // 20 sides of 10 quads each along y, two 20-gon caps (triangulated by the
+  // importer): the rims are 2 x 20 sharp edges (90 deg), the 18 deg side
+  // edges are not; regions = 2 caps + 20 side strips.
+  INERTIGRASP_SHARED_MESH_OR_SKIP(path, "cylinder.obj");
+  const TriangleMesh mesh = weld_exact(import_mesh(path));
+  const SurfaceFeatures f(mesh);
+  EXPECT_EQ(f.count(EdgeKind::boundary), 0u);
+  EXPECT_EQ(f.count(EdgeKind::non_manifold), 0u);
+  EXPECT_EQ(f.count(EdgeKind::sharp_convex), 40u);
+  EXPECT_EQ(f.count(EdgeKind::sharp_concave), 0u);
+  EXPECT_EQ(f.regions().size(), 22u);
+  expect_nearest_matches_brute_force(mesh, {}, 300, 4, 1e-14);
 }
 
 }  // namespace

@@ -30,9 +30,11 @@ GraspPolygon grasp_polygon(std::span<const Eigen::Vector3d> points) {
   for (const auto& p : points) scatter += (p - centroid) * (p - centroid).transpose();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(scatter);
   const Eigen::Vector3d lambda = eigen.eigenvalues();  // ascending
-  // Collinear (or coincident) points have a one-dimensional scatter; the
-  // square roots compare spreads, which are lengths.
-  if (!(lambda(2) > 0.0) || std::sqrt(std::max(0.0, lambda(1))) <= 1e-9 * std::sqrt(lambda(2))) {
+  // Collinear (or coincident) points have a one-dimensional scatter. The
+  // eigenvalues carry round-off of about 1e-16 lambda_max, so the test is on
+  // their ratio: a spread ratio below 1e-6 (e.g. a triangle a million times
+  // longer than high) counts as collinear.
+  if (!(lambda(2) > 0.0) || lambda(1) <= 1e-12 * lambda(2)) {
     polygon.reason = "the contacts are collinear or coincident";
     return polygon;
   }

@@ -27,7 +27,7 @@
 namespace inertigrasp::quality {
 
 struct GraspPolygon {
-  bool valid = false;   ///< false: fewer than 3 points, coincident or collinear points (see reason)
+  bool valid = false;   ///< false: < 3 points, coincident or collinear points (spread ratio < 1e-6; see reason)
   std::string reason;
   std::vector<int> order;                      ///< point indices, counter-clockwise about the plane normal
   std::vector<double> interior_angles_degrees; ///< at order[k], in (0, 360)

@@ -37,5 +37,3 @@ target_link_libraries(inertigrasp_geometry
   PUBLIC Eigen3::Eigen
   PRIVATE assimp::assimp embree TBB::tbb CGAL::CGAL Threads::Threads)
 inertigrasp_warnings(inertigrasp_geometry)
-# repair: self_intersections runs in parallel through CGAL's TBB path (TBB::tbb is linked above).
-set_source_files_properties(src/repair_self_intersections.cpp PROPERTIES COMPILE_DEFINITIONS CGAL_LINKED_WITH_TBB)

@@ -22,8 +22,12 @@ void check_options(const RepairOptions& o) {
   };
   if (!std::isfinite(o.max_hole_fraction) || o.max_hole_fraction < 0.0)
     fail("max_hole_fraction", o.max_hole_fraction, "finite and >= 0");
-  if (!std::isfinite(o.wrap_alpha) || !(o.wrap_alpha > 0.0)) fail("wrap_alpha", o.wrap_alpha, "finite and > 0");
-  if (!std::isfinite(o.wrap_offset) || !(o.wrap_offset > 0.0)) fail("wrap_offset", o.wrap_offset, "finite and > 0");
+  // Lower bounds: alpha_wrap_3's cost grows like (1 / alpha)^2; below these
+  // a wrap takes minutes instead of seconds.
+  if (!std::isfinite(o.wrap_alpha) || !(o.wrap_alpha >= 1e-3))
+    fail("wrap_alpha", o.wrap_alpha, "finite and >= 1e-3 (a fraction of the bounding-box diagonal)");
+  if (!std::isfinite(o.wrap_offset) || !(o.wrap_offset >= 1e-6))
+    fail("wrap_offset", o.wrap_offset, "finite and >= 1e-6 (a fraction of the bounding-box diagonal)");
   if (!std::isfinite(o.max_self_intersection_area_fraction) || o.max_self_intersection_area_fraction < 0.0)
     fail("max_self_intersection_area_fraction", o.max_self_intersection_area_fraction, "finite and >= 0");
 }

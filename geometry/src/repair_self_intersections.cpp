@@ -1,6 +1,9 @@
 // Step 4 of repair_mesh(): count self-intersecting face pairs with CGAL PMP
-// self_intersections (box intersection plus exact predicates), in parallel
-// with TBB (this file is compiled with CGAL_LINKED_WITH_TBB).
+// self_intersections (box intersection plus exact predicates). Sequential on
+// purpose: on the 97k-triangle horse, CGAL's Parallel_tag version took 0.39 s
+// of CPU and 1.4 s wall against 0.13 s CPU and 0.44 s wall sequentially
+// (2-core VM under load 15, 2026-12-14): its concurrent containers cost more
+// than the pair tests they spread.
 //
 // Face pairs that share a vertex *position* but no vertex *index* are
 // reported by CGAL (their triangles touch) but are not counted: they are the
@@ -23,7 +26,7 @@ namespace inertigrasp::geometry::repair_detail {
 SelfIntersections count_self_intersections(const TriangleMesh& oriented) {
   SurfaceMesh sm = to_surface_mesh(oriented);
   std::vector<std::pair<SurfaceMesh::Face_index, SurfaceMesh::Face_index>> pairs;
-  PMP::self_intersections<CGAL::Parallel_if_available_tag>(sm, std::back_inserter(pairs));
+  PMP::self_intersections<CGAL::Sequential_tag>(sm, std::back_inserter(pairs));
   SelfIntersections result;
   if (pairs.empty()) return result;
 

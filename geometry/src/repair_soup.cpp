@@ -9,7 +9,6 @@
 #include <cstring>
 #include <limits>
 #include <unordered_map>
-#include <unordered_set>
 
 namespace inertigrasp::geometry::repair_detail {
 namespace {
@@ -33,14 +32,6 @@ struct PositionHash {
   }
 };
 
-struct FaceKeyHash {
-  std::size_t operator()(const Triangle& t) const {
-    std::uint64_t h = t[0];
-    h = h * 0x9E3779B97F4A7C15ull + t[1];
-    h = h * 0x9E3779B97F4A7C15ull + t[2];
-    return static_cast<std::size_t>(h ^ (h >> 29));
-  }
-};
 
 }  // namespace
 
@@ -119,24 +110,40 @@ std::size_t open_or_non_manifold_edges(const TriangleMesh& mesh) {
 
 DuplicateRemoval remove_duplicate_faces(TriangleMesh& mesh) {
   DuplicateRemoval result;
-  std::unordered_map<Triangle, std::vector<std::uint32_t>, FaceKeyHash> groups;
-  groups.reserve(mesh.triangles.size());
-  bool any_duplicate = false;
+  // Sort (vertex set, face) so that faces on the same vertex set are
+  // adjacent: cheaper than a hash map of groups on 100k faces.
+  struct Keyed {
+    Triangle sorted;
+    std::uint32_t face;
+  };
+  std::vector<Keyed> keyed(mesh.triangles.size());
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
-    Triangle sorted = mesh.triangles[f];
-    std::sort(sorted.begin(), sorted.end());
-    auto& group = groups[sorted];
-    group.push_back(static_cast<std::uint32_t>(f));
-    any_duplicate = any_duplicate || group.size() > 1;
+    keyed[f] = {mesh.triangles[f], static_cast<std::uint32_t>(f)};
+    std::sort(keyed[f].sorted.begin(), keyed[f].sorted.end());
   }
-  if (!any_duplicate) return result;
+  std::sort(keyed.begin(), keyed.end(),
+            [](const Keyed& a, const Keyed& b) { return a.sorted != b.sorted ? a.sorted < b.sorted : a.face < b.face; });
+  std::vector<std::pair<Triangle, std::vector<std::uint32_t>>> groups;  // only the duplicated vertex sets
+  std::vector<bool> singleton(mesh.triangles.size(), false);
+  for (std::size_t i = 0; i < keyed.size();) {
+    std::size_t j = i;
+    while (j < keyed.size() && keyed[j].sorted == keyed[i].sorted) ++j;
+    if (j - i == 1) {
+      singleton[keyed[i].face] = true;
+    } else {
+      groups.emplace_back(keyed[i].sorted, std::vector<std::uint32_t>{});
+      for (std::size_t k = i; k < j; ++k) groups.back().second.push_back(keyed[k].face);
+    }
+    i = j;
+  }
+  if (groups.empty()) return result;
 
   // Two candidates. keep_one: one face per vertex set (right for doubled
   // faces and for double-sided exports, where every face has a reversed
   // twin). cancel_pairs: a face and a reversed twin cancel out, both removed
   // (right for the zero-volume fins that welding a pinch leaves on a closed
   // surface). Keep the candidate that leaves fewer open or non-manifold edges.
-  std::vector<bool> keep_one(mesh.triangles.size(), false), cancel_pairs(mesh.triangles.size(), false);
+  std::vector<bool> keep_one = singleton, cancel_pairs = singleton;
   std::size_t cancelled_pairs = 0;
   for (const auto& [sorted, faces] : groups) {
     keep_one[faces.front()] = true;

@@ -8,6 +8,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <stdexcept>
 #include <vector>
 
 namespace inertigrasp::geometry::repair_detail {
@@ -62,8 +63,13 @@ inline SurfaceMesh to_surface_mesh(const TriangleMesh& mesh) {
              static_cast<SurfaceMesh::size_type>(3 * mesh.triangles.size() / 2),
              static_cast<SurfaceMesh::size_type>(mesh.triangles.size()));
   for (const Eigen::Vector3d& v : mesh.vertices) sm.add_vertex(Point3(v.x(), v.y(), v.z()));
-  for (const Triangle& t : mesh.triangles)
-    sm.add_face(SurfaceMesh::Vertex_index(t[0]), SurfaceMesh::Vertex_index(t[1]), SurfaceMesh::Vertex_index(t[2]));
+  for (const Triangle& t : mesh.triangles) {
+    const SurfaceMesh::Face_index f =
+        sm.add_face(SurfaceMesh::Vertex_index(t[0]), SurfaceMesh::Vertex_index(t[1]), SurfaceMesh::Vertex_index(t[2]));
+    // Callers rely on face i of the Surface_mesh being triangle i.
+    if (f == SurfaceMesh::null_face())
+      throw std::logic_error("inertigrasp repair: to_surface_mesh got a non-manifold or inconsistently oriented mesh");
+  }
   return sm;
 }
 

@@ -73,9 +73,11 @@ struct RepairOptions {
   /// involved cover at most this fraction of the surface area.
   double max_self_intersection_area_fraction = 1e-3;
   WrapPolicy wrap = WrapPolicy::WhenNotClosed;
-  /// alpha_wrap_3 parameters, as fractions of the bounding-box diagonal. The
-  /// defaults (CGAL's example values) keep features down to about 2 % of the
-  /// object's size; the envelope lies about offset outside the surface.
+  /// alpha_wrap_3 parameters, as fractions of the bounding-box diagonal
+  /// (accepted: alpha >= 1e-3, offset >= 1e-6). The defaults keep features
+  /// down to about 2 % of the object's size; the envelope lies about offset
+  /// outside the surface (volume over-estimated by about offset x area).
+  /// Openings wider than alpha let the wrap inside (see thin shells above).
   double wrap_alpha = 1.0 / 50;
   double wrap_offset = 1.0 / 600;
   /// When the output is not a valid solid (and not wrapped): true throws

@@ -105,7 +105,7 @@ const std::vector<Ray>& aimed_rays() {
 const std::vector<Eigen::Vector3d>& near_points();
 
 const RayScene& scene() {
-  static const RayScene s(bench_mesh(), BuildQuality::high);
+  static const RayScene s(bench_mesh());  // default quality
   return s;
 }
 

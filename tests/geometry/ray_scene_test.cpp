@@ -387,7 +387,7 @@ TEST(RaySceneVsCgal, DISABLED_EverySharedMesh) {
 TEST(RayScene, BatchedAndParallelMatchSingleRays) {
   const TriangleMesh mesh = icosphere(1.0, 4);
   const RayScene scene(mesh);
-  const RayScene medium(mesh, BuildQuality::medium);
+  const RayScene high(mesh, BuildQuality::high);
   std::mt19937_64 rng(9);
   std::vector<Ray> rays(5000);
   for (Ray& r : rays) r = Ray{1.5 * random_unit(rng), random_unit(rng)};
@@ -396,7 +396,7 @@ TEST(RayScene, BatchedAndParallelMatchSingleRays) {
   scene.first_hits(rays, parallel, true);
   int hits = 0;
   for (std::size_t i = 0; i < rays.size(); ++i) {
-    const auto single = medium.first_hit(rays[i]);
+    const auto single = high.first_hit(rays[i]);
     ASSERT_EQ(serial[i].has_value(), parallel[i].has_value());
     ASSERT_EQ(serial[i].has_value(), single.has_value());
     if (!serial[i]) continue;

@@ -1,8 +1,10 @@
-// Reference implementation of the RayScene queries on CGAL's AABB tree, in
-// double precision throughout (Simple_cartesian<double>). It is slower than
-// the Embree scene (about 15x for rays, see bench/ray_scene_bench.cpp) and
-// exists so tests can compare the fast path against an independent one:
-// same triangle or same point to 1e-9, same closest points.
+// Reference implementation of the RayScene queries on CGAL's AABB tree, with
+// exact predicates and double constructions (CGAL Epick; a plain double
+// kernel skipped a sliver of the mannequin mesh). It is slower than the
+// Embree scene (about 8x for rays, 3-4x for closest points, see
+// bench/ray_scene_bench.cpp) and exists so tests can compare the fast path
+// against an independent one: same triangle or same point to 1e-9, same
+// closest points.
 //
 // Same conventions and input checks as ray_scene.hpp (ray = origin +
 // t direction, t in [tmin, tmax]; normals = unit (b - a) x (c - a)).

@@ -6,10 +6,14 @@
 //
 // `RayScene` wraps an Embree 3 BVH. Embree works in float; after Embree has
 // found the triangle, the hit is recomputed in double on the double triangle
-// (Moller-Trumbore), and closest points are computed exactly in double inside
-// the point-query callback, so results agree with the CGAL reference
-// (`AabbReference`, aabb_reference.hpp) to about 1e-12 relative to the mesh
-// size. A scene is immutable once built: every const member is safe to call
+// (Moller-Trumbore; a hit within 1e-4 barycentric of an edge is re-checked on
+// every triangle sharing a vertex, for folds and slivers), and closest points
+// are computed exactly in double inside the point-query callback. Results
+// agree with the CGAL reference (`AabbReference`, aabb_reference.hpp) to
+// 1e-9: closest points always; rays except where the float ray slips past a
+// silhouette or boundary edge that the double ray grazes within float
+// rounding (2 misses in 540k rays over the 27 importable shared meshes).
+// A scene is immutable once built: every const member is safe to call
 // from many threads at once (Model/Data split, STYLE.md).
 //
 // Conventions: points and distances are in mesh units (metres for the
@@ -65,14 +69,15 @@ struct ClosestPoint {
 /// non-zero direction, 0 <= tmin <= tmax (tmax may be +inf).
 void validate(const Ray& ray);
 
-/// Embree BVH build quality; `high` builds a little slower and traces a
-/// little faster (numbers in bench/ray_scene_bench.cpp).
+/// Embree BVH build quality. On the 97k-triangle horse both build in about
+/// 23 ms and `medium` traced incoherent rays 5-10 % faster than `high`
+/// (spatial splits), so it is the default (bench/ray_scene_bench.cpp).
 enum class BuildQuality { medium, high };
 
 class RayScene {
  public:
   /// Builds the BVH. Keeps the double mesh (moved in) for refinement.
-  explicit RayScene(TriangleMesh mesh, BuildQuality quality = BuildQuality::high);
+  explicit RayScene(TriangleMesh mesh, BuildQuality quality = BuildQuality::medium);
   ~RayScene();
   RayScene(RayScene&&) noexcept;
   RayScene& operator=(RayScene&&) noexcept;

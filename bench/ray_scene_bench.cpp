@@ -12,7 +12,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <filesystem>
 #include <random>
 #include <thread>
@@ -247,13 +249,25 @@ void BM_FeaturesBuild(benchmark::State& state) {
 }
 BENCHMARK(BM_FeaturesBuild)->Unit(benchmark::kMillisecond);
 
-void BM_NearestFeatureEdge(benchmark::State& state) {
+const SurfaceFeatures& bench_features() {
   static const SurfaceFeatures features(bench_mesh());
-  static const std::vector<Eigen::Vector3d> surface = [] {
-    std::vector<Eigen::Vector3d> s;
-    for (const auto& p : bench_points()) s.push_back(scene().closest_point(p).point);
+  return features;
+}
+
+// Closest surface points of the random points, with their triangles.
+const std::vector<ClosestPoint>& surface_points() {
+  static const std::vector<ClosestPoint> surface = [] {
+    std::vector<ClosestPoint> s;
+    for (const auto& p : bench_points()) s.push_back(scene().closest_point(p));
     return s;
   }();
+  return surface;
+}
+
+void BM_NearestFeatureEdge(benchmark::State& state) {
+  const SurfaceFeatures& features = bench_features();
+  std::vector<Eigen::Vector3d> surface;
+  for (const auto& c : surface_points()) surface.push_back(c.point);
   std::size_t i = 0, n = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(features.distance_to_feature_edge(surface[i]));
@@ -265,6 +279,46 @@ void BM_NearestFeatureEdge(benchmark::State& state) {
   state.counters["regions"] = static_cast<double>(features.regions().size());
 }
 BENCHMARK(BM_NearestFeatureEdge);
+
+// The alternative the segment BVH replaces: a loop over every feature edge.
+void BM_NearestFeatureEdgeBruteForce(benchmark::State& state) {
+  const SurfaceFeatures& features = bench_features();
+  const auto& surface = surface_points();
+  std::size_t i = 0, n = 0;
+  for (auto _ : state) {
+    const Eigen::Vector3d& p = surface[i].point;
+    double best = std::numeric_limits<double>::infinity();
+    for (const FeatureEdge& e : features.edges()) {
+      const Eigen::Vector3d ab = e.points[1] - e.points[0];
+      const double s = std::clamp((p - e.points[0]).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+      best = std::min(best, (e.points[0] + s * ab - p).squaredNorm());
+    }
+    benchmark::DoNotOptimize(best);
+    ++n;
+    i = (i + 1) & (surface.size() - 1);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(n));
+}
+BENCHMARK(BM_NearestFeatureEdgeBruteForce);
+
+// Distance to the border of the region a surface point lies on (range 1) or
+// to any region border (range 0).
+void BM_RegionBorderDistance(benchmark::State& state) {
+  const SurfaceFeatures& features = bench_features();
+  const auto& surface = surface_points();
+  const bool own_region = state.range(0) != 0;
+  std::size_t i = 0, n = 0;
+  for (auto _ : state) {
+    const ClosestPoint& c = surface[i];
+    benchmark::DoNotOptimize(own_region ? features.distance_to_region_border(c.point, features.region_of(c.triangle))
+                                        : features.distance_to_region_border(c.point));
+    ++n;
+    i = (i + 1) & (surface.size() - 1);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(n));
+  state.counters["border_edges"] = static_cast<double>(features.region_borders().size());
+}
+BENCHMARK(BM_RegionBorderDistance)->Arg(0)->Arg(1)->ArgName("own_region");
 
 }  // namespace
 }  // namespace inertigrasp::geometry

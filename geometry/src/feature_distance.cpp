@@ -4,6 +4,7 @@
 #include <inertigrasp/geometry/error.hpp>
 #include <inertigrasp/geometry/features.hpp>
 
+#include <algorithm>
 #include <limits>
 #include <string>
 
@@ -16,6 +17,11 @@ struct SurfaceFeatures::Impl {
   FacetRegions regions;
   SegmentIndex feature_index;
   SegmentIndex border_index;
+  // Border edges of each region (compressed rows). Most regions of a scanned
+  // mesh are a few triangles: a loop over their own borders beats a filtered
+  // BVH query, which visits every other region's borders nearby (measured
+  // 5.6 us a query on the horse).
+  std::vector<std::uint32_t> region_border_start, region_border_ids;
 
   Impl(const TriangleMesh& mesh, const FeatureOptions& opts, MeshEdges e, std::vector<FeatureEdge> fe,
        FacetRegions fr)
@@ -26,6 +32,16 @@ struct SurfaceFeatures::Impl {
         feature_index(segments_of(feature_edges)),
         border_index(segments_of(regions.borders)) {
     (void)mesh;
+    region_border_start.assign(regions.regions.size() + 1, 0);
+    for (const RegionBorder& b : regions.borders)
+      for (std::uint32_t r : b.regions)
+        if (r != kNoRegion) ++region_border_start[r + 1];
+    for (std::size_t r = 1; r < region_border_start.size(); ++r) region_border_start[r] += region_border_start[r - 1];
+    region_border_ids.resize(region_border_start.back());
+    std::vector<std::uint32_t> fill(region_border_start.begin(), region_border_start.end() - 1);
+    for (std::size_t i = 0; i < regions.borders.size(); ++i)
+      for (std::uint32_t r : regions.borders[i].regions)
+        if (r != kNoRegion) region_border_ids[fill[r]++] = static_cast<std::uint32_t>(i);
   }
 
   template <class Edges>
@@ -93,6 +109,23 @@ std::optional<SegmentIndex::Nearest> SurfaceFeatures::nearest_region_border(cons
                      " out of range (there are " + std::to_string(impl_->regions.regions.size()) + " regions)");
   const auto& borders = impl_->regions.borders;
   const std::uint32_t r = *region;
+  const std::uint32_t begin = impl_->region_border_start[r], end = impl_->region_border_start[r + 1];
+  if (end - begin <= 64) {
+    if (!p.allFinite())
+      throw InputError("SurfaceFeatures::nearest_region_border: query point has a non-finite coordinate (NaN or inf)");
+    std::optional<SegmentIndex::Nearest> best;
+    for (std::uint32_t k = begin; k < end; ++k) {
+      const std::uint32_t i = impl_->region_border_ids[k];
+      const Eigen::Vector3d& a = borders[i].points[0];
+      const Eigen::Vector3d ab = borders[i].points[1] - a;
+      const double len2 = ab.squaredNorm();
+      const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+      const Eigen::Vector3d q = a + t * ab;
+      const double d = (q - p).norm();
+      if (!best || d < best->distance) best = SegmentIndex::Nearest{i, q, d};
+    }
+    return best;
+  }
   return impl_->border_index.nearest(
       p, [&borders, r](std::size_t s) { return borders[s].regions[0] == r || borders[s].regions[1] == r; });
 }

@@ -317,6 +317,9 @@ void expect_nearest_matches_brute_force(const TriangleMesh& mesh, const FeatureO
 
 TEST(FeaturesVsBruteForce, CylinderAndFarAwayBox) {
   expect_nearest_matches_brute_force(cylinder(48, 0.5, 1.5), {}, 500, 1, 1e-14);
+  // Merged sides: a region with 96 border edges, past the 64 up to which
+  // region-restricted queries loop instead of using the filtered BVH.
+  expect_nearest_matches_brute_force(cylinder(48, 0.5, 1.5), FeatureOptions{30.0, 10.0, kInf}, 500, 5, 1e-14);
   // Coordinates near 1e4: the float BVH must not drop the true nearest edge.
   expect_nearest_matches_brute_force(box_mesh({1e4, 1e4, 1e4}, {1e4 + 1, 1e4 + 2, 1e4 + 3}), {}, 500, 2, 1e-11);
 }

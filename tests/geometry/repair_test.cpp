@@ -384,7 +384,12 @@ TEST(RepairShared, SphereWithHoleIsClosedByHoleFilling) {
   const ig::RepairedMesh r = repair_shared(path, o);
   EXPECT_EQ(r.report.boundary_edges, 9u);
   EXPECT_EQ(r.report.non_manifold_vertices, 2u);
-  EXPECT_GE(r.report.holes_filled, 1u);
+  // MANIFEST's one hole: a 9-edge rim that touches itself at the two pinched
+  // vertices, i.e. three triangular loops, each filled by one triangle.
+  EXPECT_EQ(r.report.holes, 3u);
+  EXPECT_EQ(r.report.holes_filled, 3u);
+  EXPECT_EQ(r.report.hole_faces_added, 3u);
+  EXPECT_EQ(r.report.self_intersections, 0u);
   EXPECT_TRUE(r.report.closed);
   EXPECT_TRUE(r.report.volume_valid) << ig::to_text(r.report);
   // A coarse polyhedral sphere of diameter 3 (bbox 3 x 3 x 3): inscribed, so a

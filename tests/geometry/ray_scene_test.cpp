@@ -363,6 +363,41 @@ TEST(RaySceneVsCgal, HorseThroughTheImporter) {
   expect_closest_points_agree(horse, 500, 1e-9, 8);
 }
 
+// Generalised winding number (sum of signed solid angles, Van Oosterom &
+// Strackee 1983): about 1 inside a closed outward mesh, 0 outside.
+double winding_number(const TriangleMesh& mesh, const Eigen::Vector3d& p) {
+  double total = 0.0;
+  for (std::size_t f = 0; f < mesh.num_triangles(); ++f) {
+    const Eigen::Vector3d a = mesh.corner(f, 0) - p, b = mesh.corner(f, 1) - p, c = mesh.corner(f, 2) - p;
+    const double la = a.norm(), lb = b.norm(), lc = c.norm();
+    const double num = a.dot(b.cross(c));
+    const double den = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
+    total += 2.0 * std::atan2(num, den);
+  }
+  return total / (4.0 * M_PI);
+}
+
+TEST(RayScene, ContainsAgreesWithWindingNumberOnBunny) {
+  INERTIGRASP_SHARED_MESH_OR_SKIP(path, "bunny_decimated.off");
+  const TriangleMesh bunny = read_off(path);
+  const RayScene scene(bunny);
+  const Box3 box = bounding_box(bunny);
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int inside = 0, checked = 0;
+  for (int i = 0; i < 400; ++i) {
+    const Eigen::Vector3d p = box.min + Eigen::Vector3d(u(rng), u(rng), u(rng)).cwiseProduct(box.extent());
+    const double w = winding_number(bunny, p);
+    if (std::abs(w - std::round(w)) > 1e-6) continue;  // near the surface: undecided
+    ++checked;
+    const bool expected = std::round(w) == 1.0;
+    inside += expected ? 1 : 0;
+    EXPECT_EQ(scene.contains(p), expected) << "point " << i << " winding " << w;
+  }
+  EXPECT_GT(inside, 50);
+  EXPECT_GT(checked - inside, 50);
+}
+
 // Slow sweep over every importable shared mesh (run with
 // --gtest_also_run_disabled_tests): dirty meshes included, since the scene
 // must agree with CGAL on any triangle soup.

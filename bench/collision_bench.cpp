@@ -121,13 +121,19 @@ void BM_Clearance(benchmark::State& state) {
 }
 BENCHMARK(BM_Clearance)->Arg(0)->Arg(1);
 
-// Building the world (FCL BVH of the object); the object's Embree scene is
-// built with the GraspObject and not counted.
-void BM_BuildWorld(benchmark::State& state) {
+// Building the world and its object's FCL BVH (forced by one Fcl query);
+// the object's Embree scene is built with the GraspObject and not counted.
+void BM_BuildWorldWithFclObject(benchmark::State& state) {
   const int which = static_cast<int>(state.range(0));
-  for (auto _ : state) benchmark::DoNotOptimize(CollisionWorld(object_ptr(which), {}));
+  const auto grasp = touching_grasps(object(which), 1).front();
+  CollisionOptions options;
+  options.backend = CollisionBackend::Fcl;
+  for (auto _ : state) {
+    const CollisionWorld world(object_ptr(which), {});
+    benchmark::DoNotOptimize(world.check(kPaper, grasp, options));
+  }
 }
-BENCHMARK(BM_BuildWorld)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BuildWorldWithFclObject)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace inertigrasp::planner

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <unordered_map>
 
 namespace inertigrasp::planner {
@@ -104,12 +105,20 @@ void check_options(const GripperBody& body, const CollisionOptions& options) {
 struct CollisionWorld::Impl {
   std::shared_ptr<const geometry::GraspObject> object;
   Environment environment;
-  std::shared_ptr<const detail::FclMesh> object_fcl;
+  // The object's FCL model is built on first use (std::call_once, so still
+  // safe from many threads): the default backend never needs it, and it
+  // costs 0.3 s for 97k triangles.
+  mutable std::once_flag object_fcl_once;
+  mutable std::shared_ptr<const detail::FclMesh> object_fcl;
   std::vector<std::shared_ptr<const detail::FclMesh>> obstacle_fcl;
   std::vector<std::unique_ptr<geometry::RayScene>> obstacle_rays;
   std::vector<bool> obstacle_closed;
 
-  [[nodiscard]] Target object_target() const { return {object_fcl.get(), &object->rays(), true}; }
+  [[nodiscard]] Target object_target(CollisionBackend backend) const {
+    if (backend != CollisionBackend::EmbreeSpheres)
+      std::call_once(object_fcl_once, [this] { object_fcl = detail::make_fcl_mesh(object->mesh()); });
+    return {object_fcl.get(), &object->rays(), true};
+  }
   [[nodiscard]] Target obstacle_target(std::size_t i) const {
     return {obstacle_fcl[i].get(), obstacle_rays[i].get(), obstacle_closed[i]};
   }
@@ -120,7 +129,6 @@ CollisionWorld::CollisionWorld(std::shared_ptr<const geometry::GraspObject> obje
   if (!object) throw InputError("CollisionWorld: the object is null");
   validate(environment);
   impl_->object = std::move(object);
-  impl_->object_fcl = detail::make_fcl_mesh(impl_->object->mesh());
   for (const auto& obstacle : environment.obstacles) {
     geometry::TriangleMesh mesh = mesh_in_object_frame(obstacle);
     impl_->obstacle_fcl.push_back(detail::make_fcl_mesh(mesh));
@@ -205,7 +213,7 @@ CollisionResult CollisionWorld::check(const GripperBody& body, const CollisionOp
     }
     return false;
   };
-  if (against(impl_->object_target(), CollisionTarget::Object, -1, options.fingertip_tolerance)) return result;
+  if (against(impl_->object_target(backend), CollisionTarget::Object, -1, options.fingertip_tolerance)) return result;
   for (std::size_t i = 0; i < impl_->obstacle_fcl.size(); ++i)
     if (against(impl_->obstacle_target(i), CollisionTarget::Obstacle, static_cast<int>(i), 0.0)) return result;
   return result;

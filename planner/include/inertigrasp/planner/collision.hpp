@@ -105,7 +105,9 @@ struct ClearanceResult {
 
 class CollisionWorld {
  public:
-  /// Builds the BVHs (the object's and each obstacle's, in O). Throws
+  /// Builds each obstacle's BVHs in O (FCL and Embree); the object's FCL
+  /// BVH is built on the first Fcl or Hybrid query (0.3 s for 97k
+  /// triangles), its Embree scene is the GraspObject's. Throws
   /// InputError for a null object or an invalid environment (validate()).
   CollisionWorld(std::shared_ptr<const geometry::GraspObject> object, Environment environment);
   ~CollisionWorld();

@@ -20,6 +20,8 @@ add_library(inertigrasp_planner
   src/borst_random_generator.cpp
   src/surface_random_generator.cpp
   # pipeline
+  src/plan.cpp
+  src/refinement.cpp
 )
 add_library(inertigrasp::planner ALIAS inertigrasp_planner)
 target_include_directories(inertigrasp_planner PUBLIC

@@ -8,3 +8,6 @@ inertigrasp_add_test(NAME reachability_test SOURCES reachability_test.cpp LIBS i
 inertigrasp_add_test(NAME fingertip_placement_test SOURCES fingertip_placement_test.cpp LIBS inertigrasp::planner)
 inertigrasp_add_test(NAME inertia_generator_test SOURCES inertia_generator_test.cpp LIBS inertigrasp::planner)
 inertigrasp_add_test(NAME random_generators_test SOURCES random_generators_test.cpp LIBS inertigrasp::planner)
+# pipeline
+inertigrasp_add_test(NAME refinement_test SOURCES refinement_test.cpp LIBS inertigrasp::planner)
+inertigrasp_add_test(NAME plan_test SOURCES plan_test.cpp LIBS inertigrasp::planner)

@@ -1,0 +1,297 @@
+#include <inertigrasp/closure/force_closure.hpp>
+#include <inertigrasp/geometry/error.hpp>
+#include <inertigrasp/planner/plan.hpp>
+#include <inertigrasp/planner/reachability.hpp>
+#include <inertigrasp/quality/object_context.hpp>
+#include <inertigrasp/quality/quality_metric.hpp>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <chrono>
+#include <string_view>
+
+namespace inertigrasp::planner {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// Candidates evaluated between two merges: large enough to keep two cores
+/// busy, small enough that stop_when_found wastes little work.
+constexpr std::uint64_t kChunk = 256;
+constexpr std::uint64_t kDefaultRandomBudget = 2000;
+
+enum class Stage { Generation, Reachability, Collision, Closure, Quality, Accepted };
+
+/// What happened to one candidate: how far it got and what it cost.
+struct Outcome {
+  Stage stage = Stage::Generation;
+  std::string_view failure;  ///< generation failure reason
+  std::optional<PlannedGrasp> grasp;
+  double generate = 0, reachability = 0, collision = 0, closure = 0, quality = 0;
+};
+
+template <typename Registry>
+std::string known_ids(const Registry& registry) {
+  std::string known;
+  for (const auto* member : registry) known += (known.empty() ? "" : ", ") + std::string(member->id());
+  return known;
+}
+
+/// The test the seed paper uses where it applies (three hard fingers), the
+/// LP test (any contact count and model) elsewhere.
+std::string default_closure(const GripperDescription& gripper) {
+  return gripper.fingertips() == 3 && gripper.contact_model == wrench::ContactModel::HardFinger ? "li-geometric"
+                                                                                               : "lp-margin";
+}
+
+}  // namespace
+
+struct Planner::Impl {
+  std::shared_ptr<const geometry::GraspObject> object;
+  GripperDescription gripper;
+  Environment environment;
+  std::unique_ptr<CollisionWorld> world;
+  double setup_seconds = 0.0;
+};
+
+Planner::Planner(std::shared_ptr<const geometry::GraspObject> object, GripperDescription gripper,
+                 Environment environment)
+    : impl_(std::make_unique<Impl>()) {
+  const auto start = Clock::now();
+  if (!object) throw InputError("planner: no object");
+  if (!object->has_mass_properties())
+    throw InputError(object->name() + ": the planner needs mass properties (a surface that bounds a volume)");
+  validate(gripper);
+  validate(environment);
+  impl_->object = object;
+  impl_->gripper = std::move(gripper);
+  impl_->environment = environment;
+  impl_->world = std::make_unique<CollisionWorld>(std::move(object), std::move(environment));
+  impl_->setup_seconds = seconds_since(start);
+}
+
+Planner::~Planner() = default;
+Planner::Planner(Planner&&) noexcept = default;
+Planner& Planner::operator=(Planner&&) noexcept = default;
+
+const geometry::GraspObject& Planner::object() const { return *impl_->object; }
+const GripperDescription& Planner::gripper() const { return impl_->gripper; }
+const CollisionWorld& Planner::collision_world() const { return *impl_->world; }
+double Planner::setup_seconds() const { return impl_->setup_seconds; }
+
+PlanResult Planner::plan(const PlanOptions& options) const {
+  const auto start = Clock::now();
+  const geometry::GraspObject& object = *impl_->object;
+  const GripperDescription& gripper = impl_->gripper;
+
+  const GraspGenerator* generator = find_grasp_generator(options.generator);
+  if (!generator)
+    throw InputError("unknown generator '" + options.generator +
+                     "' (known: " + known_ids(grasp_generators()) + ")");
+  if (!generator->supports(gripper.kind))
+    throw InputError("generator '" + options.generator + "' does not support the " + to_string(gripper.kind) +
+                     " gripper");
+  wrench::validate(options.cone);
+  if (options.threads < 0) throw InputError("threads = " + std::to_string(options.threads) + " (accepted: >= 0)");
+  if (options.refine.enabled) validate(options.refine);
+
+  PlanResult result;
+  result.generator = options.generator;
+  result.closure = options.closure.empty() ? default_closure(gripper) : options.closure;
+  result.metric = options.metric;
+  const closure::ForceClosureTest* closure_test = closure::find_force_closure_test(result.closure);
+  if (!closure_test)
+    throw InputError("unknown force-closure test '" + result.closure +
+                     "' (known: " + known_ids(closure::force_closure_tests()) + ")");
+  const quality::QualityMetric* metric = quality::find_quality_metric(options.metric);
+  if (!metric)
+    throw InputError("unknown metric '" + options.metric + "' (known: " + known_ids(quality::quality_metrics()) +
+                     ")");
+  std::vector<const quality::QualityMetric*> report_metrics;
+  for (const std::string& id : options.report_metrics) {
+    const quality::QualityMetric* m = quality::find_quality_metric(id);
+    if (!m)
+      throw InputError("unknown metric '" + id + "' (known: " + known_ids(quality::quality_metrics()) + ")");
+    report_metrics.push_back(m);
+  }
+  result.higher_is_better = metric->direction() == quality::Direction::HigherIsBetter;
+
+  const geometry::MassProperties& mass = object.mass();
+  result.conventions.cone = options.cone;
+  result.conventions.reference_point = mass.center_of_mass;
+  result.conventions.rho = options.rho ? wrench::given_torque_scale(*options.rho)
+                                       : wrench::torque_scale(options.rho_policy, object.mesh(),
+                                                              mass.center_of_mass, mass.inertia, mass.mass);
+  const quality::ObjectContext context = quality::make_object_context(object, result.conventions);
+  const quality::QualityOptions quality_options{result.conventions, &context};
+  closure::ClosureOptions closure_options;
+  closure_options.conventions = result.conventions;
+
+  const GenerationSetup setup(object, gripper, options.generation);
+  const std::optional<std::uint64_t> sequence = generator->size(object, gripper, options.generation);
+  std::uint64_t budget = options.budget;
+  if (budget == 0) budget = sequence.value_or(kDefaultRandomBudget);
+  if (sequence) budget = std::min(budget, *sequence);
+
+  const Environment& environment = impl_->environment;
+  const CollisionWorld& world = *impl_->world;
+  auto evaluate = [&](std::uint64_t k) {
+    Outcome out;
+    auto stage_start = Clock::now();
+    Candidate candidate = generator->generate(setup, k);
+    out.generate = seconds_since(stage_start);
+    if (!candidate.grasp) {
+      out.failure = candidate.failure;
+      return out;
+    }
+    Grasp& grasp = *candidate.grasp;
+
+    out.stage = Stage::Reachability;
+    stage_start = Clock::now();
+    const GripperBody body = gripper_body(gripper, grasp);
+    const bool reachable = check_reachability(body, grasp.X_OG, environment).reachable();
+    out.reachability = seconds_since(stage_start);
+    if (!reachable) return out;
+
+    out.stage = Stage::Collision;
+    stage_start = Clock::now();
+    const bool free = world.check(body, options.collision).collision_free();
+    out.collision = seconds_since(stage_start);
+    if (!free) return out;
+
+    out.stage = Stage::Closure;
+    const closure::ClosureResult closed = closure_test->test(grasp.contacts, closure_options);
+    out.closure = closed.seconds;
+    if (closed.status != closure::ClosureStatus::Decided || !closed.force_closure) return out;
+
+    out.stage = Stage::Quality;
+    const quality::QualityResult score = metric->evaluate(grasp.contacts, quality_options);
+    out.quality = score.seconds;
+    if (!score.decided()) return out;
+
+    out.stage = Stage::Accepted;
+    PlannedGrasp planned;
+    planned.candidate = k;
+    planned.score = score.value;
+    planned.metrics.emplace(std::string(metric->id()), score.value);
+    planned.closure.emplace(result.closure, true);
+    for (const quality::QualityMetric* m : report_metrics) {
+      const quality::QualityResult r = m->evaluate(grasp.contacts, quality_options);
+      out.quality += r.seconds;
+      if (r.decided()) planned.metrics.emplace(std::string(m->id()), r.value);
+    }
+    planned.grasp = std::move(grasp);
+    out.grasp = std::move(planned);
+    return out;
+  };
+
+  PlanStats& stats = result.stats;
+  stats.setup_seconds = impl_->setup_seconds;
+  tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+  std::vector<Outcome> outcomes;
+  bool done = false;
+  for (std::uint64_t begin = 0; begin < budget && !done; begin += kChunk) {
+    const std::uint64_t end = std::min(budget, begin + kChunk);
+    outcomes.assign(end - begin, Outcome{});
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<std::uint64_t>(begin, end), [&](const auto& range) {
+        for (std::uint64_t k = range.begin(); k != range.end(); ++k) outcomes[k - begin] = evaluate(k);
+      });
+    });
+    // Merge in candidate order, so that counts, the first grasp and an early
+    // stop do not depend on how the threads interleaved.
+    for (Outcome& out : outcomes) {
+      ++stats.candidates;
+      stats.generate_seconds += out.generate;
+      stats.reachability_seconds += out.reachability;
+      stats.collision_seconds += out.collision;
+      stats.closure_seconds += out.closure;
+      stats.quality_seconds += out.quality;
+      switch (out.stage) {
+        case Stage::Generation:
+          ++stats.generation_failures;
+          ++stats.generation_failure_reasons[std::string(out.failure)];
+          break;
+        case Stage::Reachability: ++stats.rejected_reachability; break;
+        case Stage::Collision: ++stats.rejected_collision; break;
+        case Stage::Closure: ++stats.rejected_closure; break;
+        case Stage::Quality: ++stats.rejected_quality; break;
+        case Stage::Accepted:
+          ++stats.force_closure_grasps;
+          if (!stats.first_force_closure_candidate) stats.first_force_closure_candidate = out.grasp->candidate;
+          result.grasps.push_back(std::move(*out.grasp));
+          break;
+      }
+      if (options.stop_when_found && options.max_grasps > 0 && result.grasps.size() >= options.max_grasps) {
+        done = true;
+        break;
+      }
+    }
+    if (options.progress) options.progress(stats.candidates, budget);
+  }
+
+  const bool higher = result.higher_is_better;
+  std::stable_sort(result.grasps.begin(), result.grasps.end(), [higher](const PlannedGrasp& a, const PlannedGrasp& b) {
+    if (a.score != b.score) return higher ? a.score > b.score : a.score < b.score;
+    return a.candidate < b.candidate;
+  });
+  if (options.max_grasps > 0 && result.grasps.size() > options.max_grasps) result.grasps.resize(options.max_grasps);
+
+  // Refinement (refinement.hpp) of the best grasps, each independent of the
+  // others, so the parallel loop gives the same grasps for any thread count.
+  if (options.refine.enabled && !result.grasps.empty()) {
+    const auto refine_start = Clock::now();
+    const std::size_t count = std::min(options.refine.grasps, result.grasps.size());
+    const GraspScorer scorer = [&](const Grasp& g) -> std::optional<double> {
+      const GripperBody body = gripper_body(gripper, g);
+      if (!check_reachability(body, g.X_OG, environment).reachable()) return std::nullopt;
+      if (!world.check(body, options.collision).collision_free()) return std::nullopt;
+      const closure::ClosureResult closed = closure_test->test(g.contacts, closure_options);
+      if (closed.status != closure::ClosureStatus::Decided || !closed.force_closure) return std::nullopt;
+      const quality::QualityResult q = metric->evaluate(g.contacts, quality_options);
+      if (!q.decided()) return std::nullopt;
+      return q.value;
+    };
+    arena.execute([&] {
+      tbb::parallel_for(std::size_t{0}, count, [&](std::size_t i) {
+        PlannedGrasp& planned = result.grasps[i];
+        RefinedGrasp refined = refine_grasp(setup, planned.grasp, planned.score, higher, scorer, options.refine);
+        if (refined.report.improved) {
+          planned.grasp = std::move(refined.grasp);
+          planned.score = refined.report.quality_after;
+          planned.metrics.clear();
+          planned.metrics.emplace(std::string(metric->id()), planned.score);
+          for (const quality::QualityMetric* m : report_metrics) {
+            const quality::QualityResult r = m->evaluate(planned.grasp.contacts, quality_options);
+            if (r.decided()) planned.metrics.emplace(std::string(m->id()), r.value);
+          }
+        }
+        planned.refinement = std::move(refined.report);
+      });
+    });
+    for (std::size_t i = 0; i < count; ++i) stats.refine_evaluations += result.grasps[i].refinement->evaluations;
+    std::stable_sort(result.grasps.begin(), result.grasps.end(),
+                     [higher](const PlannedGrasp& a, const PlannedGrasp& b) {
+                       if (a.score != b.score) return higher ? a.score > b.score : a.score < b.score;
+                       return a.candidate < b.candidate;
+                     });
+    stats.refine_seconds = seconds_since(refine_start);
+  }
+  stats.planning_seconds = seconds_since(start);
+  return result;
+}
+
+PlanResult plan(std::shared_ptr<const geometry::GraspObject> object, const GripperDescription& gripper,
+                const Environment& environment, const PlanOptions& options) {
+  const Planner planner(std::move(object), gripper, environment);
+  return planner.plan(options);
+}
+
+}  // namespace inertigrasp::planner

@@ -113,6 +113,7 @@ int main(int argc, char** argv) {
   long fell_back = 0, statuses_differ = 0, rank_deficient = 0, exact_done = 0;
   double fast_seconds = 0, qhull_seconds = 0, exact_seconds = 0, total_points = 0;
   const long exact_every = exact_sample > 0 ? std::max(1L, count / exact_sample) : 0;
+  long next_exact = 0;
 
   for (long trial = 0; trial < count; ++trial) {
     int n = contacts_dist(rng), m = edges_dist(rng);
@@ -134,7 +135,9 @@ int main(int argc, char** argv) {
     if (q.status == EpsilonStatus::RankDeficient) ++rank_deficient;
     if (f.status == EpsilonStatus::Ok && q.status == EpsilonStatus::Ok) fast_vs_qhull.add(w, q, f);
 
-    if (exact_every > 0 && trial % exact_every == 0 && w.cols() <= exact_max_points) {
+    // The referee on every exact_every-th grasp (the next one small enough).
+    if (exact_every > 0 && trial >= next_exact && w.cols() <= exact_max_points) {
+      next_exact += exact_every;
       start = Clock::now();
       const EpsilonResult e = inertigrasp::quality::epsilon_l1_exact(w);
       exact_seconds += seconds_since(start);

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -103,6 +104,26 @@ void sizes(benchmark::internal::Benchmark* b) {
   for (auto [n, m] : {std::pair{3, 4}, {3, 8}, {3, 16}, {3, 32}, {4, 8}, {6, 8}, {8, 8}, {10, 8}, {6, 16}, {10, 16}})
     b->Args({n, m});
 }
+// Force-closure grasps only (qhull says interior), where the fast algorithm
+// must run to convergence instead of stopping at a separating direction.
+std::vector<WrenchMatrix> closed_pool(int contacts, int edges, int size = 64) {
+  std::mt19937 rng(7000u * static_cast<unsigned>(contacts) + static_cast<unsigned>(edges));
+  std::vector<WrenchMatrix> grasps;
+  while (static_cast<int>(grasps.size()) < size) {
+    WrenchMatrix w = wrenches(random_grasp(rng, contacts), edges);
+    if (inertigrasp::quality::epsilon_l1_qhull(w).value > 1e-9) grasps.push_back(std::move(w));
+  }
+  return grasps;
+}
+void BM_ClosedFast(benchmark::State& state) {
+  run(state, closed_pool(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), 32), fast);
+}
+void BM_ClosedQhull(benchmark::State& state) {
+  run(state, closed_pool(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), 32), qhull);
+}
+BENCHMARK(BM_ClosedFast)->Args({3, 8})->Args({4, 8})->Args({6, 8})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ClosedQhull)->Args({3, 8})->Args({4, 8})->Args({6, 8})->Unit(benchmark::kMicrosecond);
+
 void BM_RandomFast(benchmark::State& state) {
   run(state, pool(static_cast<int>(state.range(0)), static_cast<int>(state.range(1))), fast);
 }

@@ -23,6 +23,7 @@
 #include <inertigrasp/quality/epsilon.hpp>
 
 #include <Eigen/Core>
+#include <Eigen/LU>
 #include <Eigen/QR>
 
 #include <algorithm>
@@ -39,10 +40,10 @@ namespace {
 constexpr int kDim = 6;
 using Vec6 = std::array<double, kDim>;
 
+// Through Eigen so that the 6-term sum is vectorised (a plain loop is not:
+// without -ffast-math the compiler may not reorder the additions).
 double dot(const double* a, const double* b) {
-  double s = 0.0;
-  for (int i = 0; i < kDim; ++i) s += a[i] * b[i];
-  return s;
+  return Eigen::Map<const Eigen::Matrix<double, kDim, 1>>(a).dot(Eigen::Map<const Eigen::Matrix<double, kDim, 1>>(b));
 }
 
 struct Facet {
@@ -55,11 +56,25 @@ struct Facet {
   bool alive = true;
 };
 
-struct RidgeKey {
-  std::uint64_t key;
-  int facet;
-  int slot;
+// Open-addressing table that pairs the new facets across their shared
+// ridges. A ridge (4 horizon vertices + the new point) is keyed by the XOR of
+// per-vertex random 64-bit words (Zobrist hashing: order-free, no sorting);
+// the sum of the vertex indices guards against the ~2^-64 chance of a
+// collision.
+struct RidgeEntry {
+  std::uint64_t key = 0;
+  int stamp = -1;  // empty unless == the current insertion's stamp: no clearing
+  int check = 0;
+  int facet = -1;  // -1 once paired
+  int slot = 0;
 };
+
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
 
 // Per-thread reusable storage: no allocation once warmed up.
 struct Workspace {
@@ -68,8 +83,11 @@ struct Workspace {
   std::vector<int> stack;
   std::vector<int> visible;
   std::vector<std::pair<int, int>> horizon;  // (visible facet, slot of its invisible neighbour)
-  std::vector<int> created;
-  std::vector<RidgeKey> ridges;
+  std::vector<double> offsets;  // offsets[f] of live facets, +inf for free slots: a flat array to scan
+  std::vector<RidgeEntry> table;
+  int table_stamp = 0;
+  std::vector<double> residuals;  // initial simplex: Gram-Schmidt residuals, 6 per point
+  std::vector<std::uint64_t> zobrist;  // one random word per input column
   std::vector<char> used;
 };
 
@@ -91,7 +109,7 @@ class IncrementalHull {
   const double* point(int k) const { return p_ + static_cast<std::ptrdiff_t>(k) * kDim; }
   bool initial_simplex();
   bool fit_plane(Facet& f) const;  // QR through the six vertices, oriented by interior_
-  bool plane_ok(const Facet& f) const;
+  bool finish_plane(Facet& f) const;  // offset from a candidate normal, checked; QR when off
   int new_facet();
   bool add_point(int k, int start_facet, int mark);
 
@@ -105,8 +123,9 @@ class IncrementalHull {
 
 bool IncrementalHull::initial_simplex() {
   // Greedy: the point farthest from the centroid, then repeatedly the point
-  // farthest from the affine span of those chosen (Gram-Schmidt residuals),
-  // like qhull's initial simplex; well-conditioned and decides affine rank.
+  // farthest from the affine span of those chosen (Gram-Schmidt residuals,
+  // updated by one projection per step), like qhull's initial simplex:
+  // well-conditioned, and it decides the affine rank.
   Vec6 centroid{};
   for (int k = 0; k < count_; ++k)
     for (int i = 0; i < kDim; ++i) centroid[i] += point(k)[i];
@@ -120,40 +139,57 @@ bool IncrementalHull::initial_simplex() {
   }
   std::array<int, kDim + 1> chosen{};
   chosen[0] = first;
-  std::array<Vec6, kDim> basis{};
-  double spread = 0.0;
+  auto& residual = ws_.residuals;
+  residual.resize(static_cast<std::size_t>(count_) * kDim);
+  for (int k = 0; k < count_; ++k)
+    for (int i = 0; i < kDim; ++i) residual[static_cast<std::size_t>(k) * kDim + i] = point(k)[i] - point(first)[i];
+  double spread2 = 0.0;
   for (int s = 0; s < kDim; ++s) {
     int arg = -1;
-    double far = -1.0;
+    double far2 = -1.0;
     for (int k = 0; k < count_; ++k) {
-      Vec6 r;
-      for (int i = 0; i < kDim; ++i) r[i] = point(k)[i] - point(first)[i];
-      for (int b = 0; b < s; ++b) {
-        const double c = dot(r.data(), basis[b].data());
-        for (int i = 0; i < kDim; ++i) r[i] -= c * basis[b][i];
-      }
-      const double len = std::sqrt(dot(r.data(), r.data()));
-      if (len > far) far = len, arg = k;
+      const double* r = &residual[static_cast<std::size_t>(k) * kDim];
+      const double len2 = dot(r, r);
+      if (len2 > far2) far2 = len2, arg = k;
     }
-    if (s == 0) spread = far;
-    // Same relative threshold as wrench_rank's 1e-9.
-    if (!(far > 1e-9 * spread) || !(spread > 0.0)) return false;
-    Vec6 r;
-    for (int i = 0; i < kDim; ++i) r[i] = point(arg)[i] - point(first)[i];
-    for (int b = 0; b < s; ++b) {
-      const double c = dot(r.data(), basis[b].data());
-      for (int i = 0; i < kDim; ++i) r[i] -= c * basis[b][i];
-    }
-    const double len = std::sqrt(dot(r.data(), r.data()));
-    for (int i = 0; i < kDim; ++i) basis[s][i] = r[i] / len;
+    if (s == 0) spread2 = far2;
+    // Same relative threshold as wrench_rank's 1e-9 (on lengths).
+    if (!(spread2 > 0.0) || !(far2 > 1e-18 * spread2)) return false;
     chosen[s + 1] = arg;
+    Vec6 b;
+    const double inv = 1.0 / std::sqrt(far2);
+    for (int i = 0; i < kDim; ++i) b[i] = residual[static_cast<std::size_t>(arg) * kDim + i] * inv;
+    for (int k = 0; k < count_; ++k) {
+      double* r = &residual[static_cast<std::size_t>(k) * kDim];
+      const double c = dot(r, b.data());
+      for (int i = 0; i < kDim; ++i) r[i] -= c * b[i];
+    }
   }
   interior_.fill(0.0);
   for (int v : chosen)
     for (int i = 0; i < kDim; ++i) interior_[i] += point(v)[i] / (kDim + 1);
 
+  // Facet planes from the barycentric coordinates: with M = [v_j - v_0],
+  // lambda = M^-1 (x - v_0); the facet opposite v_j (j >= 1) is lambda_j = 0
+  // with outward normal -row_j(M^-1), the one opposite v_0 is sum lambda = 1.
+  Eigen::Matrix<double, kDim, kDim> m;
+  for (int j = 1; j <= kDim; ++j)
+    for (int i = 0; i < kDim; ++i) m(i, j - 1) = point(chosen[j])[i] - point(chosen[0])[i];
+  const Eigen::Matrix<double, kDim, kDim> m_inverse = m.partialPivLu().inverse();
+  std::array<Vec6, kDim + 1> normals;
+  for (int i = 0; i < kDim; ++i) {
+    normals[0][i] = m_inverse.col(i).sum();
+    for (int j = 1; j <= kDim; ++j) normals[j][i] = -m_inverse(j - 1, i);
+  }
+
   ws_.facets.clear();
+  ws_.offsets.clear();
   ws_.free_slots.clear();
+  if (ws_.zobrist.size() < static_cast<std::size_t>(count_)) {
+    const std::size_t old = ws_.zobrist.size();
+    ws_.zobrist.resize(static_cast<std::size_t>(count_));
+    for (std::size_t v = old; v < ws_.zobrist.size(); ++v) ws_.zobrist[v] = splitmix64(v) | 1u;
+  }
   for (int f = 0; f <= kDim; ++f) {  // facet f omits simplex vertex f
     Facet facet;
     int slot = 0;
@@ -163,8 +199,12 @@ bool IncrementalHull::initial_simplex() {
       facet.neighbour[slot] = j;  // across the ridge without vertex j: the facet omitting j
       ++slot;
     }
-    if (!fit_plane(facet)) return false;
+    double len2 = 0.0;
+    for (int i = 0; i < kDim; ++i) len2 += normals[f][i] * normals[f][i];
+    for (int i = 0; i < kDim; ++i) facet.normal[i] = normals[f][i] / std::sqrt(len2);
+    if (!finish_plane(facet)) return false;
     ws_.facets.push_back(facet);
+    ws_.offsets.push_back(facet.offset);
   }
   facets_built_ = kDim + 1;
   ws_.used.assign(static_cast<std::size_t>(count_), 0);
@@ -192,10 +232,20 @@ bool IncrementalHull::fit_plane(Facet& f) const {
   return std::isfinite(offset) && depth > plane_tolerance_;
 }
 
-bool IncrementalHull::plane_ok(const Facet& f) const {
-  for (int j = 0; j < kDim; ++j)
-    if (std::abs(dot(f.normal.data(), point(f.vertex[j])) - f.offset) > plane_tolerance_) return false;
-  return f.offset - dot(f.normal.data(), interior_.data()) > plane_tolerance_;
+
+// Sets the offset for a candidate unit normal as the mean height of the six
+// vertices, and keeps it only if every vertex is within plane_tolerance_ of
+// the plane and the interior point is clearly inside; else fits by QR.
+bool IncrementalHull::finish_plane(Facet& f) const {
+  std::array<double, kDim> heights;
+  double mean = 0.0;
+  for (int j = 0; j < kDim; ++j) mean += heights[j] = dot(f.normal.data(), point(f.vertex[j]));
+  mean /= kDim;
+  double drift = 0.0;
+  for (int j = 0; j < kDim; ++j) drift = std::max(drift, std::abs(heights[j] - mean));
+  f.offset = mean;
+  if (drift <= plane_tolerance_ && mean - dot(f.normal.data(), interior_.data()) > plane_tolerance_) return true;
+  return fit_plane(f);
 }
 
 int IncrementalHull::new_facet() {
@@ -203,10 +253,11 @@ int IncrementalHull::new_facet() {
   if (!ws_.free_slots.empty()) {
     const int id = ws_.free_slots.back();
     ws_.free_slots.pop_back();
-    ws_.facets[static_cast<std::size_t>(id)] = Facet{};
+    ws_.facets[static_cast<std::size_t>(id)].alive = true;
     return id;
   }
   ws_.facets.emplace_back();
+  ws_.offsets.push_back(0.0);
   return static_cast<int>(ws_.facets.size()) - 1;
 }
 
@@ -243,20 +294,24 @@ bool IncrementalHull::add_point(int k, int start, int mark) {
   if (ws_.horizon.empty()) return false;
 
   // Cone every horizon ridge to p.
-  ws_.created.clear();
-  ws_.ridges.clear();
+  std::size_t table_size = 16;
+  while (table_size < 10 * ws_.horizon.size()) table_size *= 2;  // load <= 1/2 for 5 entries per facet
+  if (ws_.table.size() < table_size) ws_.table.resize(table_size);
+  table_size = ws_.table.size();  // a power of two: it only ever doubles
+  const std::size_t mask = table_size - 1;
+  const int stamp = ++ws_.table_stamp;
+  int open_ridges = 0;
   for (const auto& [f, s] : ws_.horizon) {
     const int id = new_facet();  // may reallocate: index, never hold references across it
     Facet& nf = facets[static_cast<std::size_t>(id)];
     const Facet& old = facets[static_cast<std::size_t>(f)];
     const int kept = old.neighbour[s];
-    const Facet& nb = facets[static_cast<std::size_t>(kept)];
+    Facet& nb = facets[static_cast<std::size_t>(kept)];
     nf.vertex = old.vertex;
     nf.vertex[s] = k;
-    nf.neighbour.fill(-1);
     nf.neighbour[s] = kept;
     nf.visible_mark = nf.tested_mark = -1;
-    // Pencil of hyperplanes through the ridge.
+    // Pencil of hyperplanes through the ridge: n' ~ h_F n_N - h_N n_F.
     const double h_old = dot(old.normal.data(), p) - old.offset;
     const double h_kept = dot(nb.normal.data(), p) - nb.offset;
     double len2 = 0.0;
@@ -265,47 +320,49 @@ bool IncrementalHull::add_point(int k, int start, int mark) {
       len2 += nf.normal[i] * nf.normal[i];
     }
     const double inv = 1.0 / std::sqrt(len2);
-    double offset = 0.0;
     for (int i = 0; i < kDim; ++i) nf.normal[i] *= inv;
-    for (int j = 0; j < kDim; ++j) offset += dot(nf.normal.data(), point(nf.vertex[j]));
-    nf.offset = offset / kDim;
-    if (!(len2 > 0.0) || !plane_ok(nf)) {
-      if (!fit_plane(nf)) return false;
-    }
+    // Checked against the six vertices; recomputed by QR when round-off drifted.
+    if (!finish_plane(nf)) return false;
+    ws_.offsets[static_cast<std::size_t>(id)] = nf.offset;
     // Re-link the kept neighbour from the removed facet to the new one.
-    Facet& kept_facet = facets[static_cast<std::size_t>(kept)];
     bool linked = false;
     for (int t = 0; t < kDim; ++t)
-      if (kept_facet.neighbour[t] == f) kept_facet.neighbour[t] = id, linked = true;
+      if (nb.neighbour[t] == f) nb.neighbour[t] = id, linked = true;
     if (!linked) return false;
-    ws_.created.push_back(id);
-    // The other five ridges of the new facet all contain p; key each by its
-    // four horizon vertices (sorted, 16 bits each) to pair new facets.
+    // The other five ridges of the new facet all contain p: key each by its
+    // four horizon vertices and pair it with the new facet that shares it.
+    std::uint64_t ridge_key = 0;
+    int ridge_check = 0;
+    for (int j = 0; j < kDim; ++j)
+      if (j != s) ridge_key ^= ws_.zobrist[static_cast<std::size_t>(nf.vertex[j])], ridge_check += nf.vertex[j];
     for (int u = 0; u < kDim; ++u) {
       if (u == s) continue;
-      std::array<int, 4> key4{};
-      int n = 0;
-      for (int j = 0; j < kDim; ++j)
-        if (j != u && j != s) key4[n++] = nf.vertex[j];
-      std::sort(key4.begin(), key4.end());
-      std::uint64_t key = 0;
-      for (int v : key4) key = (key << 16) | static_cast<std::uint64_t>(v);
-      ws_.ridges.push_back({key, id, u});
+      const std::uint64_t key = ridge_key ^ ws_.zobrist[static_cast<std::size_t>(nf.vertex[u])];
+      const int check = ridge_check - nf.vertex[u];
+      std::size_t h = static_cast<std::size_t>(key >> 20) & mask;  // key is already random
+      while (true) {
+        RidgeEntry& e = ws_.table[h];
+        if (e.stamp != stamp) {
+          e = {key, stamp, check, id, u};
+          ++open_ridges;
+          break;
+        }
+        if (e.key == key && e.check == check) {
+          if (e.facet < 0) return false;  // a third facet on one ridge: not a closed horizon
+          nf.neighbour[u] = e.facet;
+          facets[static_cast<std::size_t>(e.facet)].neighbour[e.slot] = id;
+          e.facet = -1;
+          --open_ridges;
+          break;
+        }
+        h = (h + 1) & mask;
+      }
     }
   }
-  std::sort(ws_.ridges.begin(), ws_.ridges.end(),
-            [](const RidgeKey& a, const RidgeKey& b) { return a.key < b.key; });
-  for (std::size_t i = 0; i < ws_.ridges.size(); i += 2) {
-    // A closed horizon pairs every ridge exactly twice.
-    if (i + 1 >= ws_.ridges.size() || ws_.ridges[i].key != ws_.ridges[i + 1].key) return false;
-    if (i + 2 < ws_.ridges.size() && ws_.ridges[i + 2].key == ws_.ridges[i].key) return false;
-    const RidgeKey& a = ws_.ridges[i];
-    const RidgeKey& b = ws_.ridges[i + 1];
-    facets[static_cast<std::size_t>(a.facet)].neighbour[a.slot] = b.facet;
-    facets[static_cast<std::size_t>(b.facet)].neighbour[b.slot] = a.facet;
-  }
+  if (open_ridges != 0) return false;  // a ridge without its partner
   for (const int f : ws_.visible) {
     facets[static_cast<std::size_t>(f)].alive = false;
+    ws_.offsets[static_cast<std::size_t>(f)] = std::numeric_limits<double>::infinity();
     ws_.free_slots.push_back(f);
   }
   return true;
@@ -315,10 +372,18 @@ Outcome IncrementalHull::run(EpsilonResult& result) {
   if (!initial_simplex()) return Outcome::RankDeficient;
   auto& facets = ws_.facets;
   for (int iteration = 0; iteration <= count_; ++iteration) {
-    int nearest = -1;
-    double d = std::numeric_limits<double>::infinity();
-    for (std::size_t f = 0; f < facets.size(); ++f)
-      if (facets[f].alive && facets[f].offset < d) d = facets[f].offset, nearest = static_cast<int>(f);
+    // Nearest facet: a flat scan of the offsets (free slots hold +inf).
+    const double* offsets = ws_.offsets.data();
+    const std::size_t slots = ws_.offsets.size();
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    double lanes[4] = {inf, inf, inf, inf};  // four independent minima
+    std::size_t f = 0;
+    for (; f + 4 <= slots; f += 4)
+      for (int l = 0; l < 4; ++l) lanes[l] = offsets[f + l] < lanes[l] ? offsets[f + l] : lanes[l];
+    for (; f < slots; ++f) lanes[0] = offsets[f] < lanes[0] ? offsets[f] : lanes[0];
+    const double d = std::min(std::min(lanes[0], lanes[1]), std::min(lanes[2], lanes[3]));
+    int nearest = 0;
+    while (offsets[nearest] != d) ++nearest;
     const Facet& near_facet = facets[static_cast<std::size_t>(nearest)];
     int support = 0;
     double h = -std::numeric_limits<double>::infinity();

@@ -245,9 +245,9 @@ TEST(EpsilonAgreement, FastMatchesQhullOnThousandsOfRandomGrasps) {
   for (int trial = 0; trial < 2000; ++trial) {
     int n = contacts(rng);
     int m = edge_counts[edge_index(rng)];
-    // qhull's hull grows like K^3 in 6-D: keep K = n m <= 96 for the bulk,
-    // and every 200th grasp as large as 10 x 32.
-    while (trial % 200 != 0 && n * m > 96) m = edge_counts[std::max(0, edge_index(rng) - 4)], n = contacts(rng);
+    // qhull's hull grows like K^3 in 6-D: keep K = n m <= 64 for the bulk
+    // and <= 160 (10 x 16) for every 250th grasp.
+    while (n * m > (trial % 250 == 0 ? 160 : 64)) m = edge_counts[edge_index(rng)], n = contacts(rng);
     const WrenchMatrix w = wrenches(random_grasp(rng, n), m);
     const EpsilonResult q = epsilon_l1_qhull(w);
     const EpsilonResult f = epsilon_l1_fast(w);

@@ -32,6 +32,20 @@ void check_options(const RepairOptions& o) {
     fail("max_self_intersection_area_fraction", o.max_self_intersection_area_fraction, "finite and >= 0");
 }
 
+// CGAL reports failures it cannot recover from (a violated precondition on
+// odd geometry) by exceptions; say which stage failed instead of letting an
+// anonymous exception escape.
+template <class F>
+auto cgal_stage(const char* stage, F&& f) {
+  try {
+    return f();
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(std::string("repair_mesh: CGAL failed during ") + stage + ": " + e.what());
+  }
+}
+
 template <class T>
 void note_if(RepairReport& r, T count, const std::string& text) {
   if (count > 0) r.notes.push_back(std::to_string(count) + " " + text);
@@ -106,7 +120,8 @@ RepairedMesh repair_mesh(const TriangleMesh& input, const RepairOptions& options
   if (d.boundary_edges > 0) {
     r.holes = boundary_loops(clean.mesh).size();
     if (options.fill_holes) {
-      const HoleFilling filled = fill_small_holes(clean.mesh, options.max_hole_fraction * diagonal);
+      const HoleFilling filled =
+          cgal_stage("hole filling", [&] { return fill_small_holes(clean.mesh, options.max_hole_fraction * diagonal); });
       r.holes_filled = filled.filled;
       r.hole_faces_added = filled.faces_added;
       note_if(r, r.holes_filled, "holes filled with " + std::to_string(r.hole_faces_added) + " triangles");
@@ -124,7 +139,7 @@ RepairedMesh repair_mesh(const TriangleMesh& input, const RepairOptions& options
     mesh = clean.mesh;
     closed = true;
   } else {
-    OrientedMesh oriented = orient_soup(clean.mesh);
+    OrientedMesh oriented = cgal_stage("orientation", [&] { return orient_soup(clean.mesh); });
     r.vertices_split_to_orient = oriented.vertices_split;
     r.faces_flipped_for_consistency = oriented.faces_flipped;
     r.stitched_edges = oriented.stitched_edges;
@@ -148,7 +163,7 @@ RepairedMesh repair_mesh(const TriangleMesh& input, const RepairOptions& options
         r.faces_reversed_to_bound_volume = mesh.num_triangles();
       }
     } else {
-      r.faces_reversed_to_bound_volume = orient_to_bound_volume(mesh);
+      r.faces_reversed_to_bound_volume = cgal_stage("orient_to_bound_a_volume", [&] { return orient_to_bound_volume(mesh); });
     }
     r.orientation_reversed = r.faces_reversed_to_bound_volume > 0;
     note_if(r, r.faces_reversed_to_bound_volume, "faces reversed to bound a volume (mesh or shell was inward)");
@@ -156,7 +171,7 @@ RepairedMesh repair_mesh(const TriangleMesh& input, const RepairOptions& options
 
   // 4. self-intersections.
   if (options.check_self_intersections) {
-    const SelfIntersections si = count_self_intersections(mesh);
+    const SelfIntersections si = cgal_stage("self-intersection count", [&] { return count_self_intersections(mesh); });
     r.self_intersections_checked = true;
     r.self_intersections = si.intersecting_pairs;
     r.self_intersections_between_components = si.between_components;
@@ -183,7 +198,7 @@ RepairedMesh repair_mesh(const TriangleMesh& input, const RepairOptions& options
   if (wrap) {
     r.wrap_alpha = options.wrap_alpha * diagonal;
     r.wrap_offset = options.wrap_offset * diagonal;
-    TriangleMesh envelope = alpha_wrap(clean.mesh, r.wrap_alpha, r.wrap_offset);
+    TriangleMesh envelope = cgal_stage("alpha wrap", [&] { return alpha_wrap(clean.mesh, r.wrap_alpha, r.wrap_offset); });
     const SoupDiagnostics wd = diagnose_soup(envelope);
     if (envelope.empty() || wd.boundary_edges > 0 || wd.non_manifold_edges > 0)
       throw InputError("repair_mesh: the alpha-wrap envelope is not closed (alpha " + std::to_string(r.wrap_alpha) +

@@ -242,8 +242,9 @@ TEST_F(ImportTest, NonFiniteCoordinatesAreRefused) {
 }
 
 TEST_F(ImportTest, OutOfRangeIndicesAreRefused) {
-  expect_input_error_naming(write("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n"), "");
-  expect_input_error_naming(write("bad.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n"), "");
+  expect_input_error_naming(write("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n"), "out of range");
+  // assimp's OFF reader only logs this and clamps the index: caught from its log.
+  expect_input_error_naming(write("bad.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n"), "out of range");
 }
 
 TEST_F(ImportTest, OpenInventorIsRefusedWithAHint) {

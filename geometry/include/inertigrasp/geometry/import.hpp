@@ -21,7 +21,9 @@
 // no triangles, non-finite coordinates, invalid scale. Open Inventor (.iv)
 // files are recognised and refused with a hint to convert them (assimp 5.2
 // has no Inventor reader). Some assimp readers do not fail on bad indices but
-// log an error and clamp them; such logged errors are caught and refused too.
+// log an error and clamp them; such logged errors are caught and refused too
+// (through a silent assimp logger installed once, unless the application has
+// its own). Nothing is printed. Safe to call from several threads at once.
 #pragma once
 
 #include <inertigrasp/geometry/triangle_mesh.hpp>

@@ -144,6 +144,57 @@ std::string two_mesh_dae() {
          "<scene><instance_visual_scene url=\"#Scene\"/></scene>\n</COLLADA>\n";
 }
 
+std::string base64(const std::string& bytes) {
+  static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  std::size_t i = 0;
+  for (; i + 2 < bytes.size(); i += 3) {
+    const unsigned n = (static_cast<unsigned char>(bytes[i]) << 16) | (static_cast<unsigned char>(bytes[i + 1]) << 8) |
+                       static_cast<unsigned char>(bytes[i + 2]);
+    for (int k = 3; k >= 0; --k) out += table[(n >> (6 * k)) & 63];
+  }
+  if (i + 1 == bytes.size()) {
+    const unsigned n = static_cast<unsigned char>(bytes[i]) << 16;
+    out += table[(n >> 18) & 63];
+    out += table[(n >> 12) & 63];
+    out += "==";
+  } else if (i + 2 == bytes.size()) {
+    const unsigned n = (static_cast<unsigned char>(bytes[i]) << 16) | (static_cast<unsigned char>(bytes[i + 1]) << 8);
+    out += table[(n >> 18) & 63];
+    out += table[(n >> 12) & 63];
+    out += table[(n >> 6) & 63];
+    out += '=';
+  }
+  return out;
+}
+
+// The same two-tetrahedron scene as glTF 2.0 with an embedded buffer; node A
+// is also rotated by 90 degrees about z (glTF applies T * R * S), so tetA
+// lands in x in [9, 10], y in [0, 1].
+std::string two_mesh_gltf() {
+  std::string buffer;
+  for (const auto& v : kTetVertices)
+    for (double c : v) {
+      const float f = static_cast<float>(c);
+      buffer.append(reinterpret_cast<const char*>(&f), sizeof f);
+    }
+  for (const auto& face : kTetFaces)
+    for (int k : face) {
+      const std::uint16_t i = static_cast<std::uint16_t>(k);
+      buffer.append(reinterpret_cast<const char*>(&i), sizeof i);
+    }
+  const std::string primitive = R"({"primitives":[{"attributes":{"POSITION":0},"indices":1,"mode":4}]})";
+  return std::string(R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0,1]}],)") +
+         R"("nodes":[{"mesh":0,"translation":[10,0,0],"rotation":[0,0,0.70710678,0.70710678]},)" +
+         R"({"scale":[2,2,2],"children":[2]},{"mesh":1,"translation":[0,0,-3]}],)" +
+         R"("meshes":[)" + primitive + "," + primitive + "]," +
+         R"("accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3","min":[0,0,0],"max":[1,1,1]},)" +
+         R"({"bufferView":1,"componentType":5123,"count":12,"type":"SCALAR"}],)" +
+         R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":48,"target":34962},)" +
+         R"({"buffer":0,"byteOffset":48,"byteLength":24,"target":34963}],)" +
+         R"("buffers":[{"byteLength":72,"uri":"data:application/octet-stream;base64,)" + base64(buffer) + R"("}]})";
+}
+
 void expect_input_error_naming(const fs::path& path, const std::string& fragment) {
   try {
     (void)ig::import_mesh(path);
@@ -200,6 +251,19 @@ TEST_F(ImportTest, ColladaSceneMergesMeshesWithNestedNodeTransforms) {
   EXPECT_NEAR(box.max.z(), 1.0, 1e-6);
   // Two disjoint closed pieces: volume 1/6 + 8/6, whatever the centre.
   EXPECT_NEAR(ig::signed_volume(in.mesh), 1.5, 1e-6);
+}
+
+TEST_F(ImportTest, GltfSceneMergesMeshesWithNodeTransforms) {
+  const ig::ImportedMesh in = ig::import_mesh_detailed(write("scene.gltf", two_mesh_gltf()));
+  EXPECT_EQ(in.source_meshes, 2u);
+  ASSERT_EQ(in.mesh.num_triangles(), 8u);
+  const ig::Box3 box = ig::bounding_box(in.mesh);
+  EXPECT_NEAR(box.min.x(), 0.0, 1e-6);
+  EXPECT_NEAR(box.max.x(), 10.0, 1e-6);
+  EXPECT_NEAR(box.max.y(), 2.0, 1e-6);  // tetB, scaled by 2
+  EXPECT_NEAR(box.min.z(), -6.0, 1e-6);
+  EXPECT_NEAR(box.max.z(), 1.0, 1e-6);
+  EXPECT_NEAR(ig::signed_volume(in.mesh), 1.5, 1e-6);  // rotation keeps the orientation
 }
 
 TEST_F(ImportTest, ScaleMultipliesCoordinates) {

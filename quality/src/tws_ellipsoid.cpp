@@ -3,9 +3,12 @@
 #include "metric_support.hpp"
 
 #include <inertigrasp/geometry/error.hpp>
+#include <inertigrasp/quality/epsilon.hpp>
 #include <inertigrasp/quality/tws_ellipsoid.hpp>
 #include <inertigrasp/wrench/torque_scale.hpp>
 #include <inertigrasp/wrench/wrench_hull.hpp>
+
+#include <Eigen/Eigenvalues>
 
 #include <cmath>
 #include <limits>
@@ -71,6 +74,23 @@ void compute_tws(std::span<const wrench::Contact> contacts, const QualityOptions
   }
   if (!M.allFinite()) {
     set_status(result, QualityStatus::DegenerateInput, "the object wrench second moment is not finite");
+    return;
+  }
+  // Well-conditioned M (a solid with some torque spread): k* is Q1 of the
+  // whitened wrenches M^(-1/2) w_ij, by the fast support-point epsilon. A
+  // (nearly) singular M (sphere-like objects: no torque from surface pushes)
+  // has no inverse square root: take min_f b_f / sqrt(a_f^T M a_f) over qhull's facets.
+  const Eigen::SelfAdjointEigenSolver<WrenchMoment> eigen(M);
+  const auto& lambda = eigen.eigenvalues();  // ascending
+  if (lambda(5) > 0.0 && lambda(0) > 1e-9 * lambda(5)) {
+    const EpsilonResult whitened = epsilon_l1_fast(eigen.operatorInverseSqrt() * set->wrenches);
+    switch (whitened.status) {
+      case EpsilonStatus::Ok: result.value = whitened.value; break;
+      case EpsilonStatus::RankDeficient:
+        set_status(result, QualityStatus::DegenerateInput, "the wrenches span no 6-D volume: " + whitened.reason);
+        break;
+      case EpsilonStatus::Failed: set_status(result, QualityStatus::Failed, whitened.reason); break;
+    }
     return;
   }
   const wrench::WrenchHull hull = wrench::wrench_hull_qhull(set->wrenches);

@@ -89,6 +89,9 @@ TEST(TwsEllipsoid, EqualsQ1OfTheWhitenedWrenches) {
     const EpsilonResult whitened = epsilon_l1_qhull(eigen.operatorInverseSqrt() * set.wrenches);
     ASSERT_EQ(whitened.status, EpsilonStatus::Ok);
     EXPECT_NEAR(r.value, whitened.value, 1e-9 * whitened.value) << "rho " << rho;
+    // And the facet formula on the unwhitened hull (the singular-M route).
+    const auto hull = wrench::wrench_hull_qhull(set.wrenches);
+    EXPECT_NEAR(r.value, tws_ellipsoid_scale(hull.facets, M), 1e-9 * r.value) << "rho " << rho;
   }
 }
 

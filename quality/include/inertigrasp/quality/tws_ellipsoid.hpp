@@ -20,6 +20,10 @@
 // through the centre give no torque, E is flat and facets whose normals have
 // no force part never limit k*). Cube of half-width a about its centre:
 // M = diag(1/3, 1/3, 1/3, 2 a^2 / (9 rho^2) x 3).
+//
+// Computation: when M is well conditioned (smallest eigenvalue > 1e-9 x the
+// largest), k* = epsilon_l1_fast(M^(-1/2) W) (microseconds); otherwise (e.g.
+// a sphere) the formula above over qhull's facets of W1 (milliseconds).
 #pragma once
 
 #include <inertigrasp/geometry/triangle_mesh.hpp>

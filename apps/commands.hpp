@@ -17,4 +17,7 @@ CommandRun add_inspect_command(CLI::App& app);
 /// `inertigrasp evaluate CONTACTS.json`: quality metrics and force-closure tests.
 CommandRun add_evaluate_command(CLI::App& app);
 
+/// `inertigrasp plan MESH`: the planning pipeline.
+CommandRun add_plan_command(CLI::App& app);
+
 }  // namespace inertigrasp::apps

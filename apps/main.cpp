@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   };
   add(inertigrasp::apps::add_inspect_command);
   add(inertigrasp::apps::add_evaluate_command);
+  add(inertigrasp::apps::add_plan_command);
 
   try {
     app.parse(argc, argv);

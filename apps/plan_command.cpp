@@ -1,0 +1,257 @@
+// `inertigrasp plan MESH`: the seed paper's pipeline end to end. Prints the
+// paper's Table I columns and writes the plan as JSON (schema: README.md).
+#include "commands.hpp"
+#include "json_conversions.hpp"
+#include "plan_output.hpp"
+#include "plan_scene.hpp"
+
+#include <inertigrasp/geometry/error.hpp>
+#include <inertigrasp/geometry/grasp_object.hpp>
+#include <inertigrasp/planner/plan.hpp>
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+namespace inertigrasp::apps {
+namespace {
+
+struct PlanArgs {
+  std::string file;
+  double scale = 1.0;
+  std::optional<double> longest_side;
+  std::string gripper = "two-finger-three-contact";
+  std::string generator = "inertia";
+  std::string closure;
+  std::string metric = "epsilon-l1/fast";
+  std::vector<std::string> report_metrics;
+  std::vector<std::string> obstacles;
+  std::vector<std::string> obstacle_poses;
+  std::optional<double> table_height;
+  std::optional<double> mu;
+  int edges = 8;
+  std::string rho = "max-radius";
+  std::size_t grasps = 10;
+  std::uint64_t budget = 0;
+  bool stop_when_found = false;
+  std::uint64_t seed = 0;
+  int threads = 0;
+  std::string json_file;
+  bool refine = false;
+  std::string refine_method = "cobyla";
+  int refine_evaluations = 60;
+  std::size_t refine_grasps = 1;
+  std::string glb_file;
+  std::size_t glb_grasps = 3;
+  std::string png_file;
+  bool quiet = false;
+};
+
+/// "x,y,z[,qw,qx,qy,qz]": a position in metres and a unit quaternion.
+Eigen::Isometry3d parse_pose(const std::string& text) {
+  std::vector<double> v;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    std::size_t used = 0;
+    double x = std::nan("");
+    try {
+      x = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size() || !std::isfinite(x))
+      throw InputError("--obstacle-pose '" + text + "': '" + item + "' is not a finite number");
+    v.push_back(x);
+  }
+  if (v.size() != 3 && v.size() != 7)
+    throw InputError("--obstacle-pose '" + text + "' (accepted: x,y,z or x,y,z,qw,qx,qy,qz)");
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
+  if (v.size() == 7) {
+    const Eigen::Quaterniond q(v[3], v[4], v[5], v[6]);
+    if (std::abs(q.norm() - 1.0) > 1e-6)
+      throw InputError("--obstacle-pose '" + text + "': the quaternion (qw,qx,qy,qz) must have unit length");
+    pose.linear() = q.normalized().toRotationMatrix();
+  }
+  return pose;
+}
+
+planner::Environment environment(const PlanArgs& a) {
+  if (a.obstacle_poses.size() > a.obstacles.size())
+    throw InputError("more --obstacle-pose than --obstacle options");
+  planner::Environment env;
+  for (std::size_t i = 0; i < a.obstacles.size(); ++i) {
+    planner::Obstacle obstacle;
+    obstacle.name = a.obstacles[i];
+    obstacle.mesh = geometry::import_mesh(a.obstacles[i]);
+    if (i < a.obstacle_poses.size()) obstacle.X_OB = parse_pose(a.obstacle_poses[i]);
+    env.obstacles.push_back(std::move(obstacle));
+  }
+  env.table_height = a.table_height;
+  return env;
+}
+
+/// A one-line progress bar, redrawn in place, only for a terminal.
+class ProgressBar {
+ public:
+  ProgressBar() : enabled_(isatty(STDERR_FILENO) != 0), start_(std::chrono::steady_clock::now()) {}
+  void operator()(std::uint64_t done, std::uint64_t total) {
+    if (!enabled_) return;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if (elapsed < 1.0) return;  // short runs stay quiet
+    const int width = 30;
+    const int filled = total ? static_cast<int>(width * done / total) : width;
+    std::fprintf(stderr, "\r[%s%s] %llu/%llu candidates", std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                 std::string(static_cast<std::size_t>(width - filled), ' ').c_str(),
+                 static_cast<unsigned long long>(done), static_cast<unsigned long long>(total));
+    drawn_ = true;
+  }
+  ~ProgressBar() {
+    if (drawn_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  bool enabled_;
+  bool drawn_ = false;
+  std::chrono::steady_clock::time_point start_;
+};
+
+void print_table(const geometry::GraspObject& object, const planner::PlanResult& result, double total_seconds) {
+  const auto& s = result.stats;
+  std::cout << std::left << std::setw(28) << "object" << std::right << std::setw(12) << "total time" << std::setw(10)
+            << "grasps" << std::setw(10) << "quality" << std::setw(10) << "facets" << std::setw(12) << "candidates"
+            << "\n";
+  std::ostringstream quality;
+  if (result.grasps.empty())
+    quality << "-";
+  else
+    quality << std::setprecision(3) << result.grasps.front().score;
+  std::ostringstream time;
+  time << std::fixed << std::setprecision(3) << total_seconds << " s";
+  std::cout << std::left << std::setw(28) << std::filesystem::path(object.name()).filename().string() << std::right
+            << std::setw(12) << time.str() << std::setw(10) << s.force_closure_grasps << std::setw(10)
+            << quality.str() << std::setw(10) << object.mesh().num_triangles() << std::setw(12) << s.candidates
+            << "\n";
+  std::cout << std::fixed << std::setprecision(2) << "planning " << s.planning_seconds * 1e3 << " ms after "
+            << (total_seconds - s.planning_seconds) * 1e3 << " ms preprocessing; rejected: generation "
+            << s.generation_failures << ", reachability " << s.rejected_reachability << ", collision "
+            << s.rejected_collision << ", force closure (" << result.closure << ") " << s.rejected_closure
+            << ", quality " << s.rejected_quality << "; ranked by " << result.metric << "\n";
+  std::cout.unsetf(std::ios::fixed);
+}
+
+int run_plan(const PlanArgs& a) {
+  const auto start = std::chrono::steady_clock::now();
+  geometry::GraspObjectOptions object_options;
+  object_options.import.scale = a.scale;
+  object_options.longest_side = a.longest_side;
+  const auto object = geometry::GraspObject::load(a.file, object_options);
+
+  planner::PlanOptions options;
+  options.generator = a.generator;
+  options.generation.seed = a.seed;
+  options.generation.mu = a.mu;
+  options.budget = a.budget;
+  options.max_grasps = a.grasps;
+  options.stop_when_found = a.stop_when_found;
+  options.closure = a.closure;
+  options.metric = a.metric;
+  options.report_metrics = a.report_metrics;
+  options.cone.edges = a.edges;
+  if (const auto policy = wrench::parse_torque_scale_policy(a.rho)) {
+    options.rho_policy = *policy;
+  } else {
+    std::size_t used = 0;
+    double rho = std::nan("");
+    try {
+      rho = std::stod(a.rho, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != a.rho.size() || used == 0)
+      throw InputError("--rho " + a.rho + " (accepted: a length > 0, max-radius, bbox-median or gyration)");
+    options.rho = rho;
+  }
+  options.threads = a.threads;
+  options.refine.enabled = a.refine;
+  options.refine.method = planner::parse_refine_method(a.refine_method);
+  options.refine.max_evaluations = a.refine_evaluations;
+  options.refine.grasps = a.refine_grasps;
+  ProgressBar progress;
+  options.progress = [&progress](std::uint64_t done, std::uint64_t total) { progress(done, total); };
+
+  const planner::Planner planner(object, planner::gripper_by_name_or_file(a.gripper), environment(a));
+  const planner::PlanResult result = planner.plan(options);
+  const double total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  if (!a.quiet) print_table(*object, result, total_seconds);
+  if (!a.json_file.empty()) {
+    std::ofstream out(a.json_file);
+    if (!out) throw InputError(a.json_file + ": cannot write the JSON output");
+    out << plan_to_json(planner, result, total_seconds).dump(2) << '\n';
+  }
+  if (!a.glb_file.empty() || !a.png_file.empty()) {
+    const std::vector<ScenePart> scene = plan_scene(planner, result, a.glb_file.empty() ? 1 : a.glb_grasps);
+    if (!a.glb_file.empty()) write_plan_glb(scene, a.glb_file);
+    if (!a.png_file.empty()) {
+      // The picture shows the best grasp only.
+      std::vector<ScenePart> best;
+      for (const ScenePart& part : scene)
+        if (part.grasp <= 0) best.push_back(part);
+      write_plan_png(best, result, a.png_file);
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+CommandRun add_plan_command(CLI::App& app) {
+  auto a = std::make_shared<PlanArgs>();
+  CLI::App* cmd = app.add_subcommand("plan", "Plan grasps on a mesh (the seed paper's pipeline)");
+  cmd->add_option("MESH", a->file, "Object mesh file")->required();
+  cmd->add_option("--scale", a->scale, "Multiply the file's coordinates")->check(CLI::PositiveNumber);
+  cmd->add_option("--longest-side", a->longest_side, "Scale so the longest bounding-box side is this (m)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--gripper", a->gripper, "Built-in gripper name or a gripper JSON file");
+  cmd->add_option("--generator", a->generator, "inertia | borst-random | surface-random");
+  cmd->add_option("--closure", a->closure, "Force-closure test id (default: li-geometric or lp-margin)");
+  cmd->add_option("--metric", a->metric, "Ranking metric id");
+  cmd->add_option("--report-metric", a->report_metrics, "Further metric ids to report (repeatable)");
+  cmd->add_option("--obstacle", a->obstacles, "Obstacle mesh file (repeatable)");
+  cmd->add_option("--obstacle-pose", a->obstacle_poses,
+                  "Pose of the matching --obstacle in the object frame: x,y,z[,qw,qx,qy,qz]");
+  cmd->add_option("--table-height", a->table_height, "Support plane z = H in the object frame: no gripper part below");
+  cmd->add_option("--mu", a->mu, "Friction coefficient (default: the gripper's)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--edges", a->edges, "Friction-cone edges m")->check(CLI::Range(3, 4096));
+  cmd->add_option("--rho", a->rho, "Torque scale: max-radius | bbox-median | gyration | a length");
+  cmd->add_option("--grasps", a->grasps, "Grasps to keep, best first (0: all)");
+  cmd->add_option("--budget", a->budget, "Candidates to evaluate at most (0: the generator's default)");
+  cmd->add_flag("--stop-when-found", a->stop_when_found, "Stop at the first --grasps force-closure grasps");
+  cmd->add_option("--seed", a->seed, "Seed of the random generators");
+  cmd->add_option("--threads", a->threads, "Threads (0: all)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--json", a->json_file, "Write the plan as JSON");
+  cmd->add_flag("--refine", a->refine, "Refine the best grasps with NLopt (offset, tilts, roll)");
+  cmd->add_option("--refine-method", a->refine_method, "cobyla | bobyqa | sbplx");
+  cmd->add_option("--refine-evaluations", a->refine_evaluations, "Objective evaluations per refined grasp")
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--refine-grasps", a->refine_grasps, "How many of the best grasps to refine")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--glb", a->glb_file, "Write a glTF binary scene (object, obstacles, best grasps, contacts)");
+  cmd->add_option("--glb-grasps", a->glb_grasps, "Grasps drawn in the GLB scene, best first")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--png", a->png_file, "Write a ray-traced 640x480 picture of the best grasp");
+  cmd->add_flag("--quiet", a->quiet, "Do not print the table");
+  return [a] { return run_plan(*a); };
+}
+
+}  // namespace inertigrasp::apps

@@ -1,0 +1,118 @@
+#include "json_conversions.hpp"
+#include "plan_output.hpp"
+
+#include <Eigen/Geometry>
+
+namespace inertigrasp::apps {
+namespace {
+
+nlohmann::json matrix4(const Eigen::Isometry3d& X) {
+  nlohmann::json rows = nlohmann::json::array();
+  const Eigen::Matrix4d m = X.matrix();
+  for (int r = 0; r < 4; ++r) rows.push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
+  return rows;
+}
+
+nlohmann::json grasp_json(const planner::PlannedGrasp& planned) {
+  const planner::Grasp& g = planned.grasp;
+  nlohmann::json contacts = nlohmann::json::array();
+  for (std::size_t i = 0; i < g.contacts.size(); ++i)
+    contacts.push_back({{"position", to_json(g.contacts[i].position)},
+                        {"normal", to_json(g.contacts[i].normal)},
+                        {"fingertip_center", to_json(g.fingertip_centers[i])},
+                        {"mu", g.contacts[i].mu}});
+  const Eigen::Quaterniond q(g.X_OG.linear());
+  nlohmann::json refinement;  // null unless refined
+  if (const auto& r = planned.refinement)
+    refinement = {{"method", planner::to_string(r->method)},
+                  {"quality_before", r->quality_before},
+                  {"quality_after", r->quality_after},
+                  {"improved", r->improved},
+                  {"evaluations", r->evaluations},
+                  {"infeasible_evaluations", r->infeasible},
+                  {"seconds", r->seconds},
+                  {"generator_frame", r->generator_frame},
+                  {"parameters",
+                   {{"offset", r->best.offset}, {"tilt_x", r->best.tilt_x}, {"tilt_y", r->best.tilt_y},
+                    {"roll", r->best.roll}}},
+                  {"stop_reason", r->stop_reason}};
+  return {{"candidate", planned.candidate},
+          {"score", planned.score},
+          {"X_OG", matrix4(g.X_OG)},
+          {"position", to_json(Eigen::Vector3d(g.X_OG.translation()))},
+          {"quat_wxyz", {q.w(), q.x(), q.y(), q.z()}},
+          {"contacts", contacts},
+          {"metrics", planned.metrics},
+          {"closure", planned.closure},
+          {"refinement", refinement},
+          {"origin",
+           {{"generator", g.origin.generator},
+            {"sample", g.origin.sample},
+            {"axis", g.origin.axis},
+            {"tilt_x", g.origin.tilt_x},
+            {"tilt_y", g.origin.tilt_y},
+            {"roll", g.origin.roll},
+            {"offset", g.origin.offset}}}};
+}
+
+}  // namespace
+
+nlohmann::json plan_to_json(const planner::Planner& planner, const planner::PlanResult& result,
+                            double total_seconds) {
+  const geometry::GraspObject& object = planner.object();
+  const auto& s = result.stats;
+  nlohmann::json grasps = nlohmann::json::array();
+  for (const auto& g : result.grasps) grasps.push_back(grasp_json(g));
+  nlohmann::json failures = nlohmann::json::object();
+  for (const auto& [reason, count] : s.generation_failure_reasons) failures[reason] = count;
+  return {
+      {"object",
+       {{"file", object.name()},
+        {"facets", object.mesh().num_triangles()},
+        {"scale", object.scale()},
+        {"center_of_mass", to_json(object.mass().center_of_mass)},
+        {"principal_axes", to_json(object.mass().principal.axes)},
+        {"principal_moments", to_json(object.mass().principal.moments)},
+        {"mass", object.mass().mass},
+        {"wrapped", object.repair_report().wrapped}}},
+      {"gripper", planner.gripper().name},
+      {"generator", result.generator},
+      {"closure_test", result.closure},
+      {"metric", result.metric},
+      {"metric_higher_is_better", result.higher_is_better},
+      {"conventions",
+       {{"edges", result.conventions.cone.edges},
+        {"cone", wrench::to_string(result.conventions.cone.approximation)},
+        {"rho", result.conventions.rho.value},
+        {"rho_policy", wrench::to_string(result.conventions.rho.policy)},
+        {"normals", "inward"},
+        {"frame", "object (mesh file after scaling), metres"}}},
+      {"grasps", grasps},
+      {"stats",
+       {{"total_seconds", total_seconds},
+        {"planning_seconds", s.planning_seconds},
+        {"setup_seconds", s.setup_seconds},
+        {"refine_seconds", s.refine_seconds},
+        {"refine_evaluations", s.refine_evaluations},
+        {"preprocessing_seconds", object.times().total},
+        {"candidates", s.candidates},
+        {"force_closure_grasps", s.force_closure_grasps},
+        {"first_force_closure_candidate",
+         s.first_force_closure_candidate ? nlohmann::json(*s.first_force_closure_candidate) : nlohmann::json()},
+        {"rejected",
+         {{"generation", s.generation_failures},
+          {"generation_reasons", failures},
+          {"reachability", s.rejected_reachability},
+          {"collision", s.rejected_collision},
+          {"closure", s.rejected_closure},
+          {"quality", s.rejected_quality}}},
+        {"stage_cpu_seconds",
+         {{"generate", s.generate_seconds},
+          {"reachability", s.reachability_seconds},
+          {"collision", s.collision_seconds},
+          {"closure", s.closure_seconds},
+          {"quality", s.quality_seconds}}}}},
+  };
+}
+
+}  // namespace inertigrasp::apps

@@ -6,15 +6,17 @@
 // without self-intersections. Real files rarely are one: CAD exports with
 // duplicated vertices and flipped faces, scans with holes, inward meshes,
 // furniture made of touching or overlapping shells. repair_mesh():
-//   1. welds exactly coincident vertices, drops unreferenced vertices,
-//      faces with a repeated vertex and duplicate faces (same vertex set:
-//      one is kept, or a face and its reversed twin both go when that
-//      leaves fewer open or non-manifold edges, as for the fin that welding
-//      a pinched vertex leaves);
-//   2. counts, on that welded soup: components (faces joined through shared
+//   1. welds exactly coincident vertices (bitwise-equal positions; no
+//      tolerance), drops unreferenced vertices and faces with a repeated
+//      vertex;
+//   2. counts, on that welded soup (duplicate faces still in, so a file's
+//      doubled faces show up): components (faces joined through shared
 //      edges), boundary edges, non-manifold edges (> 2 faces) and vertices
 //      (more than one fan of faces), mis-oriented edges (two faces using an
-//      edge in the same direction), zero-area faces;
+//      edge in the same direction), zero-area faces; then removes duplicate
+//      faces (same vertex set: one is kept, or a face and its reversed twin
+//      both go when that leaves fewer open or non-manifold edges, as for the
+//      fin that welding a pinched vertex leaves);
 //   3. optionally fills small holes (triangulate_hole_polyline on each
 //      simple boundary loop, loops split where the rim touches itself),
 //      orients the soup (CGAL PMP orient_polygon_soup, which splits
@@ -57,7 +59,7 @@ namespace inertigrasp::geometry {
 /// When to replace the repaired mesh by an alpha-wrap envelope.
 enum class WrapPolicy {
   Never,          ///< never wrap
-  WhenNotClosed,  ///< wrap when repair does not give a closed, non-self-intersecting surface
+  WhenNotClosed,  ///< wrap when repair does not give a valid solid (closed, outward, self-intersections harmless)
   Always,         ///< always wrap (e.g. to compare against the repaired volume)
 };
 
@@ -66,8 +68,9 @@ struct RepairOptions {
   /// max_hole_fraction x the mesh's bounding-box diagonal.
   bool fill_holes = false;
   double max_hole_fraction = 0.05;
-  /// Counting self-intersections is the slowest step (about a third of the
-  /// repair time on 100k triangles); without it a closed mesh is trusted.
+  /// Counting self-intersections is the slowest step: on the 97k-triangle
+  /// horse about 0.15 of 0.2 s CPU (import_repair_bench). Without it a
+  /// closed, outward mesh is trusted (overlapping shells go unnoticed).
   bool check_self_intersections = true;
   /// Self-intersections within one component are tolerated when the faces
   /// involved cover at most this fraction of the surface area.
@@ -93,7 +96,7 @@ struct RepairReport {
   std::size_t input_triangles = 0;
   double signed_volume_before = 0.0;  ///< divergence sum about the bbox centre, input as given
 
-  // Soup cleaning (step 1).
+  // Soup cleaning (steps 1 and 2).
   std::size_t merged_vertices = 0;           ///< vertices welded onto an earlier one at the same position
   std::size_t unreferenced_vertices = 0;     ///< vertices no triangle used (removed)
   std::size_t degenerate_faces_removed = 0;  ///< faces with a repeated vertex after welding

@@ -282,6 +282,17 @@ TEST(Repair, CubesTouchingAlongAnEdgeAreAValidSolid) {
   EXPECT_NEAR(r.report.signed_volume_after, 2.0, 1e-13);
 }
 
+TEST(Repair, FarFromTheOriginKeepsItsDigits) {
+  // Welding is exact and the volume is summed about the bbox centre: a cube
+  // 1e6 away, given per-face vertices and inward, repairs to volume 1.
+  ig::TriangleMesh m = unindexed(cube(1.0, Eigen::Vector3d(1e6, -2e6, 3e6)));
+  for (ig::Triangle& t : m.triangles) flip(t);
+  const ig::RepairedMesh r = ig::repair_mesh(m);
+  EXPECT_EQ(r.report.merged_vertices, 28u);
+  EXPECT_TRUE(r.report.orientation_reversed);
+  EXPECT_NEAR(r.report.signed_volume_after, 1.0, 1e-6);
+}
+
 TEST(Repair, AlwaysWrapReplacesEvenAValidMesh) {
   RepairOptions o;
   o.wrap = WrapPolicy::Always;
@@ -499,4 +510,30 @@ TEST(RepairShared, ScanWithHolesIsClosedByHoleFilling) {
   // Filling the base adds a little volume to the open scan's.
   EXPECT_GT(r.report.signed_volume_after, r.report.signed_volume_before);
   EXPECT_LT(r.report.signed_volume_after, 1.1 * r.report.signed_volume_before);
+}
+
+TEST(RepairShared, RepairedAndWrappedMeshesAreFixedPoints) {
+  // Repairing an output again must find nothing: closed, consistently
+  // oriented, outward, no welds, same volume.
+  int checked = 0;
+  for (const char* name : {"boeing.off", "horse_gatech.ply", "wuson.off", "ycb_005_tomato_soup_can_google16k.obj",
+                           "dragon_vrip_res4.ply"}) {
+    const std::filesystem::path path = inertigrasp::test::shared_mesh(name);
+    if (path.empty()) continue;
+    const ig::RepairedMesh once = repair_shared(path);
+    ASSERT_TRUE(once.report.volume_valid) << name;
+    RepairOptions again = never_wrap();
+    const ig::RepairReport twice = ig::repair_mesh(once.mesh, again).report;
+    EXPECT_EQ(twice.merged_vertices, 0u) << name;
+    EXPECT_EQ(twice.boundary_edges, 0u) << name;
+    EXPECT_EQ(twice.non_manifold_edges, 0u) << name;
+    EXPECT_EQ(twice.misoriented_edges, 0u) << name;
+    EXPECT_EQ(twice.duplicate_faces_removed, 0u) << name;
+    EXPECT_FALSE(twice.orientation_reversed) << name;
+    EXPECT_TRUE(twice.volume_valid) << name;
+    EXPECT_NEAR(twice.signed_volume_after, once.report.signed_volume_after, 1e-12 * once.report.signed_volume_after)
+        << name;
+    ++checked;
+  }
+  if (checked == 0) GTEST_SKIP() << "no shared meshes";
 }

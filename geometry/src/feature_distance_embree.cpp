@@ -99,8 +99,10 @@ struct SegmentIndex::Impl {
 
 SegmentIndex::SegmentIndex(std::vector<Segment> segments) : impl_(std::make_unique<Impl>()) {
   for (std::size_t i = 0; i < segments.size(); ++i)
-    if (!segments[i][0].allFinite() || !segments[i][1].allFinite())
-      throw InputError("SegmentIndex: segment " + std::to_string(i) + " has a non-finite end point");
+    for (const Eigen::Vector3d& e : segments[i])
+      if (!e.allFinite() || !(e.cwiseAbs().maxCoeff() < 1e18))
+        throw InputError("SegmentIndex: segment " + std::to_string(i) +
+                         " has an end point that is not finite or beyond 1e18 (Embree's float range)");
   if (segments.size() >= RTC_INVALID_GEOMETRY_ID)
     throw InputError("SegmentIndex: " + std::to_string(segments.size()) + " segments exceed Embree's limit");
   impl_->segments = std::move(segments);
@@ -134,7 +136,8 @@ const std::vector<SegmentIndex::Segment>& SegmentIndex::segments() const { retur
 
 std::optional<SegmentIndex::Nearest> SegmentIndex::nearest(const Eigen::Vector3d& p,
                                                            const std::function<bool(std::size_t)>& accept) const {
-  if (!p.allFinite()) throw InputError("SegmentIndex::nearest: query point has a non-finite coordinate (NaN or inf)");
+  if (!p.allFinite() || !(p.cwiseAbs().maxCoeff() < 1e18))
+    throw InputError("SegmentIndex::nearest: query point must be finite with |coordinates| < 1e18 (Embree's float range)");
   if (impl_->scene == nullptr) return std::nullopt;
   Query q{&impl_->segments, &accept, p, 8.0 * std::numeric_limits<float>::epsilon() * (p.cwiseAbs().maxCoeff() + impl_->max_abs)};
   RTCPointQuery query;

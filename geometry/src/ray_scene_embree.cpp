@@ -64,8 +64,9 @@ bool intersect_plane(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const E
   const Eigen::Vector3d e1 = b - a, e2 = c - a;
   const Eigen::Vector3d pvec = d.cross(e2);
   const double det = e1.dot(pvec);
-  // Scale-free parallel test: |det| = |d| |e1 x e2| |cos|; compare to the scale.
-  if (!(std::abs(det) > 1e-300) || std::abs(det) <= 1e-14 * d.norm() * e1.cross(e2).norm()) return false;
+  // Scale-free parallel test: |det| = |d| |e1 x e2| |cos|; compare to the
+  // scale (also false for a zero-area triangle, where both sides are 0).
+  if (!(std::abs(det) > 1e-14 * d.norm() * e1.cross(e2).norm())) return false;
   const double inv = 1.0 / det;
   const Eigen::Vector3d tvec = o - a;
   out.u = tvec.dot(pvec) * inv;
@@ -121,7 +122,8 @@ Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& p, const Eigen::Vecto
 }
 
 void check_point(const Eigen::Vector3d& p, const char* what) {
-  if (!p.allFinite()) throw InputError(std::string(what) + ": query point has a non-finite coordinate (NaN or inf)");
+  if (!p.allFinite() || !(p.cwiseAbs().maxCoeff() < 1e18))
+    throw InputError(std::string(what) + ": query point must be finite with |coordinates| < 1e18 (Embree's float range)");
 }
 
 float round_down(double x) {
@@ -137,9 +139,9 @@ float round_up(double x) {
 }  // namespace
 
 void validate(const Ray& ray) {
-  if (!ray.origin.allFinite())
-    throw InputError("Ray: origin has a non-finite coordinate (NaN or inf); a finite point is required");
-  if (!ray.direction.allFinite() || !(ray.direction.squaredNorm() > 0.0))
+  if (!ray.origin.allFinite() || !(ray.origin.cwiseAbs().maxCoeff() < 1e18))
+    throw InputError("Ray: origin must be finite with |coordinates| < 1e18 (Embree's float range)");
+  if (!ray.direction.allFinite() || !(ray.direction.cwiseAbs().maxCoeff() > 0.0))
     throw InputError("Ray: direction must be finite and non-zero");
   if (!(ray.tmin >= 0.0) || std::isinf(ray.tmin))
     throw InputError("Ray: tmin = " + std::to_string(ray.tmin) + " must be finite and >= 0");
@@ -169,6 +171,7 @@ struct RayScene::Impl {
 
   std::optional<RayHit> refine(const Ray& ray, std::uint32_t f) const;
   std::optional<RayHit> first_hit(const Ray& ray) const;
+  std::optional<RayHit> first_hit_unit(const Ray& unit_ray) const;  // |direction| = 1, checked
   std::optional<ClosestPoint> closest(const Eigen::Vector3d& p, double max_distance) const;
 };
 
@@ -210,7 +213,7 @@ std::optional<RayHit> RayScene::Impl::refine(const Ray& ray, std::uint32_t f) co
     hit.t = x.t;
     hit.point = ray.origin + x.t * ray.direction;
     hit.normal = unit_normal(mesh, tri);
-    hit.distance = x.t * ray.direction.norm();
+    hit.distance = x.t * ray.direction.stableNorm();
     hit.u = x.u;
     hit.v = x.v;
     return hit;
@@ -251,6 +254,22 @@ std::optional<RayHit> RayScene::Impl::refine(const Ray& ray, std::uint32_t f) co
 
 std::optional<RayHit> RayScene::Impl::first_hit(const Ray& ray) const {
   validate(ray);
+  // Embree and the refinement work on the unit direction, t then being a
+  // length: a tiny or huge double direction would underflow or overflow in
+  // float (and in |d| products). stableNorm does not overflow for 1e200.
+  const double length = ray.direction.stableNorm();
+  Ray unit_ray{ray.origin, ray.direction / length, ray.tmin * length, ray.tmax * length};
+  if (std::isinf(unit_ray.tmin) || unit_ray.tmin > std::numeric_limits<float>::max()) return std::nullopt;
+  if (std::isnan(unit_ray.tmax)) unit_ray.tmax = kInf;  // inf * length
+  std::optional<RayHit> hit = first_hit_unit(unit_ray);
+  if (hit) {
+    hit->distance = hit->t;
+    hit->t = hit->t / length;
+  }
+  return hit;
+}
+
+std::optional<RayHit> RayScene::Impl::first_hit_unit(const Ray& ray) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   float tnear = round_down(ray.tmin);
@@ -322,6 +341,11 @@ std::optional<ClosestPoint> RayScene::Impl::closest(const Eigen::Vector3d& p, do
 
 RayScene::RayScene(TriangleMesh mesh, BuildQuality quality) : impl_(std::make_unique<Impl>()) {
   validate(mesh, "RayScene mesh");
+  for (const Triangle& t : mesh.triangles)
+    for (Index v : t)
+      if (!(mesh.vertices[v].cwiseAbs().maxCoeff() < 1e18))
+        throw InputError("RayScene mesh: vertex " + std::to_string(v) +
+                         " has a coordinate beyond 1e18 (Embree's float range); rescale the mesh");
   if (mesh.triangles.empty()) throw InputError("RayScene mesh: has no triangles; at least one is required");
   if (mesh.triangles.size() >= RTC_INVALID_GEOMETRY_ID)
     throw InputError("RayScene mesh: " + std::to_string(mesh.triangles.size()) + " triangles exceed Embree's limit");

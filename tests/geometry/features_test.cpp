@@ -276,6 +276,7 @@ TEST(Features, RejectsBadInput) {
   EXPECT_THROW(SegmentIndex({SegmentIndex::Segment{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(kInf, 0, 0)}}),
                InputError);
   EXPECT_FALSE(SegmentIndex({}).nearest({0, 0, 0}));
+  EXPECT_THROW((void)f.distance_to_feature_edge({0, 1e20, 0}), InputError);
 }
 
 TEST(Features, DegenerateTriangleDoesNotBreakRegionsOrEdges) {

@@ -128,6 +128,18 @@ TEST(RayScene, BoxHitFromOutsideAndInside) {
   EXPECT_NEAR((hit->normal - Eigen::Vector3d(-1, 0, 0)).norm(), 0.0, 1e-15);
 }
 
+TEST(RayScene, DirectionLengthOnlyScalesT) {
+  // Directions far outside float range must still work: t scales by 1/|d|.
+  const RayScene scene(box_mesh({0, 0, 0}, {1, 1, 1}));
+  for (double length : {1e-60, 1e-3, 1.0, 1e40, 1e200}) {
+    const auto hit = scene.first_hit({{0.5, 0.5, -1.0}, {0, 0, length}, 0.0, 1.5 / length});
+    ASSERT_TRUE(hit) << length;
+    EXPECT_NEAR(hit->t * length, 1.0, 1e-15) << length;
+    EXPECT_NEAR(hit->distance, 1.0, 1e-15) << length;
+    EXPECT_FALSE(scene.first_hit({{0.5, 0.5, -1.0}, {0, 0, length}, 0.0, 0.9 / length})) << length;
+  }
+}
+
 TEST(RayScene, TminTmaxSelectAlongTheRay) {
   const RayScene scene(box_mesh({0, 0, 0}, {1, 1, 1}));
   const Eigen::Vector3d o(0.5, 0.5, -1.0), d(0, 0, 1);
@@ -193,6 +205,9 @@ TEST(RayScene, ContainsOnBoxAndSphere) {
 TEST(RayScene, RejectsBadRaysAndMeshes) {
   const RayScene scene(box_mesh({0, 0, 0}, {1, 1, 1}));
   EXPECT_THROW((void)scene.first_hit({{kNaN, 0, 0}, {1, 0, 0}}), InputError);
+  EXPECT_THROW((void)scene.first_hit({{1e19, 0, 0}, {1, 0, 0}}), InputError);  // beyond float range
+  EXPECT_THROW((void)scene.closest_point({0, -1e30, 0}), InputError);
+  EXPECT_FALSE(scene.first_hit({{0.5, 0.5, -1}, {0, 0, 1}, 1e300}));  // tmin past anything
   EXPECT_THROW((void)scene.first_hit({{0, 0, 0}, {0, 0, 0}}), InputError);
   EXPECT_THROW((void)scene.first_hit({{0, 0, 0}, {kInf, 0, 0}}), InputError);
   EXPECT_THROW((void)scene.first_hit({{0, 0, 0}, {1, 0, 0}, -1.0}), InputError);

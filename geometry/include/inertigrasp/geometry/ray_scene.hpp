@@ -12,7 +12,8 @@
 // agree with the CGAL reference (`AabbReference`, aabb_reference.hpp) to
 // 1e-9: closest points always; rays except where the float ray slips past a
 // silhouette or boundary edge that the double ray grazes within float
-// rounding (2 misses in 540k rays over the 27 importable shared meshes).
+// rounding, or crosses an unwelded seam (3 of 540k rays over the 27
+// importable shared meshes, unrepaired: 2 misses, 1 other triangle).
 // A scene is immutable once built: every const member is safe to call
 // from many threads at once (Model/Data split, STYLE.md).
 //
@@ -26,8 +27,9 @@
 //
 // Bad input: a ray with a non-finite component, a zero or non-finite
 // direction, tmin < 0 or tmax < tmin throws `InputError`, as does a
-// non-finite query point. A mesh with no triangles, an index out of range or
-// a non-finite vertex throws `InputError` at construction. Zero-area
+// non-finite query point; so do coordinates of 1e18 or more (Embree's float
+// range). A mesh with no triangles, an index out of range or a non-finite or
+// out-of-range vertex throws `InputError` at construction. Zero-area
 // triangles are kept (so triangle ids match the mesh) but are never hit.
 #pragma once
 

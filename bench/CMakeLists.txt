@@ -32,6 +32,10 @@ inertigrasp_warnings(collision_bench)
 add_executable(import_repair_bench import_repair_bench.cpp)
 target_link_libraries(import_repair_bench PRIVATE inertigrasp::geometry inertigrasp_test_support benchmark::benchmark)
 inertigrasp_warnings(import_repair_bench)
+# Grasp generators: candidates per second per generator.
+add_executable(generator_bench generator_bench.cpp)
+target_link_libraries(generator_bench PRIVATE inertigrasp::planner inertigrasp_test_support benchmark::benchmark)
+inertigrasp_warnings(generator_bench)
 # Every quality metric: per-grasp time at 3 x 8 and as contacts and edges grow.
 add_executable(metrics_bench metrics_bench.cpp)
 target_include_directories(metrics_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/quality)

@@ -63,7 +63,13 @@ class LpExact final : public ForceClosureTest {
     lp.set_l(k, false);
     lp.set_c(k, -1.0);
 
-    const CGAL::Quadratic_program_solution<CGAL::Gmpzf> solution = CGAL::solve_linear_program(lp, CGAL::Gmpzf());
+    // Pricing: CGAL's default (partial filtered Dantzig) stalls for minutes on
+    // some grasps (e.g. three contacts on one box face: 68 ms to > 200 s
+    // observed); full filtered Dantzig solves the same LPs in about 1 ms.
+    CGAL::Quadratic_program_options solver_options;
+    solver_options.set_pricing_strategy(CGAL::QP_FILTERED_DANTZIG);
+    const CGAL::Quadratic_program_solution<CGAL::Gmpzf> solution =
+        CGAL::solve_linear_program(lp, CGAL::Gmpzf(), solver_options);
     if (solution.is_infeasible())
       return decided(false, std::nullopt, "the origin is not in the affine hull of the primitive wrenches");
     if (!solution.is_optimal()) return undecided(ClosureStatus::Failed, "CGAL LP solver: no optimum (unbounded?)");

@@ -1,0 +1,227 @@
+// Differential tests: random grasps (tests/closure/random_grasps.hpp) through
+// every applicable registered test, with the exact tests as referees
+// (STYLE.md practice 4). Stated boundary margin: a floating test may disagree
+// with lp-exact only when the exact LP's |t*| < 1e-7, i.e. on grasps within
+// 1e-7 (in LP-A units) of the FC boundary. Exact tests must agree exactly.
+#include "random_grasps.hpp"
+
+#include <inertigrasp/closure/force_closure.hpp>
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <map>
+#include <string>
+
+namespace inertigrasp::closure {
+namespace {
+
+constexpr double kBoundaryMargin = 1e-7;
+
+const ForceClosureTest& by_id(std::string_view id) {
+  const ForceClosureTest* test = find_force_closure_test(id);
+  if (test == nullptr) throw std::runtime_error("missing test " + std::string(id));
+  return *test;
+}
+
+struct Tally {
+  int compared = 0, disagreements = 0, fc = 0;
+};
+
+/// Runs `ids` on `count` grasps against lp-exact; hull-qhull only on every
+/// `hull_stride`-th grasp (it costs milliseconds).
+void sweep(std::uint64_t seed, int count, test::RandomGraspOptions grasp_options, const std::vector<std::string>& ids,
+           int hull_stride, std::map<std::string, Tally>& tallies) {
+  test::RandomGraspGenerator generator(seed, grasp_options);
+  const ForceClosureTest& referee = by_id("lp-exact");
+  int referee_fc = 0;
+  for (int g = 0; g < count; ++g) {
+    const test::RandomGrasp grasp = generator.next();
+    const ClosureOptions options = test::RandomGraspGenerator::options_for(grasp);
+    const ClosureResult exact = referee.test(grasp.contacts, options);
+    ASSERT_EQ(exact.status, ClosureStatus::Decided) << "grasp " << g << ": " << exact.reason;
+    referee_fc += exact.force_closure;
+    for (const std::string& id : ids) {
+      if (id == "hull-qhull" && g % hull_stride != 0) continue;
+      const ForceClosureTest& test = by_id(id);
+      if (test.why_not_applicable(grasp.contacts)) continue;
+      const ClosureResult result = test.test(grasp.contacts, options);
+      ASSERT_EQ(result.status, ClosureStatus::Decided) << id << " grasp " << g << ": " << result.reason;
+      Tally& tally = tallies[id];
+      ++tally.compared;
+      tally.fc += result.force_closure;
+      if (result.force_closure != exact.force_closure) {
+        ++tally.disagreements;
+        ASSERT_TRUE(exact.margin.has_value()) << id << " grasp " << g;
+        EXPECT_LT(std::abs(*exact.margin), kBoundaryMargin)
+            << id << " disagrees with lp-exact on grasp " << g << " far from the boundary: exact t* = "
+            << *exact.margin << ", " << id << " says " << result.force_closure << " (" << result.reason << ")";
+      }
+    }
+  }
+  // Both answers must occur, or the sweep proves nothing.
+  EXPECT_GT(referee_fc, count / 10) << "too few FC grasps";
+  EXPECT_LT(referee_fc, count - count / 10) << "too few non-FC grasps";
+  for (const auto& [id, tally] : tallies)
+    ::testing::Test::RecordProperty(id + "_compared_disagreed",
+                                    std::to_string(tally.compared) + "/" + std::to_string(tally.disagreements));
+}
+
+TEST(Differential, HardFingerGraspsAgreeWithTheExactLp) {
+  test::RandomGraspOptions options;  // 3-6 hard contacts, mu in [0.1, 1], tilt up to 0.6 rad
+  std::map<std::string, Tally> tallies;
+  sweep(20261214, 3000, options, {"li-geometric", "lp-margin", "hull-qhull"}, 10, tallies);
+  EXPECT_GE(tallies.at("li-geometric").compared, 500);
+  EXPECT_GE(tallies.at("lp-margin").compared, 3000);
+  EXPECT_GE(tallies.at("hull-qhull").compared, 250);
+}
+
+TEST(Differential, SoftFingerGraspsAgreeWithTheExactLp) {
+  test::RandomGraspOptions options;
+  options.min_contacts = 3;
+  options.max_contacts = 4;
+  options.model = wrench::ContactModel::SoftFinger;
+  options.max_tilt = 0.9;
+  std::map<std::string, Tally> tallies;
+  sweep(7, 600, options, {"lp-margin", "hull-qhull"}, 10, tallies);
+  EXPECT_GE(tallies.at("lp-margin").compared, 600);
+}
+
+TEST(Differential, FrictionlessGraspsAgreeWithTheExactLp) {
+  // Frictionless needs >= 7 contacts; mixed answers appear from about 10.
+  test::RandomGraspOptions options;
+  options.min_contacts = 8;
+  options.max_contacts = 14;
+  options.model = wrench::ContactModel::Frictionless;
+  options.max_tilt = 0.2;
+  test::RandomGraspGenerator generator(99, options);
+  const ForceClosureTest& referee = by_id("lp-exact");
+  const ForceClosureTest& floating = by_id("lp-margin");
+  int fc = 0;
+  for (int g = 0; g < 400; ++g) {
+    const auto grasp = generator.next();
+    const auto o = test::RandomGraspGenerator::options_for(grasp);
+    const ClosureResult exact = referee.test(grasp.contacts, o);
+    const ClosureResult result = floating.test(grasp.contacts, o);
+    ASSERT_EQ(exact.status, ClosureStatus::Decided);
+    ASSERT_EQ(result.status, ClosureStatus::Decided);
+    fc += exact.force_closure;
+    if (result.force_closure != exact.force_closure) {
+      ASSERT_TRUE(exact.margin.has_value());
+      EXPECT_LT(std::abs(*exact.margin), kBoundaryMargin) << "grasp " << g;
+    }
+  }
+  EXPECT_GT(fc, 20);
+  EXPECT_LT(fc, 380);
+}
+
+/// Two soft fingers nearly opposite each other on a sphere, so that the
+/// segment condition goes both ways.
+std::vector<wrench::Contact> near_antipodal_soft_pair(std::mt19937_64& rng) {
+  std::normal_distribution<double> gauss;
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  const auto unit = [&] { return Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng)).normalized(); };
+  const auto turn = [&](const Eigen::Vector3d& v, double max_angle) {
+    return Eigen::Vector3d(Eigen::AngleAxisd(max_angle * uniform(rng), v.cross(unit()).normalized()) * v);
+  };
+  const Eigen::Vector3d u = unit();
+  const Eigen::Vector3d v = turn(-u, 0.5);
+  std::vector<wrench::Contact> contacts;
+  for (const Eigen::Vector3d& p : {u, v}) {
+    wrench::Contact c;
+    c.position = p;
+    c.normal = turn(-p, 0.5);
+    c.mu = 0.1 + 0.9 * uniform(rng);
+    c.model = wrench::ContactModel::SoftFinger;
+    c.torsional_mu = 0.01 + 0.2 * uniform(rng);
+    contacts.push_back(c);
+  }
+  return contacts;
+}
+
+TEST(Differential, NguyenAgreesWithTheExactLpOnSoftPairs) {
+  std::mt19937_64 rng(5);
+  const ForceClosureTest& referee = by_id("lp-exact");
+  const ForceClosureTest& nguyen = by_id("nguyen-antipodal");
+  const ClosureOptions options;
+  int fc = 0;
+  const int count = 2000;
+  for (int g = 0; g < count; ++g) {
+    const auto contacts = near_antipodal_soft_pair(rng);
+    const ClosureResult exact = referee.test(contacts, options);
+    const ClosureResult result = nguyen.test(contacts, options);
+    ASSERT_EQ(exact.status, ClosureStatus::Decided) << exact.reason;
+    ASSERT_EQ(result.status, ClosureStatus::Decided) << result.reason;
+    fc += exact.force_closure;
+    if (result.force_closure != exact.force_closure) {
+      ASSERT_TRUE(exact.margin.has_value());
+      EXPECT_LT(std::abs(*exact.margin), kBoundaryMargin)
+          << "pair " << g << ": exact t* = " << *exact.margin << ", nguyen " << result.force_closure;
+    }
+  }
+  EXPECT_GT(fc, count / 10);
+  EXPECT_LT(fc, count - count / 10);
+}
+
+TEST(Differential, ExactHullAgreesExactlyWithTheExactLp) {
+  test::RandomGraspOptions options;
+  options.min_contacts = options.max_contacts = 3;
+  test::RandomGraspGenerator generator(31, options);
+  const ForceClosureTest& lp = by_id("lp-exact");
+  const ForceClosureTest& hull = by_id("hull-exact");
+  int fc = 0;
+  for (int g = 0; g < 50; ++g) {
+    const auto grasp = generator.next();
+    const auto o = test::RandomGraspGenerator::options_for(grasp);
+    const ClosureResult a = lp.test(grasp.contacts, o);
+    const ClosureResult b = hull.test(grasp.contacts, o);
+    ASSERT_EQ(a.status, ClosureStatus::Decided);
+    ASSERT_EQ(b.status, ClosureStatus::Decided) << b.reason;
+    EXPECT_EQ(a.force_closure, b.force_closure) << "grasp " << g << ": lp t* = " << a.margin.value_or(NAN)
+                                                << ", hull Q1 = " << b.margin.value_or(NAN);
+    fc += a.force_closure;
+  }
+  EXPECT_GT(fc, 5);
+  EXPECT_LT(fc, 45);
+}
+
+TEST(Differential, CoulombLiIsBracketedByInscribedAndCircumscribedCones) {
+  // Inscribed polygon <= true cone <= circumscribed polygon, so
+  // FC(inscribed) => FC(Coulomb) => FC(circumscribed), up to the boundary
+  // margin. m = 16 makes the bracket tight (mu / cos(pi/16) = 1.02 mu), so a
+  // reduction without the cos(beta) factor falls outside it.
+  test::RandomGraspOptions grasp_options;
+  grasp_options.min_contacts = grasp_options.max_contacts = 3;
+  test::RandomGraspGenerator generator(2003, grasp_options);
+  const ForceClosureTest& lp = by_id("lp-exact");
+  const ForceClosureTest& li = by_id("li-geometric-coulomb");
+  int inscribed_fc = 0, circumscribed_only = 0, coulomb_in_gap = 0;
+  for (int g = 0; g < 2000; ++g) {
+    const auto grasp = generator.next();
+    const auto in = test::RandomGraspGenerator::options_for(grasp, 16, wrench::ConeApproximation::Inscribed);
+    const auto out = test::RandomGraspGenerator::options_for(grasp, 16, wrench::ConeApproximation::Circumscribed);
+    const ClosureResult coulomb = li.test(grasp.contacts, in);
+    const ClosureResult inner = lp.test(grasp.contacts, in);
+    const ClosureResult outer = lp.test(grasp.contacts, out);
+    ASSERT_EQ(coulomb.status, ClosureStatus::Decided) << coulomb.reason;
+    inscribed_fc += inner.force_closure;
+    if (inner.force_closure && !coulomb.force_closure) {
+      EXPECT_LT(*inner.margin, kBoundaryMargin) << "grasp " << g << ": inscribed FC but Coulomb not";
+    }
+    if (coulomb.force_closure && !outer.force_closure) {
+      EXPECT_GT(outer.margin.value_or(-1.0), -kBoundaryMargin) << "grasp " << g << ": Coulomb FC but circumscribed not";
+    }
+    if (!inner.force_closure && outer.force_closure) {
+      ++circumscribed_only;
+      coulomb_in_gap += coulomb.force_closure;
+    }
+  }
+  EXPECT_GT(inscribed_fc, 100);
+  EXPECT_GT(circumscribed_only, 5) << "the bracket was never exercised";
+  RecordProperty("gap_grasps_coulomb_fc", std::to_string(circumscribed_only) + "/" + std::to_string(coulomb_in_gap));
+}
+
+}  // namespace
+}  // namespace inertigrasp::closure

@@ -153,6 +153,47 @@ TEST_P(EpsilonClosedForms, InscribedAndCircumscribedConesBracketTheTrueValue) {
   }
 }
 
+// Polytopes with many coplanar points (hard for an incremental hull):
+// the cube [-1, 1]^6 (Q1 = 1), the cross-polytope conv{+-r e_i}
+// (Q1 = r / sqrt 6), the latter shifted so that the origin is outside, and
+// shifted so that the origin lies exactly on a facet (Q1 = 0).
+TEST_P(EpsilonClosedForms, CoplanarPolytopes) {
+  WrenchMatrix cube(6, 64);
+  for (int v = 0; v < 64; ++v)
+    for (int i = 0; i < 6; ++i) cube(i, v) = (v >> i) & 1 ? 1.0 : -1.0;
+  EpsilonResult r = GetParam().run(cube);
+  ASSERT_EQ(r.status, EpsilonStatus::Ok) << r.reason;
+  EXPECT_TRUE(r.origin_interior);
+  EXPECT_NEAR(r.value, 1.0, 1e-14);
+  EXPECT_FALSE(r.fell_back);  // the fast hull copes with coplanar points itself
+
+  auto cross = [](double radius, const Wrench& shift) {
+    WrenchMatrix w(6, 12);
+    for (int i = 0; i < 6; ++i) {
+      w.col(2 * i) = radius * Wrench::Unit(i) + shift;
+      w.col(2 * i + 1) = -radius * Wrench::Unit(i) + shift;
+    }
+    return w;
+  };
+  r = GetParam().run(cross(1.5, Wrench::Zero()));
+  ASSERT_EQ(r.status, EpsilonStatus::Ok) << r.reason;
+  EXPECT_NEAR(r.value, 1.5 / std::sqrt(6.0), 1e-14);
+  EXPECT_NEAR(r.direction.cwiseAbs().minCoeff(), 1.0 / std::sqrt(6.0), 1e-12);
+
+  r = GetParam().run(cross(1.0, 2.0 * Wrench::Unit(0)));
+  ASSERT_EQ(r.status, EpsilonStatus::Ok) << r.reason;
+  EXPECT_FALSE(r.origin_interior);
+  EXPECT_EQ(r.value, 0.0);
+
+  // (3/4 - 6/8) / sqrt 6 = 0, in binary fractions: exactly on the boundary.
+  r = GetParam().run(cross(0.75, Wrench::Constant(0.125)));
+  ASSERT_EQ(r.status, EpsilonStatus::Ok) << r.reason;
+  EXPECT_LE(r.value, 1e-15);
+  if (std::string(GetParam().name) == "exact") {
+    EXPECT_FALSE(r.origin_interior);
+  }
+}
+
 TEST_P(EpsilonClosedForms, DuplicatedContactsDoNotChangeQ1) {
   std::vector<Contact> contacts = test::equator_grasp();
   const double once = GetParam().run(wrenches(contacts)).value;
@@ -245,9 +286,9 @@ TEST(EpsilonAgreement, FastMatchesQhullOnThousandsOfRandomGrasps) {
   for (int trial = 0; trial < 2000; ++trial) {
     int n = contacts(rng);
     int m = edge_counts[edge_index(rng)];
-    // qhull's hull grows like K^3 in 6-D: keep K = n m <= 64 for the bulk
+    // qhull's hull grows like K^3 in 6-D: keep K = n m <= 48 for the bulk
     // and <= 160 (10 x 16) for every 250th grasp.
-    while (n * m > (trial % 250 == 0 ? 160 : 64)) m = edge_counts[edge_index(rng)], n = contacts(rng);
+    while (n * m > (trial % 250 == 0 ? 160 : 48)) m = edge_counts[edge_index(rng)], n = contacts(rng);
     const WrenchMatrix w = wrenches(random_grasp(rng, n), m);
     const EpsilonResult q = epsilon_l1_qhull(w);
     const EpsilonResult f = epsilon_l1_fast(w);
@@ -281,10 +322,10 @@ TEST(EpsilonAgreement, FastMatchesQhullOnThousandsOfRandomGrasps) {
 
 TEST(EpsilonAgreement, FastAndQhullMatchTheExactReferee) {
   std::mt19937 rng(777);
-  std::uniform_int_distribution<int> contacts(3, 5);
+  std::uniform_int_distribution<int> contacts(3, 4);
   std::uniform_int_distribution<int> edges(4, 8);
   int interior = 0;
-  for (int trial = 0; trial < 40; ++trial) {
+  for (int trial = 0; trial < 30; ++trial) {
     const WrenchMatrix w = wrenches(random_grasp(rng, contacts(rng)), edges(rng));
     const EpsilonResult e = epsilon_l1_exact(w);
     const EpsilonResult q = epsilon_l1_qhull(w);

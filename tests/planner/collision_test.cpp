@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "analytic_meshes.hpp"
+#include "shared_meshes.hpp"
 
 namespace inertigrasp::planner {
 namespace {
@@ -377,6 +378,88 @@ TEST(Collision, ConcurrentQueriesMatchSerialOnes) {
       }
     }
   }
+}
+
+// Distance from p to triangle abc (Ericson, Real-Time Collision Detection,
+// 5.1.5: Voronoi regions of the vertices, edges and face), the brute-force
+// reference for the fingertip tests.
+double point_triangle_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                               const Eigen::Vector3d& c) {
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return (p - a).norm();
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return (p - b).norm();
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return (p - (a + d1 / (d1 - d3) * ab)).norm();
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return (p - c).norm();
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return (p - (a + d2 / (d2 - d6) * ac)).norm();
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+    return (p - (b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b))).norm();
+  const double denom = 1.0 / (va + vb + vc);
+  return (p - (a + ab * (vb * denom) + ac * (vc * denom))).norm();
+}
+
+// On a real, non-convex mesh (the decimated bunny, 7k triangles, 12 cm):
+// grasps whose fingertips touch the surface where rays from the centre of
+// mass leave it. Fingertip verdicts of both backends must equal the brute
+// force over all triangles; the Embree covers must include every FCL hit.
+TEST(Collision, BunnyTouchingGraspsAgreeWithBruteForce) {
+  INERTIGRASP_SHARED_MESH_OR_SKIP(path, "bunny_decimated.off");
+  geometry::GraspObjectOptions options;
+  options.longest_side = 0.12;
+  const auto bunny = geometry::GraspObject::load(path, options);
+  const CollisionWorld world(bunny, {});
+  std::mt19937 random(3);
+  std::normal_distribution<double> gauss;
+  const Eigen::Vector3d cm = bunny->mass().center_of_mass;
+  const geometry::TriangleMesh& mesh = bunny->mesh();
+  const double shrunk = kPaper.fingertip_radius - CollisionOptions{}.fingertip_tolerance;
+  int graded = 0, tip_hits = 0, free_grasps = 0;
+  for (int g = 0; g < 150; ++g) {
+    const Eigen::Vector3d x = Eigen::Vector3d(gauss(random), gauss(random), gauss(random)).normalized();
+    const Eigen::Vector3d z = x.unitOrthogonal(), y = z.cross(x);
+    Grasp grasp;
+    grasp.X_OG.linear() << x, y, z;
+    grasp.X_OG.translation() = cm;
+    bool ok = true;
+    const double half = 0.5 * kPaper.finger_spacing;
+    using Ray = std::pair<Eigen::Vector3d, Eigen::Vector3d>;  // origin, direction
+    for (const Ray& ray : {Ray(cm + half * y, -x), Ray(cm - half * y, -x), Ray(cm, x)}) {
+      const auto hit = bunny->rays().first_hit({ray.first, ray.second});
+      if (!hit) {
+        ok = false;
+        break;
+      }
+      grasp.fingertip_centers.push_back(hit->point + kPaper.fingertip_radius * hit->normal);
+    }
+    if (!ok) continue;
+    ++graded;
+    const auto fcl = world.check(kPaper, grasp, all_hits(CollisionBackend::Fcl));
+    const auto embree = world.check(kPaper, grasp, all_hits(CollisionBackend::EmbreeSpheres));
+    free_grasps += fcl.collision_free();
+    for (int i = 0; i < 3; ++i) {
+      double nearest = std::numeric_limits<double>::infinity();
+      for (std::size_t f = 0; f < mesh.num_triangles(); ++f)
+        nearest = std::min(nearest, point_triangle_distance(grasp.fingertip_centers[static_cast<std::size_t>(i)],
+                                                            mesh.corner(f, 0), mesh.corner(f, 1), mesh.corner(f, 2)));
+      if (std::abs(nearest - shrunk) < 1e-9) continue;  // on the boundary: either verdict is right
+      const bool expected = nearest < shrunk;
+      tip_hits += expected;
+      EXPECT_EQ(has_hit(fcl, GripperPartKind::Fingertip, i, CollisionTarget::Object), expected) << g << " " << i;
+      EXPECT_EQ(has_hit(embree, GripperPartKind::Fingertip, i, CollisionTarget::Object), expected) << g << " " << i;
+    }
+    for (const auto& h : fcl.hits)
+      EXPECT_TRUE(has_hit(embree, h.part.kind, h.part.index, h.target, h.obstacle)) << g << " " << to_string(h.part);
+  }
+  EXPECT_GT(graded, 100);
+  EXPECT_GT(tip_hits, 0);     // some fingertips penetrate elsewhere (the bunny is not convex)
+  EXPECT_GT(free_grasps, 0);  // and some grasps are free
 }
 
 }  // namespace

@@ -130,6 +130,7 @@ int main(int argc, char** argv) {
     const EpsilonResult q = inertigrasp::quality::epsilon_l1_qhull(w);
     qhull_seconds += seconds_since(start);
 
+    if ((trial + 1) % 10000 == 0) std::fprintf(stderr, "%ld grasps done\n", trial + 1);
     if (f.fell_back) ++fell_back;
     if (f.status != q.status) ++statuses_differ;
     if (q.status == EpsilonStatus::RankDeficient) ++rank_deficient;

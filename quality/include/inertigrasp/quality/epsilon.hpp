@@ -9,12 +9,15 @@
 //
 // Three implementations that agree (tests/quality/epsilon_test.cpp,
 // bench/epsilon_agreement.cpp):
-//  - epsilon_l1_qhull: smallest facet offset of qhull's hull (1-5 ms at 24 points);
+//  - epsilon_l1_qhull: smallest facet offset of qhull's hull (about 2.5 ms
+//    CPU at 3 contacts x 8 edges);
 //  - epsilon_l1_exact: the same from CGAL's exact Epeck_d hull, the referee
-//    (0.1-0.3 s at 24 points);
+//    (about 0.15 s at 3 x 8);
 //  - epsilon_l1_fast: the incremental support-point algorithm in the spirit of
 //    Zheng (IEEE T-RO 29(2), 2013; ALGORITHMS.md section 5) that builds only
-//    the facets near the minimum, exact to round-off (a few microseconds).
+//    the part of the hull it needs, exact to round-off: at 3 x 8 about 2.5 us
+//    for random grasps, 11 us for force-closure ones and 50 us for the
+//    symmetric equator grasp (bench/epsilon_bench.cpp, loaded 2-core VM).
 //
 // Input: a 6 x K matrix of wrenches, one per column. None of them throws or
 // prints; undecidable input is a status with a one-line reason.
@@ -75,8 +78,10 @@ struct FastEpsilonOptions {
 /// origin (n, d), the support point s(n) = argmax_k w_k . n added by
 /// beneath-beyond (visible facets removed, horizon ridges coned to the new
 /// point) until h(n) - d <= tolerance. The origin is decided interior once
-/// every facet of conv(V) has d > 0, and not interior once some h(n) <= 0.
-/// Thread-safe: the workspace is per thread. K must be below 65536.
+/// every facet of conv(V) has d > 0, and not interior once some h(n) <= 0
+/// (or d <= 0 < h within round-off: the origin on the boundary).
+/// Thread-safe: the workspace is per thread and keeps the largest facet
+/// store it needed (about 120 bytes a facet). K must be below 65536.
 [[nodiscard]] EpsilonResult epsilon_l1_fast(const wrench::WrenchMatrix& w, const FastEpsilonOptions& options = {});
 
 }  // namespace inertigrasp::quality

@@ -213,7 +213,7 @@ std::optional<RayHit> RayScene::Impl::refine(const Ray& ray, std::uint32_t f) co
     hit.t = x.t;
     hit.point = ray.origin + x.t * ray.direction;
     hit.normal = unit_normal(mesh, tri);
-    hit.distance = x.t * ray.direction.stableNorm();
+    hit.distance = x.t;  // refine() sees unit directions only; first_hit() rescales t
     hit.u = x.u;
     hit.v = x.v;
     return hit;
@@ -256,8 +256,9 @@ std::optional<RayHit> RayScene::Impl::first_hit(const Ray& ray) const {
   validate(ray);
   // Embree and the refinement work on the unit direction, t then being a
   // length: a tiny or huge double direction would underflow or overflow in
-  // float (and in |d| products). stableNorm does not overflow for 1e200.
-  const double length = ray.direction.stableNorm();
+  // float (and in |d| products).
+  double length = ray.direction.norm();
+  if (!(length > 0.0 && length < kInf)) length = ray.direction.stableNorm();  // rare: slower but safe
   Ray unit_ray{ray.origin, ray.direction / length, ray.tmin * length, ray.tmax * length};
   if (std::isinf(unit_ray.tmin) || unit_ray.tmin > std::numeric_limits<float>::max()) return std::nullopt;
   if (std::isnan(unit_ray.tmax)) unit_ray.tmax = kInf;  // inf * length

@@ -72,8 +72,9 @@ struct ClosestPoint {
 void validate(const Ray& ray);
 
 /// Embree BVH build quality. On the 97k-triangle horse both build in about
-/// 23 ms and `medium` traced incoherent rays 5-10 % faster than `high`
-/// (spatial splits), so it is the default (bench/ray_scene_bench.cpp).
+/// 23 ms CPU and trace incoherent rays at 2.7-3.7 M/s (4 runs each on a
+/// loaded 2-core VM: no difference beyond the noise); `medium` is the
+/// default as the cheaper build (bench/ray_scene_bench.cpp).
 enum class BuildQuality { medium, high };
 
 class RayScene {

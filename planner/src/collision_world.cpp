@@ -89,6 +89,11 @@ bool intersects(const Target& t, const OrientedBox& b, CollisionBackend backend,
 }
 
 void check_options(const GripperBody& body, const CollisionOptions& options) {
+  // gripper_body() builds finite bodies; a body assembled by hand may not be.
+  bool finite = body.palm.X_OB.matrix().allFinite() && body.palm.half_extents.allFinite();
+  for (const auto& s : body.fingertips) finite = finite && s.center.allFinite() && std::isfinite(s.radius);
+  for (const auto& c : body.links) finite = finite && c.a.allFinite() && c.b.allFinite() && std::isfinite(c.radius);
+  if (!finite) throw InputError("collision: the gripper body has a non-finite coordinate or size");
   double smallest_tip = std::numeric_limits<double>::infinity();
   for (const auto& s : body.fingertips) smallest_tip = std::min(smallest_tip, s.radius);
   if (!std::isfinite(options.fingertip_tolerance) || options.fingertip_tolerance < 0.0 ||

@@ -276,6 +276,13 @@ TEST(Collision, PosesAndOptionsAreValidated) {
   EXPECT_THROW((void)world.check(kPaper, top_grasp(), options), InputError);
   options.fingertip_tolerance = std::nan("");
   EXPECT_THROW((void)world.check(kPaper, top_grasp(), options), InputError);
+  GripperBody body = gripper_body(kPaper, top_grasp());
+  body.links[1].b.z() = std::nan("");
+  EXPECT_THROW((void)world.check(body), InputError);
+  Grasp tilted = top_grasp();
+  tilted.X_OG(0, 0) = std::nan("");
+  EXPECT_THROW((void)world.check(kPaper, tilted), InputError);
+  EXPECT_THROW((void)world.clearance(kPaper, tilted), InputError);
 }
 
 // An obstacle posed by a rotation and a translation is where X_OB puts it.

@@ -160,9 +160,10 @@ struct RayScene::Impl {
   double float_pad = 0.0;
   double scale = 1.0;  // bounding-box diagonal, for the parity stepping
   // A spread-out sample of triangles (one corner each) whose nearest one to
-  // the query seeds the point-query radius: Embree's traversal starts with an
-  // infinite sphere otherwise and visits far more boxes (measured 2-3x
-  // slower on the horse, bench/ray_scene_bench.cpp).
+  // the query seeds the point-query radius, instead of an infinite sphere:
+  // on the horse 18 -> 14 us a query for points up to 25 % outside the box,
+  // no change for points near the surface (1 vs 128 vs 1024 samples;
+  // bench/ray_scene_bench.cpp).
   std::vector<std::uint32_t> seed_faces;
 
   ~Impl() {

@@ -13,6 +13,13 @@
 //    wrench conventions (so the answer matches lp-* on the same model); the
 //    margin is the smallest sine of the angle between the segment and a cone
 //    facet plane, > 0 inside.
+// Known, measured difference (tests/closure/differential_test.cpp): wrench/
+// models a soft finger linearly (torsion up to torsional_mu times the normal
+// force), and with that model torsion can also balance a slightly off-line
+// squeeze, so the exact LP finds some FC pairs that the segment condition
+// misses (29 of 1183 FC pairs at torsional_mu in [0.01, 0.21], all with LP
+// margin t* < 0.018 torsional_mu; none at torsional_mu <= 1e-8). Nguyen's
+// condition is therefore sufficient (never a false FC) but conservative.
 // Planar (2D) grasps are not modelled by wrench/ and are not handled here.
 #include "registered_tests.hpp"
 #include "screening.hpp"

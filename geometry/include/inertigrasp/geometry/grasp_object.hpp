@@ -25,7 +25,13 @@
 namespace inertigrasp::geometry {
 
 struct GraspObjectOptions {
-  ImportOptions import;  ///< `scale` multiplies the file's coordinates
+  /// `scale` multiplies the file's coordinates. Vertex joining at import is
+  /// off by default: repair welds coincident vertices exactly anyway.
+  ImportOptions import = [] {
+    ImportOptions o;
+    o.join_identical_vertices = false;
+    return o;
+  }();
   /// When set, the mesh is scaled after import (on top of import.scale) so
   /// that the longest side of its bounding box is this length.
   std::optional<double> longest_side;

@@ -4,7 +4,7 @@
 // Lambert's cosine law under a head light and a key light, and written by
 // the small PNG encoder (png_writer.hpp). No GPU, no display.
 //
-// Camera: it looks at the best grasp's centre from the side of the double
+// Camera: it looks at the object and best gripper from the side of the double
 // finger, raised towards the palm and turned a little towards the closing
 // direction, dir = (0.25 X_G + 0.75 Y_G + 0.45 Z_G) normalised, with Z_G up
 // on the picture (the gripper comes from the top), 40 degree vertical field
@@ -14,6 +14,8 @@
 
 #include <inertigrasp/geometry/error.hpp>
 #include <inertigrasp/geometry/ray_scene.hpp>
+
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
@@ -40,9 +42,15 @@ void write_plan_png(const std::vector<ScenePart>& scene, const planner::PlanResu
   }
 
   const Eigen::Isometry3d& X = result.grasps.front().grasp.X_OG;
-  const Eigen::Vector3d center = X.translation();
   const Eigen::Vector3d x = X.linear().col(0), y = X.linear().col(1), z = X.linear().col(2);
-  double radius = 0.0;  // of the object and the best gripper, about the grasp centre
+  // Frame the object and the best gripper: the centre of their bounding
+  // box, and the radius of the sphere about it holding them.
+  Eigen::AlignedBox3d bounds;
+  for (const ScenePart& part : scene)
+    if (part.kind == ScenePartKind::Object || part.grasp == 0)
+      for (const Eigen::Vector3d& v : part.mesh.vertices) bounds.extend(v);
+  const Eigen::Vector3d center = bounds.center();
+  double radius = 0.0;
   for (const ScenePart& part : scene)
     if (part.kind == ScenePartKind::Object || part.grasp == 0)
       for (const Eigen::Vector3d& v : part.mesh.vertices) radius = std::max(radius, (v - center).norm());

@@ -30,3 +30,6 @@ set_target_properties(GLPK::glpk PROPERTIES
 # The planner: collision checking (FCL 0.7), local refinement (NLopt).
 find_package(fcl 0.7 REQUIRED)       # target fcl
 find_package(NLopt 2.7 REQUIRED)     # NLopt::nlopt
+
+# The PNG encoder of `inertigrasp plan --png` (apps/png_writer.cpp).
+find_package(ZLIB REQUIRED)          # ZLIB::ZLIB

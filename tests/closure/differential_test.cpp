@@ -4,6 +4,9 @@
 // with lp-exact only when the exact LP's |t*| < 1e-7, i.e. on grasps within
 // 1e-7 (in LP-A units) of the FC boundary. Exact tests must agree exactly.
 #include "random_grasps.hpp"
+#include "shared_meshes.hpp"
+
+#include <inertigrasp/geometry/import.hpp>
 
 #include <inertigrasp/closure/force_closure.hpp>
 
@@ -117,6 +120,82 @@ TEST(Differential, FrictionlessGraspsAgreeWithTheExactLp) {
   }
   EXPECT_GT(fc, 20);
   EXPECT_LT(fc, 380);
+}
+
+/// Random contacts on a real mesh: faces picked by area, uniform barycentric
+/// points, the inward face normal tilted by up to 0.4 rad; torque reference
+/// at the vertex mean, rho the largest vertex distance from it.
+void mesh_sweep(const std::filesystem::path& path, std::uint64_t seed, int count) {
+  const geometry::TriangleMesh mesh = geometry::import_mesh(path);
+  ASSERT_FALSE(mesh.empty());
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  for (const auto& v : mesh.vertices) center += v;
+  center /= static_cast<double>(mesh.vertices.size());
+  double rho = 0.0;
+  for (const auto& v : mesh.vertices) rho = std::max(rho, (v - center).norm());
+  std::vector<double> cumulative_area;
+  double area = 0.0;
+  for (std::size_t f = 0; f < mesh.num_triangles(); ++f) {
+    area += 0.5 * (mesh.corner(f, 1) - mesh.corner(f, 0)).cross(mesh.corner(f, 2) - mesh.corner(f, 0)).norm();
+    cumulative_area.push_back(area);
+  }
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  std::normal_distribution<double> gauss;
+  ClosureOptions options;
+  options.conventions.rho = wrench::given_torque_scale(rho);
+  options.conventions.reference_point = center;
+  const ForceClosureTest& referee = by_id("lp-exact");
+  int fc = 0, compared = 0;
+  for (int g = 0; g < count; ++g) {
+    std::vector<wrench::Contact> contacts;
+    const int n = 3 + g % 3;
+    while (static_cast<int>(contacts.size()) < n) {
+      const auto f = static_cast<std::size_t>(
+          std::lower_bound(cumulative_area.begin(), cumulative_area.end(), uniform(rng) * area) -
+          cumulative_area.begin());
+      const Eigen::Vector3d a = mesh.corner(f, 0), b = mesh.corner(f, 1), c = mesh.corner(f, 2);
+      const Eigen::Vector3d outward = (b - a).cross(c - a);
+      if (outward.norm() < 1e-300) continue;  // zero-area face
+      double u = uniform(rng), v = uniform(rng);
+      if (u + v > 1.0) u = 1.0 - u, v = 1.0 - v;
+      const Eigen::Vector3d axis =
+          outward.cross(Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng))).normalized();
+      wrench::Contact contact;
+      contact.position = a + u * (b - a) + v * (c - a);
+      contact.normal = Eigen::AngleAxisd(0.4 * uniform(rng), axis) * (-outward.normalized());
+      contact.mu = 0.1 + 0.9 * uniform(rng);
+      contacts.push_back(contact);
+    }
+    const ClosureResult exact = referee.test(contacts, options);
+    if (exact.status != ClosureStatus::Decided) {
+      EXPECT_EQ(exact.status, ClosureStatus::DegenerateInput) << exact.reason;  // e.g. two samples coincide
+      continue;
+    }
+    fc += exact.force_closure;
+    for (const char* id : {"li-geometric", "lp-margin", "hull-qhull"}) {
+      if (std::string_view(id) == "hull-qhull" && g % 10 != 0) continue;
+      const ForceClosureTest& test = by_id(id);
+      if (test.why_not_applicable(contacts)) continue;
+      const ClosureResult result = test.test(contacts, options);
+      ASSERT_EQ(result.status, ClosureStatus::Decided) << id << ": " << result.reason;
+      ++compared;
+      if (result.force_closure != exact.force_closure) {
+        ASSERT_TRUE(exact.margin.has_value());
+        EXPECT_LT(std::abs(*exact.margin), kBoundaryMargin) << id << " on " << path.filename() << " grasp " << g;
+      }
+    }
+  }
+  EXPECT_GT(fc, count / 20) << path.filename();
+  EXPECT_GT(compared, count);
+}
+
+TEST(Differential, RealMeshGraspsAgreeWithTheExactLp) {
+  for (const char* name : {"bunny_decimated.off", "decimated-knight.off", "ycb_011_banana_google16k.obj"}) {
+    INERTIGRASP_SHARED_MESH_OR_SKIP(path, name);
+    SCOPED_TRACE(name);
+    mesh_sweep(path, 11, 300);
+  }
 }
 
 /// Two soft fingers nearly opposite each other on a sphere, so that the

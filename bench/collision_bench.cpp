@@ -79,6 +79,7 @@ void run(benchmark::State& state, CollisionBackend backend, bool enclosed) {
   CollisionOptions options;
   options.backend = backend;
   options.detect_enclosed = enclosed;
+  benchmark::DoNotOptimize(world.check(kPaper, grasps[0], options));  // builds the lazy FCL BVH, untimed
   std::size_t i = 0, free = 0;
   for (auto _ : state) {
     const auto result = world.check(kPaper, grasps[i++ & 1023], options);

@@ -40,9 +40,12 @@
 // one, while the closest-point query prunes by distance. Measured on the
 // paper's gripper at touching grasps, one thread, CPU time per check, 2-core
 // VM under load (build-gripper/bench/collision_bench):
-//   horse (97k triangles, 12 cm): Fcl 1.5 ms, Hybrid 250 us, EmbreeSpheres 35 us;
-//   box (12 triangles):           Fcl 27 us,  Hybrid 15 us,  EmbreeSpheres 16 us.
-// Fcl stays for exact answers (and for checking the covers in the tests).
+//   horse (97k triangles, 12 cm): Fcl 1.4 ms, Hybrid 250-320 us, EmbreeSpheres 29-35 us;
+//   box (12 triangles):           Fcl 26 us,  Hybrid 14-16 us,   EmbreeSpheres 15-16 us.
+// The price of the margin: of the same grasps, Fcl finds 7.9 % (horse) and
+// 32.0 % (box) free, EmbreeSpheres 7.0 % and 30.2 %; cover_excess trades
+// that against speed. Fcl stays for exact answers (and checks the covers in
+// the tests).
 // clearance() always uses FCL distances (and the plane distance for the table).
 #pragma once
 

@@ -22,6 +22,16 @@ const char* to_string(QualityStatus status) {
   return "unknown";
 }
 
+QualityOptions quality_options(const ObjectContext& object, const wrench::ConeOptions& cone,
+                               const wrench::TorqueScale& rho) {
+  QualityOptions options;
+  options.conventions.cone = cone;
+  options.conventions.rho = rho;
+  options.conventions.reference_point = object.center_of_mass;
+  options.object = &object;
+  return options;
+}
+
 std::optional<std::string> QualityMetric::why_not_applicable(std::span<const wrench::Contact> contacts,
                                                              const QualityOptions& options) const {
   const QualityCapabilities caps = capabilities();

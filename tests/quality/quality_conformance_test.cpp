@@ -257,6 +257,22 @@ TEST(QualityRegistry, UnknownIdThrowsListingTheKnownOnes) {
   EXPECT_NEAR(evaluate_quality("gm-isotropy", contacts, {}).value, 0.707107, 1e-6);
 }
 
+TEST(QualityOptions, ForAnObjectUseItsCentreOfMass) {
+  ObjectContext object;
+  object.center_of_mass = {0.1, 0.2, 0.3};
+  wrench::ConeOptions cone;
+  cone.edges = 12;
+  const QualityOptions options = quality_options(object, cone, wrench::given_torque_scale(0.4));
+  EXPECT_EQ(options.conventions.reference_point, object.center_of_mass);
+  EXPECT_EQ(options.conventions.cone.edges, 12);
+  EXPECT_EQ(options.conventions.rho.value, 0.4);
+  EXPECT_EQ(options.object, &object);
+  const QualityResult r = evaluate_quality("cm-distance", test::equator_grasp(), options);
+  EXPECT_NEAR(r.value, object.center_of_mass.norm(), 1e-15);
+  EXPECT_EQ(r.conventions.rho.value, 0.4);
+  EXPECT_EQ(r.conventions.reference_point, object.center_of_mass);
+}
+
 TEST(QualityRegistry, OnlyTheExactEpsilonClaimsExactness) {
   for (const QualityMetric* m : quality_metrics())
     EXPECT_EQ(m->capabilities().exact, m->id() == "epsilon-l1/exact") << m->id();

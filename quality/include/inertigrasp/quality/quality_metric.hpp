@@ -54,6 +54,8 @@ enum class QualityStatus {
 struct ObjectContext {
   /// The (repaired, outward) surface; tws-ellipsoid samples it. Not owned.
   const geometry::TriangleMesh* mesh = nullptr;
+  /// Informational: metrics take torques about QualityOptions::conventions.
+  /// reference_point; quality_options() below sets that to this CM.
   Eigen::Vector3d center_of_mass{Eigen::Vector3d::Zero()};
   double mass = 0.0;                                         ///< 0: unknown
   Eigen::Matrix3d inertia{Eigen::Matrix3d::Zero()};          ///< about the CM
@@ -77,6 +79,11 @@ struct QualityOptions {
   wrench::WrenchConventions conventions;
   const ObjectContext* object = nullptr;  ///< not owned; nullptr: no object known
 };
+
+/// Options for grasps of `object`: its CM as the torque reference point, the
+/// given cone and rho, and the context pointer (which must outlive the options).
+[[nodiscard]] QualityOptions quality_options(const ObjectContext& object, const wrench::ConeOptions& cone,
+                                             const wrench::TorqueScale& rho);
 
 struct QualityResult {
   double value = 0.0;

@@ -41,3 +41,8 @@ add_executable(metrics_bench metrics_bench.cpp)
 target_include_directories(metrics_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/quality)
 target_link_libraries(metrics_bench PRIVATE inertigrasp::quality benchmark::benchmark)
 inertigrasp_warnings(metrics_bench)
+# The planner end to end: Table I workload, time to the first grasp, candidates per second.
+add_executable(plan_bench plan_bench.cpp)
+target_compile_definitions(plan_bench PRIVATE INERTIGRASP_SHARED_MESHES="${INERTIGRASP_SHARED_MESHES}")
+target_link_libraries(plan_bench PRIVATE inertigrasp::planner benchmark::benchmark)
+inertigrasp_warnings(plan_bench)

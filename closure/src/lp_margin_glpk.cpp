@@ -8,7 +8,8 @@
 //
 // GLPK notes: every call builds and frees its own glp_prob, so calls share
 // no problem state; GLPK 5.0 keeps its environment (terminal hook, memory
-// accounting) in thread-local storage, which makes concurrent calls from
+// accounting) in thread-local storage (Debian's libglpk.so.40 has a TLS
+// segment, .tbss of 0x448 bytes), which makes concurrent calls from
 // different threads safe (checked by tests/closure/thread_safety_test.cpp).
 // Terminal output is switched off in each thread before the first call, and
 // the simplex message level is GLP_MSG_OFF, so nothing reaches stdout.

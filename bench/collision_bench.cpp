@@ -113,7 +113,7 @@ void BM_Clearance(benchmark::State& state) {
   min.x() = box.max.x() + 0.02;
   max.x() = min.x() + 0.05;
   environment.obstacles.push_back({"wall", test::box_mesh(min, max), Eigen::Isometry3d::Identity()});
-  environment.table_height = box.min.z();
+  environment.table_height = box.min.z() - 0.01;  // 1 cm below the object
   const CollisionWorld world(object_ptr(which), environment);
   const auto grasps = touching_grasps(object(which), 1024);
   std::size_t i = 0;

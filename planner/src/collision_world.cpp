@@ -105,6 +105,22 @@ void check_options(const GripperBody& body, const CollisionOptions& options) {
                      " is not accepted; a finite value > 0 is");
 }
 
+// Link i joins the palm when its upper end lies on the palm's lower face
+// (within the link radius) inside the face's rectangle. A connected piece of
+// the body that crosses no triangle of a closed mesh is wholly inside or
+// wholly outside it, so one inside test per piece decides.
+std::vector<bool> links_joined_to_palm(const GripperBody& body) {
+  std::vector<bool> joined(body.links.size());
+  const Eigen::Isometry3d X_BO = body.palm.X_OB.inverse(Eigen::Isometry);
+  const Eigen::Vector3d& h = body.palm.half_extents;
+  for (std::size_t i = 0; i < body.links.size(); ++i) {
+    const Eigen::Vector3d top_B = X_BO * body.links[i].b;
+    joined[i] = std::abs(top_B.x()) <= h.x() && std::abs(top_B.y()) <= h.y() &&
+                std::abs(top_B.z() + h.z()) <= body.links[i].radius;
+  }
+  return joined;
+}
+
 }  // namespace
 
 struct CollisionWorld::Impl {
@@ -182,18 +198,7 @@ CollisionResult CollisionWorld::check(const GripperBody& body, const CollisionOp
     if (lowest_z(body.palm) < *h && add(palm, CollisionTarget::Table, -1)) return result;
   }
 
-  // Link i joins the palm when its upper end lies on the palm's lower face
-  // (within the link radius) inside the face's rectangle.
-  std::vector<bool> joined(body.links.size());
-  if (options.detect_enclosed) {
-    const Eigen::Isometry3d X_BO = body.palm.X_OB.inverse(Eigen::Isometry);
-    const Eigen::Vector3d& h = body.palm.half_extents;
-    for (std::size_t i = 0; i < body.links.size(); ++i) {
-      const Eigen::Vector3d top_B = X_BO * body.links[i].b;
-      joined[i] = std::abs(top_B.x()) <= h.x() && std::abs(top_B.y()) <= h.y() &&
-                  std::abs(top_B.z() + h.z()) <= body.links[i].radius;
-    }
-  }
+  const std::vector<bool> joined = options.detect_enclosed ? links_joined_to_palm(body) : std::vector<bool>{};
 
   // Against one mesh; `shrink` is subtracted from the fingertip radii.
   const auto against = [&](const Target& target, CollisionTarget kind, int obstacle, double shrink) {
@@ -244,20 +249,30 @@ ClearanceResult CollisionWorld::clearance(const GripperBody& body) const {
       offer(lowest_z(body.links[i]) - *h, link(i), CollisionTarget::Table, -1);
     offer(lowest_z(body.palm) - *h, palm, CollisionTarget::Table, -1);
   }
-  for (std::size_t o = 0; o < impl_->obstacle_fcl.size(); ++o) {
+  const std::vector<bool> joined = links_joined_to_palm(body);
+  for (std::size_t o = 0; o < impl_->obstacle_fcl.size() && best.distance > 0.0; ++o) {
     const Target target = impl_->obstacle_target(o);
     const int index = static_cast<int>(o);
-    // FCL's distance is undefined for intersecting pairs: test those first.
-    const auto part_distance = [&](const auto& shape, const Eigen::Vector3d& inner_point) {
-      if (detail::fcl_intersects(*target.fcl, shape)) return 0.0;
-      if (target.closed && target.rays->contains(inner_point)) return 0.0;
-      return detail::fcl_distance(*target.fcl, shape);
-    };
+    const auto touching = [&](GripperPart part) { offer(0.0, part, CollisionTarget::Obstacle, index); };
+    // FCL's distance is undefined for intersecting pairs, so intersections
+    // first, then parts wholly inside, then distances.
+    bool zero = false;
+    for (std::size_t i = 0; i < body.fingertips.size() && !zero; ++i)
+      if ((zero = detail::fcl_intersects(*target.fcl, body.fingertips[i]))) touching(tip(i));
+    for (std::size_t i = 0; i < body.links.size() && !zero; ++i)
+      if ((zero = detail::fcl_intersects(*target.fcl, body.links[i]))) touching(link(i));
+    if (!zero && (zero = detail::fcl_intersects(*target.fcl, body.palm))) touching(palm);
+    if (!zero && target.closed) {
+      for (std::size_t i = 0; i < body.fingertips.size() && !zero; ++i)
+        if (!joined[i] && (zero = target.rays->contains(body.fingertips[i].center))) touching(tip(i));
+      if (!zero && (zero = target.rays->contains(body.palm.X_OB.translation()))) touching(palm);
+    }
+    if (zero) continue;
     for (std::size_t i = 0; i < body.fingertips.size(); ++i)
-      offer(part_distance(body.fingertips[i], body.fingertips[i].center), tip(i), CollisionTarget::Obstacle, index);
+      offer(detail::fcl_distance(*target.fcl, body.fingertips[i]), tip(i), CollisionTarget::Obstacle, index);
     for (std::size_t i = 0; i < body.links.size(); ++i)
-      offer(part_distance(body.links[i], body.links[i].a), link(i), CollisionTarget::Obstacle, index);
-    offer(part_distance(body.palm, body.palm.X_OB.translation()), palm, CollisionTarget::Obstacle, index);
+      offer(detail::fcl_distance(*target.fcl, body.links[i]), link(i), CollisionTarget::Obstacle, index);
+    offer(detail::fcl_distance(*target.fcl, body.palm), palm, CollisionTarget::Obstacle, index);
   }
   return best;
 }

@@ -175,6 +175,19 @@ TEST(Collision, AnObstacleEnclosingTheGripperIsFound) {
   EXPECT_TRUE(has_hit(r, GripperPartKind::Palm, 0, CollisionTarget::Obstacle, 0)) << r.describe(environment);
   EXPECT_TRUE(has_hit(r, GripperPartKind::Link, 2, CollisionTarget::Obstacle, 0));
   EXPECT_EQ(world.clearance(kPaper, top_grasp()).distance, 0.0);
+  // A room around everything: no part crosses its walls, all are inside.
+  Environment room;
+  room.obstacles.push_back(box_obstacle(Eigen::Vector3d::Constant(-0.5), Eigen::Vector3d::Constant(0.5), "room"));
+  const CollisionWorld inside(cube(), room);
+  const auto r_room = inside.check(kPaper, top_grasp(), all_hits());
+  EXPECT_TRUE(has_hit(r_room, GripperPartKind::Palm, 0, CollisionTarget::Obstacle, 0)) << r_room.describe(room);
+  EXPECT_EQ(inside.clearance(kPaper, top_grasp()).distance, 0.0);
+  // Only the room's floor (its first 2 of 12 triangles, z = -0.5): an open
+  // mesh encloses nothing, the clearance is the distance down to it.
+  room.obstacles[0].mesh.triangles.resize(2);
+  const CollisionWorld open(cube(), room);
+  EXPECT_FALSE(open.obstacle_is_closed(0));
+  EXPECT_NEAR(open.clearance(kPaper, top_grasp()).distance, 0.5 - kPaper.fingertip_radius, 1e-9);
 }
 
 TEST(Collision, ClearanceIsTheSphereToBoxGap) {

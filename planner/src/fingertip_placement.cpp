@@ -49,48 +49,82 @@ OffsetSurface::OffsetSurface(const geometry::RayScene& scene, double fingertip_r
 
 double OffsetSurface::excess(const Eigen::Vector3d& x) const { return scene_->closest_point(x).distance - radius_; }
 
-// Conservative advancement along the curve (dist is 1-Lipschitz and the curve
-// moves at most `speed` per unit parameter, so a step of (dist - R_f) / speed
-// cannot pass a contact), Newton on f(u) = dist(c(u)) - R_f once close. The
-// Newton step is capped at 0.1 R_f of travel so a grazing approach cannot
-// leap over a contact further along; a tangent approach still converges
-// (Newton halves the distance to the tangent point each step).
+// March along the curve c(u), u in [0, length], to the first root of
+// f(u) = dist(c(u), surface) - R_f.
+// - Conservative advancement: dist is 1-Lipschitz and the curve moves at
+//   most `speed` per unit of u, so a step of f / speed cannot pass a contact.
+// - Newton on f (slope = grad dist . c'(u), grad dist = (x - p) / |x - p|)
+//   may go further than that safe step, but by at most 0.5 R_f of travel.
+//   That unverified stretch can only skip a region of the offset surface it
+//   clips, and a chord of length l clips at most l^2 / (8 R_f) = R_f / 32
+//   deep (every offset region contains a ball of radius R_f about each
+//   surface point). The end position is always verified exactly.
+// - Once a step lands inside (f < 0) the root is bracketed and found by the
+//   Illinois variant of regula falsi.
+// A tangent approach converges too (Newton halves the distance to the
+// tangent point per step); a path ending with f > 0 is NoTouch.
 template <class Curve>
 Touch OffsetSurface::march(const Curve& curve, double speed, double length) const {
-  Touch touch;
-  const double newton_zone = 1e-3 * radius_;
-  const double max_newton_step = 0.1 * radius_ / speed;
-  double u = 0.0;
-  for (int step = 0; step < kMaxMarchSteps; ++step) {
+  struct Probe {
+    double f;
+    Eigen::Vector3d x;
+    geometry::ClosestPoint closest;
+  };
+  // nullopt: farther than the rest of the path can reach.
+  auto probe = [&](double u) -> std::optional<Probe> {
     const Eigen::Vector3d x = curve.point(u);
     const double reach = radius_ + speed * (length - u) + 2.0 * tolerance_;
     const std::optional<geometry::ClosestPoint> closest = scene_->closest_point_within(x, reach);
-    if (!closest) {
-      touch.status = TouchStatus::NoTouch;  // nothing within reach of the rest of the path
-      return touch;
+    if (!closest) return std::nullopt;
+    return Probe{closest->distance - radius_, x, *closest};
+  };
+  auto touch_at = [](double u, const Probe& p) { return Touch{TouchStatus::Touch, u, p.x, p.closest}; };
+  const double max_extra = 0.5 * radius_ / speed;
+
+  double u = 0.0;
+  std::optional<Probe> at = probe(u);
+  if (!at) return Touch{};
+  if (std::abs(at->f) <= tolerance_) return touch_at(u, *at);
+  if (at->f < 0.0) return Touch{TouchStatus::StartsInside, 0.0, at->x, at->closest};
+  for (int step = 0; step < kMaxMarchSteps; ++step) {
+    const double safe = at->f / speed;
+    double du = safe;
+    if (at->closest.distance > 0.0) {
+      const double slope = ((at->x - at->closest.point) / at->closest.distance).dot(curve.tangent(u));
+      if (slope < 0.0) du = std::max(safe, std::min(-at->f / slope, safe + max_extra));
     }
-    const double f = closest->distance - radius_;
-    if (std::abs(f) <= tolerance_) {
-      touch = {TouchStatus::Touch, u, x, *closest};
-      return touch;
+    const double next_u = std::min(u + du, length);
+    std::optional<Probe> next = probe(next_u);
+    if (!next) return Touch{};
+    if (std::abs(next->f) <= tolerance_) return touch_at(next_u, *next);
+    if (next->f > 0.0) {
+      if (next_u >= length) return Touch{};
+      u = next_u;
+      at = next;
+      continue;
     }
-    if (step == 0 && f < 0.0) {
-      touch = {TouchStatus::StartsInside, 0.0, x, *closest};
-      return touch;
+    // Bracketed: f(u) > 0 > f(next_u).
+    double a = u, fa = at->f, b = next_u, fb = next->f;
+    int side = 0;
+    for (int i = 0; i < kMaxMarchSteps; ++i) {
+      double m = (a * fb - b * fa) / (fb - fa);
+      if (!(m > a && m < b)) m = 0.5 * (a + b);
+      const std::optional<Probe> mid = probe(m);
+      if (!mid) return Touch{TouchStatus::NotConverged, m, curve.point(m), {}};
+      if (std::abs(mid->f) <= tolerance_ || (b - a) * speed <= tolerance_) return touch_at(m, *mid);
+      if (mid->f > 0.0) {
+        a = m, fa = mid->f;
+        if (side == +1) fb *= 0.5;
+        side = +1;
+      } else {
+        b = m, fb = mid->f;
+        if (side == -1) fa *= 0.5;
+        side = -1;
+      }
     }
-    double du = f / speed;  // the safe step (negative after a Newton overshoot: back off)
-    if (std::abs(f) < newton_zone && closest->distance > 0.0) {
-      const double slope = ((x - closest->point) / closest->distance).dot(curve.tangent(u));
-      if (slope < 0.0) du = std::clamp(-f / slope, -max_newton_step, max_newton_step);
-    }
-    u = std::max(0.0, u + du);
-    if (u > length) {
-      touch.status = TouchStatus::NoTouch;
-      return touch;
-    }
+    return Touch{TouchStatus::NotConverged, a, curve.point(a), {}};
   }
-  touch.status = TouchStatus::NotConverged;
-  return touch;
+  return Touch{TouchStatus::NotConverged, u, at->x, at->closest};
 }
 
 Touch OffsetSurface::first_touch_on_segment(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const {
@@ -198,8 +232,10 @@ struct Closing {
 Closing close_from_outside(const OffsetSurface& offset, const Eigen::Vector3d& towards, const Eigen::Vector3d& dir,
                            double travel) {
   const Eigen::Vector3d start = towards + travel * dir;
+  // Up to R_f past the target: a target on the surface itself (P1 when a
+  // first fingertip is pushed out) must still be seen, rounding or not.
   const std::optional<geometry::RayHit> hit =
-      offset.scene().first_hit(geometry::Ray{start, -dir, 0.0, travel});
+      offset.scene().first_hit(geometry::Ray{start, -dir, 0.0, travel + offset.radius()});
   // No surface between start and target: both outside (the path misses the
   // object) or both inside (the object is wider than the reach).
   if (!hit) return {{}, offset.scene().contains(start) ? failure::opening_too_large : failure::closing_ray_missed};
@@ -217,7 +253,7 @@ Closing close_from_outside(const OffsetSurface& offset, const Eigen::Vector3d& t
 std::string_view arc_failure(TouchStatus status) {
   switch (status) {
     case TouchStatus::Touch: return {};
-    case TouchStatus::StartsInside: return failure::penetrates;
+    case TouchStatus::StartsInside: return failure::second_tip_blocked;
     case TouchStatus::NoTouch: return failure::no_second_contact;
     case TouchStatus::NotConverged: return failure::not_converged;
   }
@@ -249,13 +285,13 @@ class Placer {
 
   Candidate two_finger_three_contact(const PlacementFrame& frame) const {
     const Eigen::Vector3d X = frame.axes.col(0), Y = frame.axes.col(1), Z = frame.axes.col(2);
-    const double Rf = gripper_.fingertip_radius, R = gripper_.finger_spacing;
+    const double R = gripper_.finger_spacing;
     // Step 2: P1 and P1'.
     const std::optional<geometry::RayHit> hit = detail::first_exit(scene_, frame.origin, X, 0.0, step_over());
     if (!hit) return fail(failure::first_ray_missed);
-    const Eigen::Vector3d p1c = hit->point + Rf * hit->normal;
-    const geometry::ClosestPoint c1 = scene_.closest_point(p1c);
-    if (c1.distance < Rf - offset_.tolerance()) return fail(failure::penetrates);
+    const auto first = first_fingertip(*hit);
+    if (!first) return fail(failure::penetrates);
+    const auto& [p1c, c1] = *first;
     // Step 3: the second fingertip swings about P1' in the plane through P1'
     // normal to Z, from beyond P1 (psi = 0) over the +Y side (eq. 4).
     const Touch second = offset_.first_touch_on_arc(p1c, X, Y, R, std::numbers::pi);
@@ -279,12 +315,11 @@ class Placer {
 
   Candidate parallel_jaw(const PlacementFrame& frame) const {
     const Eigen::Vector3d X = frame.axes.col(0), Y = frame.axes.col(1), Z = frame.axes.col(2);
-    const double Rf = gripper_.fingertip_radius;
     const std::optional<geometry::RayHit> hit = detail::first_exit(scene_, frame.origin, X, 0.0, step_over());
     if (!hit) return fail(failure::first_ray_missed);
-    const Eigen::Vector3d p1c = hit->point + Rf * hit->normal;
-    const geometry::ClosestPoint c1 = scene_.closest_point(p1c);
-    if (c1.distance < Rf - offset_.tolerance()) return fail(failure::penetrates);
+    const auto first = first_fingertip(*hit);
+    if (!first) return fail(failure::penetrates);
+    const auto& [p1c, c1] = *first;
     const Eigen::Vector3d Xg = -X;
     const Closing jaw = close_from_outside(offset_, p1c, Xg, gripper_.max_opening);
     if (!jaw.failure.empty()) return fail(jaw.failure);
@@ -319,6 +354,22 @@ class Placer {
   [[nodiscard]] double step_over() const { return 1e-9 * setup_.scale(); }
 
   [[nodiscard]] Candidate fail(std::string_view why) const { return Candidate{std::nullopt, why}; }
+
+  // P1' = P1 + R_f n (the paper). Where a neighbouring facet comes closer
+  // than R_f (a concave spot, or the facet-to-facet noise of a scanned
+  // surface), the fingertip is pushed out along n to where it stops
+  // penetrating: the first touch of a fingertip coming down the normal line
+  // from P1 + 2 R_f n. Still penetrating there: nullopt.
+  [[nodiscard]] std::optional<std::pair<Eigen::Vector3d, geometry::ClosestPoint>> first_fingertip(
+      const geometry::RayHit& hit) const {
+    const double Rf = gripper_.fingertip_radius;
+    const Eigen::Vector3d center = hit.point + Rf * hit.normal;
+    const geometry::ClosestPoint closest = scene_.closest_point(center);
+    if (closest.distance >= Rf - offset_.tolerance()) return std::pair{center, closest};
+    const Closing pushed = close_from_outside(offset_, hit.point, hit.normal, 2.0 * Rf);
+    if (!pushed.failure.empty()) return std::nullopt;
+    return std::pair{pushed.touch.center, pushed.touch.closest};
+  }
 
   // On a facet the touch is the paper's closed-form point (eq. 4); the
   // march found it to the touch tolerance, the closed form to rounding.

@@ -12,11 +12,14 @@
 // closest-point queries on RayScene: O(log F) per query, never O(F)):
 // - first_touch_on_arc / first_touch_on_segment move a fingertip centre
 //   along a circle or a segment and return the first position where it
-//   touches. They march conservatively (the step never exceeds
-//   (dist - R_f) / speed, so no contact is jumped over: dist is 1-Lipschitz),
-//   then finish with Newton steps on dist - R_f. Facets, edge cylinders and
-//   vertex spheres (the gaps between offset facets at convex edges) are
-//   handled alike, and a circle tangent to the offset surface is a touch.
+//   touches. They march by conservative advancement (a step of
+//   (dist - R_f) / speed cannot pass a contact: dist is 1-Lipschitz),
+//   accelerated by Newton steps on dist - R_f that may run at most 0.5 R_f
+//   of travel beyond the safe step (so they can skip only a region they clip
+//   less than R_f / 32 deep), and close a bracketed root by regula falsi.
+//   Facets, edge cylinders and vertex spheres (the gaps between offset
+//   facets at convex edges) are handled alike, and a circle tangent to the
+//   offset surface is a touch.
 // - offset_facet_circle_points is the paper's closed form on one offset
 //   facet (its eq. 4 with ALGORITHMS.md's quadratic); the placement snaps a
 //   touch whose contact lies inside a facet onto it, so on facets P2' is the
@@ -26,6 +29,11 @@
 // (origin o, axes X, Y, Z):
 // 1. Ray from o along X; P1 = the first point where it leaves the object
 //    (the first hit whose outward normal has n.X > 0); P1' = P1 + R_f n.
+//    Where another facet is closer than R_f to that point (a concave spot,
+//    or the facet noise of a scanned surface, which made most candidates on
+//    scanned meshes fail), P1' is pushed out along n to where it stops
+//    penetrating (the first touch coming down the normal from P1 + 2 R_f n);
+//    still penetrating at 2 R_f: "fingertip penetrates the object".
 //    The grasp plane is the plane through P1' normal to Z (the paper's plane
 //    through o would leave P1' off it whenever n.Z != 0).
 // 2. P2' = the first touch of the circle c(psi) = P1' + R (cos psi X +

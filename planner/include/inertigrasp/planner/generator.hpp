@@ -92,6 +92,7 @@ inline constexpr std::string_view unsupported_gripper = "gripper kind not suppor
 inline constexpr std::string_view first_ray_missed = "first ray missed";
 inline constexpr std::string_view penetrates = "fingertip penetrates the object";
 inline constexpr std::string_view no_second_contact = "no second contact on the circle";
+inline constexpr std::string_view second_tip_blocked = "second fingertip starts its swing inside the object";
 inline constexpr std::string_view closing_ray_missed = "closing ray misses the object";
 inline constexpr std::string_view opening_too_large = "opening exceeds the gripper";
 inline constexpr std::string_view opening_too_small = "opening below the gripper's minimum";

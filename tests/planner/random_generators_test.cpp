@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <thread>
 
 namespace inertigrasp::planner {
 namespace {
@@ -113,6 +114,28 @@ TEST(RandomGenerators, SameSeedSameCandidatesInAnyOrder) {
       EXPECT_GT(compared, 10) << id;
       EXPECT_EQ(differ, compared) << id << " " << to_string(kind);
     }
+}
+
+TEST(RandomGenerators, ThreadsGetTheSequentialCandidates) {
+  // The planner evaluates candidates on many threads: four threads taking
+  // interleaved k from one shared setup must reproduce the sequential run.
+  const auto object = test::object_from(test::uv_sphere_mesh(0.03, 16, 32), "sphere");
+  for (const GraspGenerator* g : grasp_generators()) {
+    GeneratorOptions options;
+    options.seed = 99;
+    const GenerationSetup setup(*object, test::gripper_of(GripperKind::TwoFingerThreeContact), options);
+    constexpr std::uint64_t n = 400;
+    std::vector<Candidate> sequential, parallel(n);
+    for (std::uint64_t k = 0; k < n; ++k) sequential.push_back(g->generate(setup, k));
+    std::vector<std::thread> threads;
+    for (std::uint64_t t = 0; t < 4; ++t)
+      threads.emplace_back([&, t] {
+        for (std::uint64_t k = t; k < n; k += 4) parallel[k] = g->generate(setup, k);
+      });
+    for (std::thread& t : threads) t.join();
+    for (std::uint64_t k = 0; k < n; ++k)
+      expect_same(parallel[k], sequential[k], std::string(g->id()) + " k=" + std::to_string(k));
+  }
 }
 
 TEST(BorstRandom, FrameOriginsAreUniformInside) {

@@ -32,7 +32,8 @@
 //     "mu": -, "torsional_mu": m, "description": "..." }
 // Required: kind, fingertip_radius, max_opening, finger_length,
 // finger_radius, palm_size, and finger_spacing for two-finger-three-contact;
-// the others default to the struct's values (name: the file's stem).
+// the others default to min_opening 0, contact_model hard-finger, mu 0.5,
+// torsional_mu 0, finger_spacing 0 (other kinds), name the file's stem.
 // Unknown keys are refused so that a misspelt key is not silently ignored.
 #pragma once
 

@@ -146,6 +146,20 @@ void print_table(const geometry::GraspObject& object, const planner::PlanResult&
             << s.generation_failures << ", reachability " << s.rejected_reachability << ", collision "
             << s.rejected_collision << ", force closure (" << result.closure << ") " << s.rejected_closure
             << ", quality " << s.rejected_quality << "; ranked by " << result.metric << "\n";
+  if (s.refine_evaluations > 0) {
+    std::size_t refined = 0, improved = 0;
+    for (const auto& g : result.grasps)
+      if (g.refinement) {
+        ++refined;
+        improved += g.refinement->improved ? 1 : 0;
+      }
+    std::cout << "refined " << refined << " grasps (" << improved << " improved) in " << s.refine_seconds * 1e3
+              << " ms, " << s.refine_evaluations << " evaluations";
+    if (!result.grasps.empty() && result.grasps.front().refinement)
+      std::cout << std::setprecision(4) << "; best grasp quality " << result.grasps.front().refinement->quality_before
+                << " -> " << result.grasps.front().refinement->quality_after;
+    std::cout << "\n";
+  }
   std::cout.unsetf(std::ios::fixed);
 }
 

@@ -89,6 +89,26 @@ TEST_F(RefineBox, StartFrameRegeneratesTheInertiaGraspExactly) {
   EXPECT_LT((frame.axes.col(0) + other.X_OG.linear().col(0)).norm(), 1e-15);
 }
 
+TEST_F(RefineBox, StartFrameRegeneratesInertiaGraspsOfEveryGripperKind) {
+  for (GripperKind kind : {GripperKind::ParallelJaw, GripperKind::ThreeFinger}) {
+    const GripperDescription other = test::gripper_of(kind);
+    const GenerationSetup other_setup(*object, other, {});
+    int checked = 0;
+    for (std::uint64_t k = 0; k < 200; k += 7) {
+      const Candidate c = find_grasp_generator("inertia")->generate(other_setup, k);
+      if (!c.grasp) continue;
+      bool generator_frame = false;
+      const PlacementFrame frame = refinement_start_frame(other_setup, *c.grasp, &generator_frame);
+      EXPECT_TRUE(generator_frame) << to_string(kind) << " candidate " << k;
+      const Candidate again = place_fingertips(other_setup, frame, c.grasp->origin);
+      ASSERT_TRUE(again.grasp) << again.failure;
+      EXPECT_LT((again.grasp->X_OG.matrix() - c.grasp->X_OG.matrix()).norm(), 1e-12) << to_string(kind) << " " << k;
+      ++checked;
+    }
+    EXPECT_GT(checked, 5) << to_string(kind);
+  }
+}
+
 TEST_F(RefineBox, PerturbedFrameComposesOffsetAndRotations) {
   const PlacementFrame start = refinement_start_frame(setup, tilted());
   const RefineParameters x{0.01, 0.1, -0.2, 0.3};

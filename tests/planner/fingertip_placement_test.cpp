@@ -11,7 +11,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <vector>
 #include <numbers>
 
 namespace inertigrasp::planner {
@@ -257,6 +259,53 @@ TEST(Placement, SphereByHand) {
     // The contact normals point at the centre.
     for (const wrench::Contact& k : c.grasp->contacts) EXPECT_GT(k.normal.dot(-k.position.normalized()), 1 - 1e-3);
   }
+}
+
+// A 10 x 10 x 10 cm block whose top is a shallow V valley along y: the
+// pentagon (-1,-1), (1,-1), (1,1), (0,0.9), (-1,1) in (x, z), times 0.05,
+// extruded over y in [-0.05, 0.05]. Repair orients it outward.
+geometry::TriangleMesh valley_block() {
+  const std::vector<Eigen::Vector2d> polygon{{-1, -1}, {1, -1}, {1, 1}, {0, 0.9}, {-1, 1}};
+  const std::vector<std::array<geometry::Index, 3>> cap{{3, 4, 0}, {3, 0, 1}, {3, 1, 2}};
+  geometry::TriangleMesh m;
+  const auto n = static_cast<geometry::Index>(polygon.size());
+  for (double y : {-0.05, 0.05})
+    for (const Eigen::Vector2d& q : polygon) m.vertices.emplace_back(0.05 * q.x(), y, 0.05 * q.y());
+  for (const auto& t : cap) {
+    m.triangles.push_back({t[0] + n, t[1] + n, t[2] + n});  // top (y = +0.05) as listed
+    m.triangles.push_back({t[0], t[2], t[1]});              // bottom reversed
+  }
+  for (geometry::Index i = 0; i < n; ++i) {
+    const geometry::Index j = (i + 1) % n;
+    m.triangles.push_back({j + n, i + n, i});
+    m.triangles.push_back({j + n, i, j});
+  }
+  return m;
+}
+
+TEST(Placement, FirstFingertipIsPushedOutOfAConcaveCrease) {
+  // A ray up from x0 = -0.4 mm hits the left valley face 0.4 mm from the
+  // crease. P1 + R_f n_left is then only 7.92 mm from the right face (the
+  // faces' normals differ by 11.4 deg): it penetrates. Pushed out along
+  // n_left it touches the right face where d0 + s (n_left . n_right) = R_f,
+  // d0 = (P1 - V) . n_right the distance of P1 from the right face's plane.
+  const auto object = test::object_from(valley_block(), "valley");
+  GripperDescription gripper = test::gripper_of(GripperKind::ParallelJaw);
+  gripper.max_opening = 0.2;
+  const GenerationSetup setup(*object, gripper, {});
+  PlacementFrame frame;
+  frame.origin = Vector3d(-0.0004, 0, 0);
+  frame.axes << Vector3d::UnitZ(), Vector3d::UnitX(), Vector3d::UnitY();
+  const Candidate c = place_fingertips(setup, frame, GraspOrigin{});
+  ASSERT_TRUE(c.grasp) << c.failure;
+  test::expect_valid_grasp(*c.grasp, *object, gripper, "valley");
+  const Vector3d V(0, 0, 0.045), n_left = Vector3d(0.1, 0, 1).normalized(), n_right = Vector3d(-0.1, 0, 1).normalized();
+  const Vector3d P1(-0.0004, 0, 0.045 + 0.1 * 0.0004);
+  ASSERT_LT((P1 - V).dot(n_right) + 0.008 * n_left.dot(n_right), 0.008) << "the paper's P1' would penetrate";
+  const double s = (0.008 - (P1 - V).dot(n_right)) / n_left.dot(n_right);
+  EXPECT_GT(s, 0.008);
+  EXPECT_LT((c.grasp->fingertip_centers[0] - (P1 + s * n_left)).norm(), 1e-10);
+  EXPECT_LT((c.grasp->contacts[0].normal + n_right).norm(), 1e-9) << "the contact is on the right face";
 }
 
 TEST(Placement, OptionsAndGripperAreValidated) {

@@ -262,5 +262,21 @@ TEST_F(PlanBox, RefinementNeverLowersTheQualityAndKeepsGraspsFeasible) {
   EXPECT_GT(improved, 0) << "no method improved any of the six best box grasps";
 }
 
+TEST_F(PlanBox, RefinedPlansAreIdenticalForOneAndTwoThreads) {
+  PlanOptions options;
+  options.max_grasps = 8;
+  options.refine.enabled = true;
+  options.refine.grasps = 4;
+  options.refine.method = RefineMethod::Sbplx;
+  options.threads = 1;
+  const PlanResult one = run(options);
+  options.threads = 2;
+  const PlanResult two = run(options);
+  expect_same_stats(one.stats, two.stats);
+  expect_same_grasps(one, two);
+  for (std::size_t i = 0; i < one.grasps.size(); ++i)
+    EXPECT_EQ(one.grasps[i].refinement.has_value(), two.grasps[i].refinement.has_value()) << i;
+}
+
 }  // namespace
 }  // namespace inertigrasp::planner

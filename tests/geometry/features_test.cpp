@@ -72,22 +72,12 @@ TriangleMesh folded_pair(double fold_deg) {
   return m;
 }
 
-TriangleMesh read_off(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::string header;
-  std::size_t nv = 0, nf = 0, ne = 0;
-  in >> header >> nv >> nf >> ne;
-  TriangleMesh m;
-  m.vertices.resize(nv);
-  for (auto& v : m.vertices) in >> v.x() >> v.y() >> v.z();
-  for (std::size_t f = 0; f < nf; ++f) {
-    std::size_t k = 0;
-    in >> k;
-    std::vector<Index> ids(k);
-    for (auto& i : ids) in >> i;
-    for (std::size_t j = 1; j + 1 < k; ++j) m.triangles.push_back({ids[0], ids[j], ids[j + 1]});
-  }
-  return m;
+// The shared files exactly as stored (no vertex joining), through the
+// project's importer.
+TriangleMesh read_raw(const std::filesystem::path& path) {
+  ImportOptions options;
+  options.join_identical_vertices = false;
+  return import_mesh(path, options);
 }
 
 double brute_segment_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
@@ -327,7 +317,7 @@ TEST(FeaturesVsBruteForce, CylinderAndFarAwayBox) {
 
 TEST(FeaturesVsBruteForce, Bunny) {
   INERTIGRASP_SHARED_MESH_OR_SKIP(path, "bunny_decimated.off");
-  const TriangleMesh bunny = read_off(path);
+  const TriangleMesh bunny = read_raw(path);
   FeatureOptions options;
   options.sharp_angle_deg = 40.0;
   const SurfaceFeatures f(bunny, options);

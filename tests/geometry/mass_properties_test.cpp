@@ -1,6 +1,7 @@
 // mass_properties(): both methods against the closed forms of ALGORITHMS.md
 // section 1 on analytic solids under random rigid motions up to 1e4 away,
 // against each other on real meshes, and the input errors.
+#include <inertigrasp/geometry/import.hpp>
 #include <inertigrasp/geometry/error.hpp>
 #include <inertigrasp/geometry/mass_properties.hpp>
 
@@ -332,88 +333,18 @@ TEST(MassProperties, MethodNames) {
   EXPECT_STREQ(to_string(MassMethod::SignedTetrahedra), "signed-tetrahedra");
 }
 
-// Minimal OFF reader for the shared clean meshes (triangles only; polygons
-// are fanned). The project's importer is tested elsewhere.
-TriangleMesh read_off(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::string header;
-  in >> header;
-  if (header != "OFF") throw std::runtime_error("not an OFF file: " + path.string());
-  std::size_t nv = 0, nf = 0, ne = 0;
-  in >> nv >> nf >> ne;
-  TriangleMesh mesh;
-  mesh.vertices.resize(nv);
-  for (auto& v : mesh.vertices) in >> v.x() >> v.y() >> v.z();
-  for (std::size_t f = 0; f < nf; ++f) {
-    std::size_t k = 0;
-    in >> k;
-    std::vector<Index> ids(k);
-    for (auto& id : ids) in >> id;
-    std::string rest;
-    std::getline(in, rest);  // optional colour
-    for (std::size_t i = 1; i + 1 < k; ++i) mesh.triangles.push_back({ids[0], ids[i], ids[i + 1]});
-  }
-  if (!in) throw std::runtime_error("truncated OFF file: " + path.string());
-  return mesh;
-}
-
-// Minimal reader for binary little-endian PLY files whose vertices carry only
-// float properties (x, y, z first) and whose faces are "list uchar int"
-// (the shared horse). Anything else throws, failing the test loudly.
-TriangleMesh read_binary_ply(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  std::size_t nv = 0, nf = 0, vertex_floats = 0;
-  bool in_vertex = false, little_endian = false, face_list_ok = false;
-  while (std::getline(in, line) && line != "end_header") {
-    std::istringstream words(line);
-    std::string word;
-    words >> word;
-    if (word == "format") {
-      words >> word;
-      little_endian = word == "binary_little_endian";
-    } else if (word == "element") {
-      words >> word;
-      in_vertex = word == "vertex";
-      (in_vertex ? nv : nf) = 0;
-      words >> (in_vertex ? nv : nf);
-    } else if (word == "property") {
-      std::string type;
-      words >> type;
-      if (in_vertex) {
-        if (type != "float") throw std::runtime_error("read_binary_ply: non-float vertex property in " + path.string());
-        ++vertex_floats;
-      } else {
-        std::string count_type, index_type;
-        words >> count_type >> index_type;
-        face_list_ok = type == "list" && count_type == "uchar" && (index_type == "int" || index_type == "uint");
-      }
-    }
-  }
-  if (!little_endian || !face_list_ok || vertex_floats < 3)
-    throw std::runtime_error("read_binary_ply: unsupported layout in " + path.string());
-  TriangleMesh mesh;
-  mesh.vertices.resize(nv);
-  std::vector<float> record(vertex_floats);
-  for (auto& v : mesh.vertices) {
-    in.read(reinterpret_cast<char*>(record.data()), static_cast<std::streamsize>(record.size() * sizeof(float)));
-    v = Eigen::Vector3d(record[0], record[1], record[2]);
-  }
-  for (std::size_t f = 0; f < nf; ++f) {
-    unsigned char k = 0;
-    in.read(reinterpret_cast<char*>(&k), 1);
-    std::vector<std::uint32_t> ids(k);
-    in.read(reinterpret_cast<char*>(ids.data()), static_cast<std::streamsize>(k * sizeof(std::uint32_t)));
-    for (std::size_t i = 1; i + 1 < k; ++i) mesh.triangles.push_back({ids[0], ids[i], ids[i + 1]});
-  }
-  if (!in) throw std::runtime_error("read_binary_ply: truncated file " + path.string());
-  return mesh;
+// The shared files exactly as stored (no vertex joining), through the
+// project's importer.
+TriangleMesh read_raw(const std::filesystem::path& path) {
+  ImportOptions options;
+  options.join_identical_vertices = false;
+  return import_mesh(path, options);
 }
 
 TEST(MassPropertiesSharedMeshes, HorseIsInwardFacing) {
   // MANIFEST.tsv: closed and consistently oriented but globally inward.
   INERTIGRASP_SHARED_MESH_OR_SKIP(path, "horse_gatech.ply");
-  const TriangleMesh horse = read_binary_ply(path);
+  const TriangleMesh horse = read_raw(path);
   ASSERT_EQ(horse.num_triangles(), 96966u);
   expect_input_error_containing(horse, {}, "inverted (inward-facing) mesh");
   const MassProperties outward = mass_properties(test::inverted(horse));
@@ -438,7 +369,7 @@ TEST(MassPropertiesSharedMeshes, HorseIsInwardFacing) {
 
 void expect_methods_agree(const std::string& name) {
   INERTIGRASP_SHARED_MESH_OR_SKIP(path, name);
-  const TriangleMesh mesh = read_off(path);
+  const TriangleMesh mesh = read_raw(path);
   MassOptions options;
   options.method = MassMethod::Mirtich;
   const MassProperties mirtich = mass_properties(mesh, options);
@@ -461,7 +392,7 @@ TEST(MassPropertiesSharedMeshes, IcosphereIsIsotropicOnlyUpToFileRounding) {
   // the rounding splits the moments by ~2e-4, so the default tolerance (1e-9)
   // sees three distinct moments and a looser one sees one.
   INERTIGRASP_SHARED_MESH_OR_SKIP(path, "sphere.off");
-  const TriangleMesh sphere = read_off(path);
+  const TriangleMesh sphere = read_raw(path);
   const MassProperties props = mass_properties(sphere);
   EXPECT_LT(props.center_of_mass.norm(), 1e-6);
   const double inscribed = 4.0 / 3.0 * std::numbers::pi * 0.125;
@@ -481,7 +412,7 @@ TEST(MassPropertiesSharedMeshes, UnrepairedDirtyMeshesAreRefused) {
   // given a number that depends on the integration origin.
   for (const char* name : {"boeing.off", "wuson.off"}) {
     INERTIGRASP_SHARED_MESH_OR_SKIP(path, name);
-    expect_input_error_containing(read_off(path), {}, "not closed");
+    expect_input_error_containing(read_raw(path), {}, "not closed");
   }
 }
 

@@ -72,25 +72,12 @@ TriangleMesh icosphere(double r, int levels) {
   return m;
 }
 
-// Minimal ASCII OFF reader (fan-triangulates polygons), so this test does not
-// depend on the assimp importer.
-TriangleMesh read_off(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::string header;
-  in >> header;
-  std::size_t nv = 0, nf = 0, ne = 0;
-  in >> nv >> nf >> ne;
-  TriangleMesh m;
-  m.vertices.resize(nv);
-  for (auto& v : m.vertices) in >> v.x() >> v.y() >> v.z();
-  for (std::size_t f = 0; f < nf; ++f) {
-    std::size_t n = 0;
-    in >> n;
-    std::vector<Index> ids(n);
-    for (auto& i : ids) in >> i;
-    for (std::size_t k = 1; k + 1 < n; ++k) m.triangles.push_back({ids[0], ids[k], ids[k + 1]});
-  }
-  return m;
+// The shared files exactly as stored (no vertex joining), through the
+// project's importer.
+TriangleMesh read_raw(const std::filesystem::path& path) {
+  ImportOptions options;
+  options.join_identical_vertices = false;
+  return import_mesh(path, options);
 }
 
 Eigen::Vector3d random_unit(std::mt19937_64& rng) {
@@ -362,7 +349,7 @@ TEST(RaySceneVsCgal, ClosestPointsOnSphereAndBox) {
 
 TEST(RaySceneVsCgal, BunnyRaysAndClosestPoints) {
   INERTIGRASP_SHARED_MESH_OR_SKIP(path, "bunny_decimated.off");
-  const TriangleMesh bunny = read_off(path);
+  const TriangleMesh bunny = read_raw(path);
   ASSERT_EQ(bunny.num_triangles(), 6966u);
   expect_rays_agree(bunny, 6000, 1e-9, 5);
   expect_closest_points_agree(bunny, 3000, 1e-9, 6);
@@ -394,7 +381,7 @@ double winding_number(const TriangleMesh& mesh, const Eigen::Vector3d& p) {
 
 TEST(RayScene, ContainsAgreesWithWindingNumberOnBunny) {
   INERTIGRASP_SHARED_MESH_OR_SKIP(path, "bunny_decimated.off");
-  const TriangleMesh bunny = read_off(path);
+  const TriangleMesh bunny = read_raw(path);
   const RayScene scene(bunny);
   const Box3 box = bounding_box(bunny);
   std::mt19937_64 rng(21);

@@ -10,6 +10,8 @@
 //   their X and Y axes, rolled about Z, and shifted along the axis; then the
 //   contact points of sub-algorithm 2 (fingertip_placement.hpp). A finite
 //   sequence ordered most central first (offset 0 and tilt 0 come first).
+//   GraspOrigin records the axis index, tilts, roll and offset; whether Z
+//   was +axis or -axis is the sign of X_OG's Z against that principal axis.
 // - `borst-random` — Borst, Fischer & Hirzinger (ICRA 1999): a uniformly
 //   random point inside the object (rejection sampling of the bounding box)
 //   and a uniformly random frame there; then the same placement as `inertia`

@@ -22,8 +22,13 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-/// Candidates evaluated between two merges: large enough to keep two cores
-/// busy, small enough that stop_when_found wastes little work.
+/// Candidates evaluated between two merges: the first chunk is small and
+/// each next one twice as large up to kChunk, so a stop_when_found run that
+/// ends early wastes little work (a fixed 256 made the Table I workload
+/// evaluate 256 candidates for 9 needed: 51 ms instead of a few on the
+/// horse), while long runs keep both cores busy with large chunks. The
+/// chunking does not change the result: candidates merge in index order.
+constexpr std::uint64_t kFirstChunk = 16;
 constexpr std::uint64_t kChunk = 256;
 constexpr std::uint64_t kDefaultRandomBudget = 2000;
 
@@ -197,8 +202,9 @@ PlanResult Planner::plan(const PlanOptions& options) const {
   tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
   std::vector<Outcome> outcomes;
   bool done = false;
-  for (std::uint64_t begin = 0; begin < budget && !done; begin += kChunk) {
-    const std::uint64_t end = std::min(budget, begin + kChunk);
+  std::uint64_t chunk = kFirstChunk;
+  for (std::uint64_t begin = 0; begin < budget && !done; begin += chunk, chunk = std::min(kChunk, 2 * chunk)) {
+    const std::uint64_t end = std::min(budget, begin + chunk);
     outcomes.assign(end - begin, Outcome{});
     arena.execute([&] {
       tbb::parallel_for(tbb::blocked_range<std::uint64_t>(begin, end), [&](const auto& range) {

@@ -60,13 +60,15 @@ double OffsetSurface::excess(const Eigen::Vector3d& x) const { return scene_->cl
 //   deep (every offset region contains a ball of radius R_f about each
 //   surface point). The end position is always verified exactly.
 // - Once a step lands inside (f < 0) the root is bracketed and found by the
-//   Illinois variant of regula falsi.
+//   Newton from the bracket end nearer the root while it stays inside the
+//   bracket, else the Illinois variant of regula falsi.
 // A tangent approach converges too (Newton halves the distance to the
 // tangent point per step); a path ending with f > 0 is NoTouch.
 template <class Curve>
 Touch OffsetSurface::march(const Curve& curve, double speed, double length) const {
   struct Probe {
     double f;
+    double slope;  // df/du, from grad dist = (x - p) / |x - p|
     Eigen::Vector3d x;
     geometry::ClosestPoint closest;
   };
@@ -76,7 +78,9 @@ Touch OffsetSurface::march(const Curve& curve, double speed, double length) cons
     const double reach = radius_ + speed * (length - u) + 2.0 * tolerance_;
     const std::optional<geometry::ClosestPoint> closest = scene_->closest_point_within(x, reach);
     if (!closest) return std::nullopt;
-    return Probe{closest->distance - radius_, x, *closest};
+    const double slope =
+        closest->distance > 0.0 ? ((x - closest->point) / closest->distance).dot(curve.tangent(u)) : 0.0;
+    return Probe{closest->distance - radius_, slope, x, *closest};
   };
   auto touch_at = [](double u, const Probe& p) { return Touch{TouchStatus::Touch, u, p.x, p.closest}; };
   const double max_extra = 0.5 * radius_ / speed;
@@ -89,10 +93,7 @@ Touch OffsetSurface::march(const Curve& curve, double speed, double length) cons
   for (int step = 0; step < kMaxMarchSteps; ++step) {
     const double safe = at->f / speed;
     double du = safe;
-    if (at->closest.distance > 0.0) {
-      const double slope = ((at->x - at->closest.point) / at->closest.distance).dot(curve.tangent(u));
-      if (slope < 0.0) du = std::max(safe, std::min(-at->f / slope, safe + max_extra));
-    }
+    if (at->slope < 0.0) du = std::max(safe, std::min(-at->f / at->slope, safe + max_extra));
     const double next_u = std::min(u + du, length);
     std::optional<Probe> next = probe(next_u);
     if (!next) return Touch{};
@@ -103,22 +104,27 @@ Touch OffsetSurface::march(const Curve& curve, double speed, double length) cons
       at = next;
       continue;
     }
-    // Bracketed: f(u) > 0 > f(next_u).
-    double a = u, fa = at->f, b = next_u, fb = next->f;
+    // Bracketed: f(a) > 0 > f(b). Newton from the end nearer the root when
+    // it stays inside the bracket, else Illinois regula falsi.
+    // (fa, fb are the true values; wa, wb the Illinois-weighted ones.)
+    double a = u, fa = at->f, b = next_u, fb = next->f, wa = fa, wb = fb;
+    double slope_a = at->slope, slope_b = next->slope;
     int side = 0;
     for (int i = 0; i < kMaxMarchSteps; ++i) {
-      double m = (a * fb - b * fa) / (fb - fa);
+      double m = std::abs(fb) < std::abs(fa) ? (slope_b != 0.0 ? b - fb / slope_b : b)
+                                             : (slope_a != 0.0 ? a - fa / slope_a : a);
+      if (!(m > a && m < b)) m = (a * wb - b * wa) / (wb - wa);
       if (!(m > a && m < b)) m = 0.5 * (a + b);
       const std::optional<Probe> mid = probe(m);
       if (!mid) return Touch{TouchStatus::NotConverged, m, curve.point(m), {}};
       if (std::abs(mid->f) <= tolerance_ || (b - a) * speed <= tolerance_) return touch_at(m, *mid);
       if (mid->f > 0.0) {
-        a = m, fa = mid->f;
-        if (side == +1) fb *= 0.5;
+        a = m, fa = wa = mid->f, slope_a = mid->slope;
+        if (side == +1) wb *= 0.5;
         side = +1;
       } else {
-        b = m, fb = mid->f;
-        if (side == -1) fa *= 0.5;
+        b = m, fb = wb = mid->f, slope_b = mid->slope;
+        if (side == -1) wa *= 0.5;
         side = -1;
       }
     }

@@ -17,6 +17,7 @@
 #include <functional>
 #include <initializer_list>
 #include <limits>
+#include <ostream>
 #include <random>
 #include <sstream>
 #include <string>
@@ -36,6 +37,9 @@ struct Implementation {
   const char* name;
   EpsilonFunction run;
 };
+// Names the parameter in test listings (ctest shows "qhull", not bytes).
+void PrintTo(const Implementation& implementation, std::ostream* out) { *out << implementation.name; }
+
 const Implementation kImplementations[] = {
     {"qhull", &epsilon_l1_qhull}, {"exact", &epsilon_l1_exact}, {"fast", &fast_default}};
 

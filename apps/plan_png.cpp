@@ -25,7 +25,6 @@ namespace inertigrasp::apps {
 
 void write_plan_png(const std::vector<ScenePart>& scene, const planner::PlanResult& result, const std::string& file,
                     int width, int height) {
-  if (result.grasps.empty()) throw InputError(file + ": no grasp to draw (the plan found none)");
   if (width < 16 || height < 16 || width > 8192 || height > 8192)
     throw InputError("PNG size " + std::to_string(width) + "x" + std::to_string(height) + " (accepted: 16..8192)");
 
@@ -41,7 +40,8 @@ void write_plan_png(const std::vector<ScenePart>& scene, const planner::PlanResu
     }
   }
 
-  const Eigen::Isometry3d& X = result.grasps.front().grasp.X_OG;
+  // Without a grasp the object alone, seen in its own frame's axes.
+  const Eigen::Isometry3d X = result.grasps.empty() ? Eigen::Isometry3d::Identity() : result.grasps.front().grasp.X_OG;
   const Eigen::Vector3d x = X.linear().col(0), y = X.linear().col(1), z = X.linear().col(2);
   // Frame the object and the best gripper: the centre of their bounding
   // box, and the radius of the sphere about it holding them.

@@ -36,8 +36,9 @@ struct ScenePart {
 void write_plan_glb(const std::vector<ScenePart>& scene, const std::string& file);
 
 /// Ray-traces the scene (Embree, through geometry::RayScene) looking at the
-/// best grasp, Lambert shading, and writes a width x height RGB PNG.
-/// Throws InputError when the plan has no grasp or the file cannot be written.
+/// best grasp (the object alone when the plan has none), Lambert shading,
+/// and writes a width x height RGB PNG. Throws InputError when the file
+/// cannot be written.
 void write_plan_png(const std::vector<ScenePart>& scene, const planner::PlanResult& result, const std::string& file,
                     int width = 640, int height = 480);
 

@@ -4,7 +4,7 @@ X_OG, contacts, metrics, closure, refinement, stats), the table, refinement
 never lowering the quality, the GLB scene (glTF binary header, JSON chunk,
 one mesh per part, distinct colours, and assimp re-importing it through
 `inertigrasp inspect` with the same triangle count), the PNG (signature,
-IHDR size, CRCs, non-uniform pixels), an obstacle on the best grasp moving
+IHDR size, CRCs, non-uniform pixels; also for a plan without grasps), an obstacle on the best grasp moving
 the plan, and one-line errors with exit code 2 for bad options.
 Run by CTest: plan_cli_test.py TOOL."""
 import json
@@ -86,7 +86,9 @@ def check_glb(path, grasps_drawn, tmp):
     # object + per grasp: 3 fingertips, 3 links, the palm, 3 contacts
     check(len(meshes) == 1 + 10 * grasps_drawn, f"GLB has {len(meshes)} meshes")
     colours = {tuple(m.get("pbrMetallicRoughness", {}).get("baseColorFactor", [])) for m in materials}
-    check(len(colours) >= 3, f"GLB materials' colours {colours}")
+    # object; best gripper and contacts; the paler other grippers
+    expected = 1 + (2 if grasps_drawn >= 1 else 0) + (1 if grasps_drawn >= 2 else 0)
+    check(len(colours) == expected, f"GLB materials' colours {colours}")
     triangles = 0
     for mesh in meshes:
         for prim in mesh["primitives"]:
@@ -161,6 +163,19 @@ with tempfile.TemporaryDirectory() as tmp:
                   "the obstacle rejected nothing more")
             check(blocked["grasps"] and blocked["grasps"][0]["X_OG"] != best["X_OG"],
                   "the best grasp did not move with the obstacle")
+
+    # A box wider than the 11 cm opening: no grasp, yet a valid JSON, GLB and
+    # a picture of the object alone.
+    wide = write(tmp, "wide.off", box_off(0.2, 0.2, 0.2))
+    wide_png = os.path.join(tmp, "wide.png")
+    r = run("plan", wide, "--json", os.path.join(tmp, "wide.json"), "--png", wide_png, "--glb",
+            os.path.join(tmp, "wide.glb"))
+    check(r.returncode == 0, f"plan on the wide box exited {r.returncode}: {r.stderr}")
+    if r.returncode == 0:
+        with open(os.path.join(tmp, "wide.json")) as f:
+            check(json.load(f)["grasps"] == [], "grasps on a box wider than the opening")
+        check_png(wide_png)
+        check_glb(os.path.join(tmp, "wide.glb"), 0, tmp)
 
     # Bad options: one line on stderr, exit code 2.
     bad_cases = {

@@ -4,6 +4,14 @@
 // wrenches are taken as exact inputs, so the decision "rank 6 and t* > 0" is
 // exact for them; the tolerance option is not used. This is the referee of
 // the differential tests.
+//
+// Measured caveat (bench/closure_agreement, 100 000 random grasps): about
+// 1.6 % of random grasps lie exactly on the FC boundary in real arithmetic
+// (t* = 0, e.g. an equilibrium that only a two-contact squeeze provides);
+// for those the exact t* of the rounded double wrenches is noise of order
+// 1e-17 of either sign, so lp-exact may call them FC where every floating
+// test (t* <= tolerance) says not FC. All such disagreements had |t*| <
+// 2e-16.
 #include "exact_rank.hpp"
 #include "registered_tests.hpp"
 #include "screening.hpp"

@@ -49,8 +49,9 @@ const std::vector<BenchObject> kObjects = {
     {"horse", "horse_gatech.ply", 0.12, 17},         {"couch", "sofa_sh3d.obj", 0.12, 26},
     {"spaceship", "gl117_fighter_gl-29.3ds", 0.12, 21}, {"doll", "mannequin_sh3d.obj", 0.12, 20},
     {"cube", "cube.off", 0.12, 30},
-    // A 12 cm cube is wider than the paper gripper's 11 cm opening whatever
-    // the frame (no grasp at all); the paper's cube size is not given.
+    // A 12 cm cube is wider than the paper gripper's 11 cm opening across
+    // its faces (only tilted frames near edges fit); the paper does not give
+    // its cube's size, so a 6 cm one too.
     {"cube_6cm", "cube.off", 0.06, 30},
     {"ycb_mustard_16k", "ycb_006_mustard_bottle_google16k.obj", 0.0, 20},
 };

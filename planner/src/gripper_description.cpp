@@ -17,7 +17,8 @@ namespace {
 }
 
 // The seed paper's gripper (its Fig. 2), sized for a human-scale hand: two
-// 8 mm fingertips 22 mm apart on the double finger, up to 11 cm of opening.
+// 8 mm fingertips 22 mm apart on the double finger, up to 15 cm of opening
+// (a 12 cm object fits between the fingertips, as in the paper's Table I).
 GripperDescription two_finger_three_contact() {
   GripperDescription g;  // the struct's defaults are this gripper
   g.description = "seed paper (Fig. 2): a double finger with two spherical tips opposed by one fingertip";

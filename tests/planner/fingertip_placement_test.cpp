@@ -179,8 +179,8 @@ TEST_F(PaperBox, ThreeFingerByHand) {
   // (-1/2, sqrt3/2), would meet the offset face y = 0.058 at x = -0.0335,
   // beyond the face (|x| > 0.03): it touches the cylinder of radius R_f about
   // the edge e = (-0.03, 0.05) instead, at the larger root of
-  // |s d - e| = R_f. The default reach (max_opening / 2 = 0.055) starts
-  // inside the box: too small a hand.
+  // |s d - e| = R_f. A reach of max_opening / 2 = 0.055 starts inside the
+  // box: too small a hand.
   GripperDescription g = test::gripper_of(GripperKind::ThreeFinger);
   g.max_opening = 0.2;
   const GenerationSetup setup(*object, g, {});
@@ -192,7 +192,10 @@ TEST_F(PaperBox, ThreeFingerByHand) {
   const double s = d.dot(e) + std::sqrt(d.dot(e) * d.dot(e) - e.squaredNorm() + 0.008 * 0.008);
   EXPECT_LT((c.grasp->fingertip_centers[1] - s * d).norm(), 1e-11);
   EXPECT_LT((c.grasp->contacts[1].position - e).norm(), 1e-9);
-  EXPECT_EQ(place(GripperKind::ThreeFinger).failure, failure::opening_too_large);
+  GripperDescription small = test::gripper_of(GripperKind::ThreeFinger);
+  small.max_opening = 0.11;
+  const GenerationSetup small_setup(*object, small, {});
+  EXPECT_EQ(place_fingertips(small_setup, frame, origin).failure, failure::opening_too_large);
 }
 
 TEST_F(PaperBox, DegenerateFramesGiveReasons) {

@@ -60,7 +60,7 @@ struct GripperDescription {
   double fingertip_radius = 0.008;  ///< R_f, spherical fingertips
   double finger_spacing = 0.022;    ///< R: distance between the double finger's tip centres
   double min_opening = 0.0;         ///< min distance between opposing fingertip centres
-  double max_opening = 0.11;        ///< max distance between opposing fingertip centres
+  double max_opening = 0.15;        ///< max distance between opposing fingertip centres (a hand's span)
   double finger_length = 0.07;      ///< fingertip centre to the palm's lower face, along +Z_G
   double finger_radius = 0.006;     ///< finger link capsules (< fingertip_radius)
   Eigen::Vector3d palm_size{0.09, 0.09, 0.03};  ///< palm box extents along X_G, Y_G, Z_G

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <string_view>
 
 namespace inertigrasp::planner {
@@ -31,6 +32,12 @@ double seconds_since(Clock::time_point start) {
 constexpr std::uint64_t kFirstChunk = 16;
 constexpr std::uint64_t kChunk = 256;
 constexpr std::uint64_t kDefaultRandomBudget = 2000;
+
+/// The seed paper's proposed third criterion (its conclusion): the distance
+/// from the gripper body to the obstacles and the table. It needs the
+/// gripper's pose, which the contact-based metric registry does not see, so
+/// the planner computes it (CollisionWorld::clearance) as a report metric.
+constexpr std::string_view kClearance = "clearance";
 
 enum class Stage { Generation, Reachability, Collision, Closure, Quality, Accepted };
 
@@ -120,10 +127,16 @@ PlanResult Planner::plan(const PlanOptions& options) const {
     throw InputError("unknown metric '" + options.metric + "' (known: " + known_ids(quality::quality_metrics()) +
                      ")");
   std::vector<const quality::QualityMetric*> report_metrics;
+  bool report_clearance = false;
   for (const std::string& id : options.report_metrics) {
+    if (id == kClearance) {
+      report_clearance = true;
+      continue;
+    }
     const quality::QualityMetric* m = quality::find_quality_metric(id);
     if (!m)
-      throw InputError("unknown metric '" + id + "' (known: " + known_ids(quality::quality_metrics()) + ")");
+      throw InputError("unknown metric '" + id + "' (known: " + known_ids(quality::quality_metrics()) +
+                       ", and the planner's " + std::string(kClearance) + ")");
     report_metrics.push_back(m);
   }
   result.higher_is_better = metric->direction() == quality::Direction::HigherIsBetter;
@@ -147,6 +160,23 @@ PlanResult Planner::plan(const PlanOptions& options) const {
 
   const Environment& environment = impl_->environment;
   const CollisionWorld& world = *impl_->world;
+  // The report metrics of an accepted grasp; returns their seconds.
+  auto add_report_metrics = [&](PlannedGrasp& planned) {
+    double seconds = 0.0;
+    for (const quality::QualityMetric* m : report_metrics) {
+      const quality::QualityResult r = m->evaluate(planned.grasp.contacts, quality_options);
+      seconds += r.seconds;
+      if (r.decided()) planned.metrics.emplace(std::string(m->id()), r.value);
+    }
+    if (report_clearance) {
+      const auto clearance_start = Clock::now();
+      const double distance = world.clearance(gripper, planned.grasp).distance;
+      seconds += seconds_since(clearance_start);
+      if (std::isfinite(distance)) planned.metrics.emplace(std::string(kClearance), distance);
+    }
+    return seconds;
+  };
+
   auto evaluate = [&](std::uint64_t k) {
     Outcome out;
     auto stage_start = Clock::now();
@@ -187,12 +217,8 @@ PlanResult Planner::plan(const PlanOptions& options) const {
     planned.score = score.value;
     planned.metrics.emplace(std::string(metric->id()), score.value);
     planned.closure.emplace(result.closure, true);
-    for (const quality::QualityMetric* m : report_metrics) {
-      const quality::QualityResult r = m->evaluate(grasp.contacts, quality_options);
-      out.quality += r.seconds;
-      if (r.decided()) planned.metrics.emplace(std::string(m->id()), r.value);
-    }
     planned.grasp = std::move(grasp);
+    out.quality += add_report_metrics(planned);
     out.grasp = std::move(planned);
     return out;
   };
@@ -274,10 +300,7 @@ PlanResult Planner::plan(const PlanOptions& options) const {
           planned.score = refined.report.quality_after;
           planned.metrics.clear();
           planned.metrics.emplace(std::string(metric->id()), planned.score);
-          for (const quality::QualityMetric* m : report_metrics) {
-            const quality::QualityResult r = m->evaluate(planned.grasp.contacts, quality_options);
-            if (r.decided()) planned.metrics.emplace(std::string(m->id()), r.value);
-          }
+          (void)add_report_metrics(planned);
         }
         planned.refinement = std::move(refined.report);
       });

@@ -280,3 +280,32 @@ TEST_F(PlanBox, RefinedPlansAreIdenticalForOneAndTwoThreads) {
 
 }  // namespace
 }  // namespace inertigrasp::planner
+
+namespace inertigrasp::planner {
+namespace {
+
+// "clearance" (the paper's third criterion) is the distance from the gripper
+// body to the table and the obstacles; with only a table far below, it is
+// the body's lowest point above the table. Without either it is absent.
+TEST_F(PlanBox, ClearanceIsTheGapToTheTable) {
+  PlanOptions options;
+  options.report_metrics = {"clearance", "cm-distance"};
+  options.max_grasps = 20;
+  Environment table;
+  table.table_height = -0.5;
+  const PlanResult with_table = run(options, table);
+  ASSERT_FALSE(with_table.grasps.empty());
+  for (const PlannedGrasp& g : with_table.grasps) {
+    ASSERT_TRUE(g.metrics.contains("clearance"));
+    EXPECT_NEAR(g.metrics.at("clearance"), lowest_point_z(gripper_body(gripper, g.grasp)) + 0.5, 1e-9);
+    EXPECT_TRUE(g.metrics.contains("cm-distance"));
+  }
+  const PlanResult free = run(options);
+  ASSERT_FALSE(free.grasps.empty());
+  for (const PlannedGrasp& g : free.grasps) EXPECT_FALSE(g.metrics.contains("clearance"));
+  options.report_metrics = {"no-such-metric"};
+  EXPECT_THROW((void)run(options), InputError);
+}
+
+}  // namespace
+}  // namespace inertigrasp::planner

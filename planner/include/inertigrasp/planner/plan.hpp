@@ -46,7 +46,9 @@ struct PlanOptions {
   std::string closure;
   /// Ranking metric id (higher or lower is better, as the metric says).
   std::string metric = "epsilon-l1/fast";
-  /// Further metrics computed for every accepted grasp (reported, not ranked).
+  /// Further metrics computed for every accepted grasp (reported, not
+  /// ranked): registry ids, and "clearance" (distance from the gripper body
+  /// to the obstacles and the table; absent when there are none).
   std::vector<std::string> report_metrics;
   wrench::ConeOptions cone;
   wrench::TorqueScalePolicy rho_policy = wrench::TorqueScalePolicy::MaxRadius;

@@ -3,6 +3,8 @@
 // random grasps; degenerate sets give a status and print nothing.
 #include "../wrench/canonical_grasps.hpp"
 
+#include "captured_stderr.hpp"
+
 #include <inertigrasp/quality/epsilon.hpp>
 #include <inertigrasp/wrench/primitive_wrenches.hpp>
 
@@ -220,27 +222,8 @@ TEST_P(EpsilonClosedForms, NonFiniteAndEmptyInputFail) {
   EXPECT_EQ(GetParam().run(WrenchMatrix(6, 0)).status, EpsilonStatus::Failed);
 }
 
-// Everything written to file descriptor 2 while `body` runs.
-std::string captured_stderr(const std::function<void()>& body) {
-  std::fflush(stderr);
-  char path[] = "/tmp/epsilon_stderr_XXXXXX";
-  const int fd = mkstemp(path);
-  const int saved = dup(2);
-  dup2(fd, 2);
-  body();
-  std::fflush(stderr);
-  dup2(saved, 2);
-  close(saved);
-  close(fd);
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::remove(path);
-  return text.str();
-}
-
 TEST_P(EpsilonClosedForms, DegenerateSetsPrintNothing) {
-  const std::string text = captured_stderr([&] {
+  const std::string text = test::captured_stderr([&] {
     (void)GetParam().run(wrenches(test::antipodal_pair()));
     (void)GetParam().run(wrenches(test::equator_grasp(1.0, 0.0)));
     (void)GetParam().run(WrenchMatrix::Ones(6, 12));

@@ -5,6 +5,8 @@
 // stderr.
 #include "quality_test_objects.hpp"
 
+#include "captured_stderr.hpp"
+
 #include <inertigrasp/geometry/error.hpp>
 #include <inertigrasp/quality/quality_metric.hpp>
 
@@ -179,23 +181,15 @@ TEST_P(EveryMetric, InvalidOptionsThrowInputError) {
 
 TEST_P(EveryMetric, DegenerateInputPrintsNothingOnStderr) {
   const SphereObject object;
-  std::fflush(stderr);
-  FILE* capture = std::tmpfile();
-  ASSERT_NE(capture, nullptr);
-  const int saved = ::dup(2);
-  ::dup2(::fileno(capture), 2);
   auto duplicated = test::equator_grasp();
   duplicated[1] = duplicated[0];
   auto collinear = test::equator_grasp();
   collinear[2].position = 0.5 * (collinear[0].position + collinear[1].position);
-  for (const auto& contacts : {test::antipodal_pair(), test::equator_grasp(1.0, 0.0), duplicated, collinear})
-    (void)metric().evaluate(contacts, equator_options(&object.context));
-  std::fflush(stderr);
-  ::dup2(saved, 2);
-  ::close(saved);
-  std::fseek(capture, 0, SEEK_END);
-  EXPECT_EQ(std::ftell(capture), 0L) << "the metric wrote to stderr";
-  std::fclose(capture);
+  const std::string text = test::captured_stderr([&] {
+    for (const auto& contacts : {test::antipodal_pair(), test::equator_grasp(1.0, 0.0), duplicated, collinear})
+      (void)metric().evaluate(contacts, equator_options(&object.context));
+  });
+  EXPECT_EQ(text, "") << "the metric wrote to stderr";
 }
 
 TEST_P(EveryMetric, SameValueFromTwoThreads) {

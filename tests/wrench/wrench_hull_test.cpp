@@ -5,6 +5,8 @@
 // cases; and the two implementations against each other on grasps.
 #include "canonical_grasps.hpp"
 
+#include "captured_stderr.hpp"
+
 #include <inertigrasp/wrench/primitive_wrenches.hpp>
 #include <inertigrasp/wrench/wrench_hull.hpp>
 
@@ -164,28 +166,14 @@ TEST_P(WrenchHullTest, NonFiniteAndEmptyInputFail) {
   EXPECT_EQ(hull(WrenchMatrix(6, 0)).status, HullStatus::Failed);
 }
 
-// Reads everything written to file descriptor 2 while `body` runs.
-std::string captured_stderr(const std::function<void()>& body) {
-  std::fflush(stderr);
-  char path[] = "/tmp/wrench_hull_stderr_XXXXXX";
-  const int fd = mkstemp(path);
-  const int saved = dup(2);
-  dup2(fd, 2);
-  body();
-  std::fflush(stderr);
-  dup2(saved, 2);
-  close(saved);
-  close(fd);
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::remove(path);
-  return text.str();
+// The capture itself sees C-level writes, so the "prints nothing" tests can fail.
+TEST(CapturedStderr, SeesWhatCLibrariesPrint) {
+  EXPECT_EQ(test::captured_stderr([] { std::fputs("qhull-like message\n", stderr); }), "qhull-like message\n");
 }
 
 TEST_P(WrenchHullTest, DegenerateInputPrintsNothing) {
   WrenchConventions conventions;
-  const std::string text = captured_stderr([&] {
+  const std::string text = test::captured_stderr([&] {
     (void)hull(primitive_wrenches(test::antipodal_pair(), conventions).wrenches);
     WrenchMatrix nan = cross_polytope(1.0);
     nan(0, 0) = std::nan("");

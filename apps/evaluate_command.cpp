@@ -1,6 +1,7 @@
 // `inertigrasp evaluate CONTACTS.json`: scores contacts from any planner with
 // every requested quality metric and force-closure test (all registered ones
 // when none is named) and prints one JSON object. Schema: README.md.
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "json_conversions.hpp"
 
@@ -106,7 +107,7 @@ wrench::TorqueScale choose_rho(const EvaluateArgs& args, const geometry::GraspOb
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used != args.rho.size())
+  if (used == 0 || used != args.rho.size() || !std::isfinite(value) || value <= 0.0)
     throw InputError("--rho " + args.rho + " (accepted: a length > 0, max-radius, bbox-median or gyration)");
   return wrench::given_torque_scale(value);
 }
@@ -215,18 +216,19 @@ CommandRun add_evaluate_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("evaluate", "Score contacts with the quality metrics and force-closure tests");
   cmd->add_option("CONTACTS", args->contacts_file, "JSON file with \"contacts\" (position, inward normal, mu)")
       ->required();
-  cmd->add_option("--mu", args->mu, "Friction coefficient of contacts that give none")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--edges", args->edges, "Friction-cone edges m")->check(CLI::Range(3, 4096));
+  cmd->add_option("--mu", args->mu, "Friction coefficient of contacts that give none")
+      ->check(finite_real(RealBound::NonNegative));
+  cmd->add_option("--edges", args->edges, "Friction-cone edges m")->check(integer_between(3, 4096));
   cmd->add_option("--cone", args->cone, "Cone polygon")->check(CLI::IsMember({"inscribed", "circumscribed"}));
   cmd->add_option("--rho", args->rho,
                   "Torque scale: a length, or max-radius|bbox-median|gyration (default: max-radius with --object, "
                   "else 1)");
   cmd->add_option("--object", args->object_file, "Object mesh: its centre of mass, size and surface");
-  cmd->add_option("--object-scale", args->object_scale, "Scale of the object mesh")->check(CLI::PositiveNumber);
+  cmd->add_option("--object-scale", args->object_scale, "Scale of the object mesh")->check(finite_real(RealBound::Positive));
   cmd->add_option("--metric", args->metrics, "Metric id (repeatable; default: all)");
   cmd->add_option("--closure", args->closures, "Force-closure test id (repeatable; default: all)");
   cmd->add_option("--repeat", args->repeat, "Evaluate N times and report the median seconds")
-      ->check(CLI::Range(1, 1000000));
+      ->check(integer_between(1, 1000000));
   return [args] { return run_evaluate(*args); };
 }
 

@@ -1,5 +1,6 @@
 // `inertigrasp inspect MESH`: reads, repairs and analyses one mesh and prints
 // the repair report and the mass properties, as text or as one JSON object.
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "json_conversions.hpp"
 
@@ -105,12 +106,13 @@ CommandRun add_inspect_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("inspect", "Repair report and mass properties of a mesh");
   cmd->add_option("MESH", args->file, "Mesh file (any format assimp reads)")->required();
   cmd->add_option("--scale", args->scale, "Multiply the file's coordinates (e.g. 0.001 for millimetres)")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_real(RealBound::Positive));
   cmd->add_option("--longest-side", args->longest_side, "Scale so the bounding box's longest side is this length")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_real(RealBound::Positive));
   auto* density = cmd->add_option("--density", args->density, "Density (mass per cubed unit; default 1)")
-                      ->check(CLI::PositiveNumber);
-  cmd->add_option("--mass", args->mass, "Total mass instead of a density")->check(CLI::PositiveNumber)->excludes(density);
+                      ->check(finite_real(RealBound::Positive));
+  cmd->add_option("--mass", args->mass, "Total mass instead of a density")
+      ->check(finite_real(RealBound::Positive))->excludes(density);
   cmd->add_option("--method", args->method, "Mass-property integration")
       ->check(CLI::IsMember({"mirtich", "tetrahedra"}));
   cmd->add_option("--wrap", args->wrap, "Alpha-wrap a surface that repair cannot close")

@@ -24,8 +24,13 @@ int main(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::Success& e) {  // --help
     return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // A bad option is bad input like any other: one line, exit code 2. CLI11
+    // names the option ("--mu: ...") and the validators say what is accepted.
+    std::cerr << "inertigrasp: " << e.what() << " (see --help)\n";
+    return 2;
   }
   try {
     for (const auto& [command, run] : runs)

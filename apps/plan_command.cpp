@@ -1,5 +1,6 @@
 // `inertigrasp plan MESH`: the seed paper's pipeline end to end. Prints the
 // paper's Table I columns and writes the plan as JSON (schema: README.md).
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "json_conversions.hpp"
 #include "plan_output.hpp"
@@ -191,7 +192,7 @@ int run_plan(const PlanArgs& a) {
     } catch (const std::exception&) {
       used = 0;
     }
-    if (used != a.rho.size() || used == 0)
+    if (used != a.rho.size() || used == 0 || !std::isfinite(rho) || rho <= 0.0)
       throw InputError("--rho " + a.rho + " (accepted: a length > 0, max-radius, bbox-median or gyration)");
     options.rho = rho;
   }
@@ -207,8 +208,12 @@ int run_plan(const PlanArgs& a) {
   const planner::PlanResult result = planner.plan(options);
   const double total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  if (!a.quiet) print_table(*object, result, total_seconds);
-  if (!a.json_file.empty()) {
+  // `--json -` writes the JSON to stdout, so the table stays out of it.
+  const bool json_to_stdout = a.json_file == "-";
+  if (!a.quiet && !json_to_stdout) print_table(*object, result, total_seconds);
+  if (json_to_stdout) {
+    std::cout << plan_to_json(planner, result, total_seconds).dump(2) << '\n';
+  } else if (!a.json_file.empty()) {
     std::ofstream out(a.json_file);
     if (!out) throw InputError(a.json_file + ": cannot write the JSON output");
     out << plan_to_json(planner, result, total_seconds).dump(2) << '\n';
@@ -233,9 +238,9 @@ CommandRun add_plan_command(CLI::App& app) {
   auto a = std::make_shared<PlanArgs>();
   CLI::App* cmd = app.add_subcommand("plan", "Plan grasps on a mesh (the seed paper's pipeline)");
   cmd->add_option("MESH", a->file, "Object mesh file")->required();
-  cmd->add_option("--scale", a->scale, "Multiply the file's coordinates")->check(CLI::PositiveNumber);
+  cmd->add_option("--scale", a->scale, "Multiply the file's coordinates")->check(finite_real(RealBound::Positive));
   cmd->add_option("--longest-side", a->longest_side, "Scale so the longest bounding-box side is this (m)")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_real(RealBound::Positive));
   cmd->add_option("--gripper", a->gripper, "Built-in gripper name or a gripper JSON file");
   cmd->add_option("--generator", a->generator, "inertia | borst-random | surface-random");
   cmd->add_option("--closure", a->closure, "Force-closure test id (default: li-geometric or lp-margin)");
@@ -244,25 +249,29 @@ CommandRun add_plan_command(CLI::App& app) {
   cmd->add_option("--obstacle", a->obstacles, "Obstacle mesh file (repeatable)");
   cmd->add_option("--obstacle-pose", a->obstacle_poses,
                   "Pose of the matching --obstacle in the object frame: x,y,z[,qw,qx,qy,qz]");
-  cmd->add_option("--table-height", a->table_height, "Support plane z = H in the object frame: no gripper part below");
-  cmd->add_option("--mu", a->mu, "Friction coefficient (default: the gripper's)")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--edges", a->edges, "Friction-cone edges m")->check(CLI::Range(3, 4096));
+  cmd->add_option("--table-height", a->table_height, "Support plane z = H in the object frame: no gripper part below")
+      ->check(finite_real());
+  cmd->add_option("--mu", a->mu, "Friction coefficient (default: the gripper's)")
+      ->check(finite_real(RealBound::NonNegative));
+  cmd->add_option("--edges", a->edges, "Friction-cone edges m")->check(integer_between(3, 4096));
   cmd->add_option("--rho", a->rho, "Torque scale: max-radius | bbox-median | gyration | a length");
-  cmd->add_option("--grasps", a->grasps, "Grasps to keep, best first (0: all)");
-  cmd->add_option("--budget", a->budget, "Candidates to evaluate at most (0: the generator's default)");
+  cmd->add_option("--grasps", a->grasps, "Grasps to keep, best first (0: all)")->check(integer_between(0, 1000000));
+  cmd->add_option("--budget", a->budget, "Candidates to evaluate at most (0: the generator's default)")
+      ->check(integer_between(0, 100000000));
   cmd->add_flag("--stop-when-found", a->stop_when_found, "Stop at the first --grasps force-closure grasps");
-  cmd->add_option("--seed", a->seed, "Seed of the random generators");
-  cmd->add_option("--threads", a->threads, "Threads (0: all)")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--json", a->json_file, "Write the plan as JSON");
+  cmd->add_option("--seed", a->seed, "Seed of the random generators")
+      ->check(integer_between(0, std::numeric_limits<std::uint64_t>::max()));
+  cmd->add_option("--threads", a->threads, "Threads (0: all)")->check(integer_between(0, 1024));
+  cmd->add_option("--json", a->json_file, "Write the plan as JSON (- for stdout, then no table)");
   cmd->add_flag("--refine", a->refine, "Refine the best grasps with NLopt (offset, tilts, roll)");
   cmd->add_option("--refine-method", a->refine_method, "cobyla | bobyqa | sbplx");
   cmd->add_option("--refine-evaluations", a->refine_evaluations, "Objective evaluations per refined grasp")
-      ->check(CLI::Range(1, 100000));
+      ->check(integer_between(1, 100000));
   cmd->add_option("--refine-grasps", a->refine_grasps, "How many of the best grasps to refine")
-      ->check(CLI::PositiveNumber);
+      ->check(integer_between(1, 1000));
   cmd->add_option("--glb", a->glb_file, "Write a glTF binary scene (object, obstacles, best grasps, contacts)");
   cmd->add_option("--glb-grasps", a->glb_grasps, "Grasps drawn in the GLB scene, best first")
-      ->check(CLI::PositiveNumber);
+      ->check(integer_between(1, 1000));
   cmd->add_option("--png", a->png_file, "Write a ray-traced 640x480 picture of the best grasp");
   cmd->add_flag("--quiet", a->quiet, "Do not print the table");
   return [a] { return run_plan(*a); };

@@ -1,0 +1,84 @@
+#!/usr/bin/python3
+"""Force-closure tests compared on the same candidates (issue 6,
+experiment 2): the agreement matrix as a heat map and a decisions-per-second
+table.
+
+Agreement(i, j) = the fraction of candidates, among those both tests
+decided, on which tests i and j give the same answer; the diagonal holds the
+fraction of candidates test i decided at all (1 - undecided). Decisions/s =
+evaluations / the sum of their measured seconds (closure_decisions.seconds,
+single-threaded steady_clock per evaluation, including undecided ones).
+
+Writes closure_agreement.{png,pdf} and closure_table.tex (a LaTeX tabular).
+"""
+
+from collections import defaultdict
+
+import numpy as np
+
+import plotlib as pl
+
+
+def main():
+    args = pl.parse_args(__doc__, "closure_compare")
+
+    def body():
+        conn = pl.connect(args.db)
+        exp_id = pl.experiment_id(conn, args.experiment, args.size)
+        rows = pl.require(conn.execute(
+            """SELECT d.run_id, d.idx, d.test, d.decision, d.seconds FROM closure_decisions d
+               JOIN runs r ON r.id = d.run_id JOIN configurations c ON c.id = r.configuration_id
+               WHERE c.experiment_id = ? AND c.status = 'ok'""", (exp_id,)).fetchall(), "closure decisions")
+        decisions = defaultdict(dict)  # (run, idx) -> test -> decision
+        seconds = defaultdict(list)
+        for r in rows:
+            decisions[(r["run_id"], r["idx"])][r["test"]] = r["decision"]
+            seconds[r["test"]].append(r["seconds"])
+        tests = sorted(seconds)
+        n = len(tests)
+        agreement = np.full((n, n), np.nan)
+        counts = np.zeros((n, n), dtype=int)
+        for i, a in enumerate(tests):
+            for j, b in enumerate(tests):
+                both = [(d[a], d[b]) for d in decisions.values()
+                        if d.get(a) is not None and d.get(b) is not None]
+                if i == j:
+                    evaluated = [d for d in decisions.values() if a in d]
+                    agreement[i, j] = len(both) / len(evaluated) if evaluated else np.nan
+                    counts[i, j] = len(evaluated)
+                elif both:
+                    agreement[i, j] = sum(x == y for x, y in both) / len(both)
+                    counts[i, j] = len(both)
+        fig, ax = pl.plt.subplots(figsize=(1.1 * n + 2.5, 1.0 * n + 1.5))
+        image = ax.imshow(agreement, vmin=min(0.5, np.nanmin(agreement)), vmax=1.0, cmap="viridis")
+        for i in range(n):
+            for j in range(n):
+                if np.isfinite(agreement[i, j]):
+                    ax.text(j, i, f"{agreement[i, j]:.3f}\n(n={counts[i, j]})", ha="center", va="center",
+                            fontsize=7, color="white" if agreement[i, j] < 0.85 else "black")
+        ax.set_xticks(range(n))
+        ax.set_yticks(range(n))
+        ax.set_xticklabels(tests, rotation=35, ha="right")
+        ax.set_yticklabels(tests)
+        ax.set_title(f"Force-closure tests: agreement on {len(decisions)} candidates\n"
+                     "(diagonal: fraction decided)", fontsize=9)
+        fig.colorbar(image, ax=ax, fraction=0.046)
+        pl.save(fig, args.out, "closure_agreement")
+
+        table = [r"\begin{tabular}{lrrrrr}", r"\toprule",
+                 r"test & evaluations & force closure & undecided & median $\mu$s & decisions/s \\", r"\midrule"]
+        for t in tests:
+            values = [d[t] for d in decisions.values() if t in d]
+            decided = [v for v in values if v is not None]
+            total_seconds = float(np.sum(seconds[t]))
+            rate = len(values) / total_seconds if total_seconds > 0 else float("nan")
+            table.append(f"{pl.latex_escape(t)} & {len(values)} & {sum(decided)} & {len(values) - len(decided)} & "
+                         f"{pl.fmt(1e6 * float(np.median(seconds[t])))} & {pl.fmt(rate)} \\\\")
+        table += [r"\bottomrule", r"\end{tabular}", ""]
+        pl.write_text(args.out, "closure_table.tex", "\n".join(table))
+
+    pl.run_main("closure_agreement", body)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,105 @@
+#!/usr/bin/python3
+"""Quality distributions (issue 6, experiment 4): the ranking metric's value
+of every force-closure candidate, per generator, pooled over objects and
+seeds (histograms), and per object and generator (violins).
+
+Reads candidates (stage 'accepted', score) joined with their run and
+configuration. Writes quality_histogram.{png,pdf} and
+quality_violins.{png,pdf}.
+"""
+
+from collections import defaultdict
+
+import numpy as np
+
+import plotlib as pl
+
+
+def load(conn, exp_id):
+    rows = conn.execute(
+        """SELECT c.object_name, c.generator, c.metric, k.score
+           FROM candidates k JOIN runs r ON r.id = k.run_id JOIN configurations c ON c.id = r.configuration_id
+           WHERE c.experiment_id = ? AND c.status = 'ok' AND r.status = 'ok' AND k.stage = 'accepted'
+             AND k.score IS NOT NULL""", (exp_id,)).fetchall()
+    pl.require(rows, "accepted candidates with a score")
+    by_gen = defaultdict(list)
+    by_obj_gen = defaultdict(list)
+    metrics = set()
+    for r in rows:
+        by_gen[r["generator"]].append(r["score"])
+        by_obj_gen[(r["object_name"], r["generator"])].append(r["score"])
+        metrics.add(r["metric"])
+    return by_gen, by_obj_gen, sorted(metrics)
+
+
+def metric_axis_label(metrics):
+    name = ", ".join(metrics)
+    lower = [m for m in metrics if m in pl.LOWER_IS_BETTER]
+    return f"quality ({name}{'; lower is better' if lower else ''})"
+
+
+def histogram(by_gen, metrics, out):
+    fig, ax = pl.plt.subplots(figsize=(6, 3.6))
+    all_values = np.concatenate([np.asarray(v) for v in by_gen.values()])
+    bins = np.linspace(all_values.min(), all_values.max(), 31) if all_values.max() > all_values.min() else 10
+    for i, gen in enumerate(sorted(by_gen, key=pl.generator_sort_key)):
+        values = by_gen[gen]
+        ax.hist(values, bins=bins, density=True, histtype="step", linewidth=1.6, color=pl.generator_color(gen, i),
+                label=f"{pl.generator_label(gen)} (n={len(values)})")
+    ax.set_xlabel(metric_axis_label(metrics))
+    ax.set_ylabel("density")
+    ax.set_title("Quality of the force-closure candidates, all objects and seeds")
+    ax.legend(fontsize=8)
+    return pl.save(fig, out, "quality_histogram")
+
+
+def violins(by_obj_gen, metrics, out):
+    objects = sorted({o for o, _ in by_obj_gen})
+    generators = sorted({g for _, g in by_obj_gen}, key=pl.generator_sort_key)
+    fig, ax = pl.plt.subplots(figsize=(max(6, 1.6 * len(objects) * len(generators) / 2), 3.8))
+    width = 0.8 / len(generators)
+    for gi, gen in enumerate(generators):
+        positions, data = [], []
+        for oi, obj in enumerate(objects):
+            values = by_obj_gen.get((obj, gen))
+            if values:
+                positions.append(oi + (gi - (len(generators) - 1) / 2) * width)
+                data.append(values)
+        if not data:
+            continue
+        # A violin needs two distinct values; single values are drawn as points.
+        spread = [(p, d) for p, d in zip(positions, data) if len(set(d)) > 1]
+        if spread:
+            parts = ax.violinplot([d for _, d in spread], positions=[p for p, _ in spread], widths=width * 0.9,
+                                  showmedians=True)
+            for body in parts["bodies"]:
+                body.set_facecolor(pl.generator_color(gen, gi))
+                body.set_alpha(0.5)
+            for key in ("cmedians", "cmins", "cmaxes", "cbars"):
+                if key in parts:
+                    parts[key].set_color(pl.generator_color(gen, gi))
+        ax.scatter([p for p, d in zip(positions, data) for _ in d], [v for d in data for v in d], s=3,
+                   color=pl.generator_color(gen, gi), alpha=0.3, label=pl.generator_label(gen))
+    ax.set_xticks(range(len(objects)))
+    ax.set_xticklabels(objects, rotation=20)
+    ax.set_ylabel(metric_axis_label(metrics))
+    ax.set_title("Quality of force-closure candidates per object and generator")
+    ax.legend(fontsize=8, markerscale=4)
+    return pl.save(fig, out, "quality_violins")
+
+
+def main():
+    args = pl.parse_args(__doc__, "generator_compare")
+
+    def body():
+        conn = pl.connect(args.db)
+        exp_id = pl.experiment_id(conn, args.experiment, args.size)
+        by_gen, by_obj_gen, metrics = load(conn, exp_id)
+        histogram(by_gen, metrics, args.out)
+        violins(by_obj_gen, metrics, args.out)
+
+    pl.run_main("quality_distributions", body)
+
+
+if __name__ == "__main__":
+    main()

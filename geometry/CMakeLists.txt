@@ -29,6 +29,9 @@ add_library(inertigrasp_geometry
   src/feature_distance.cpp
   # grasp object
   src/grasp_object.cpp
+  # resolution changes (simplify.hpp)
+  src/simplify_edge_collapse.cpp
+  src/subdivide_loop.cpp
 )
 add_library(inertigrasp::geometry ALIAS inertigrasp_geometry)
 target_include_directories(inertigrasp_geometry PUBLIC

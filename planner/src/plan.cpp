@@ -39,7 +39,7 @@ constexpr std::uint64_t kDefaultRandomBudget = 2000;
 /// the planner computes it (CollisionWorld::clearance) as a report metric.
 constexpr std::string_view kClearance = "clearance";
 
-enum class Stage { Generation, Reachability, Collision, Closure, Quality, Accepted };
+using Stage = CandidateStage;
 
 /// What happened to one candidate: how far it got and what it cost.
 struct Outcome {
@@ -47,6 +47,8 @@ struct Outcome {
   std::string_view failure;  ///< generation failure reason
   std::optional<PlannedGrasp> grasp;
   double generate = 0, reachability = 0, collision = 0, closure = 0, quality = 0;
+  /// Filled only with PlanOptions::record_candidates.
+  std::optional<CandidateRecord> record;
 };
 
 template <typename Registry>
@@ -64,6 +66,18 @@ std::string default_closure(const GripperDescription& gripper) {
 }
 
 }  // namespace
+
+const char* to_string(CandidateStage stage) {
+  switch (stage) {
+    case CandidateStage::Generation: return "generation";
+    case CandidateStage::Reachability: return "reachability";
+    case CandidateStage::Collision: return "collision";
+    case CandidateStage::Closure: return "closure";
+    case CandidateStage::Quality: return "quality";
+    case CandidateStage::Accepted: return "accepted";
+  }
+  return "unknown";
+}
 
 struct Planner::Impl {
   std::shared_ptr<const geometry::GraspObject> object;
@@ -177,16 +191,26 @@ PlanResult Planner::plan(const PlanOptions& options) const {
     return seconds;
   };
 
+  // The candidate log (record_candidates): filled where the outcome is
+  // decided, so that the normal path pays one branch per candidate.
+  const bool record = options.record_candidates;
+  const bool record_grasps = record && options.record_candidate_grasps;
   auto evaluate = [&](std::uint64_t k) {
     Outcome out;
+    if (record) {
+      out.record.emplace();
+      out.record->index = k;
+    }
     auto stage_start = Clock::now();
     Candidate candidate = generator->generate(setup, k);
     out.generate = seconds_since(stage_start);
     if (!candidate.grasp) {
       out.failure = candidate.failure;
+      if (record) out.record->reason = std::string(candidate.failure);
       return out;
     }
     Grasp& grasp = *candidate.grasp;
+    if (record) out.record->origin = grasp.origin;
 
     out.stage = Stage::Reachability;
     stage_start = Clock::now();
@@ -202,14 +226,22 @@ PlanResult Planner::plan(const PlanOptions& options) const {
     if (!free) return out;
 
     out.stage = Stage::Closure;
+    if (record_grasps) out.record->grasp = grasp;
     const closure::ClosureResult closed = closure_test->test(grasp.contacts, closure_options);
     out.closure = closed.seconds;
-    if (closed.status != closure::ClosureStatus::Decided || !closed.force_closure) return out;
+    if (closed.status != closure::ClosureStatus::Decided || !closed.force_closure) {
+      if (record) out.record->reason = closed.reason.empty() ? to_string(closed.status) : closed.reason;
+      return out;
+    }
 
     out.stage = Stage::Quality;
     const quality::QualityResult score = metric->evaluate(grasp.contacts, quality_options);
     out.quality = score.seconds;
-    if (!score.decided()) return out;
+    if (!score.decided()) {
+      if (record) out.record->reason = score.reason.empty() ? to_string(score.status) : score.reason;
+      return out;
+    }
+    if (record) out.record->score = score.value;
 
     out.stage = Stage::Accepted;
     PlannedGrasp planned;
@@ -260,6 +292,10 @@ PlanResult Planner::plan(const PlanOptions& options) const {
           if (!stats.first_force_closure_candidate) stats.first_force_closure_candidate = out.grasp->candidate;
           result.grasps.push_back(std::move(*out.grasp));
           break;
+      }
+      if (out.record) {
+        out.record->stage = out.stage;
+        result.candidates.push_back(std::move(*out.record));
       }
       if (options.stop_when_found && options.max_grasps > 0 && result.grasps.size() >= options.max_grasps) {
         done = true;

@@ -61,6 +61,36 @@ struct PlanOptions {
   /// Called from the calling thread with (candidates done, budget) between
   /// chunks; for progress bars.
   std::function<void(std::uint64_t, std::uint64_t)> progress;
+  /// Keep one CandidateRecord per evaluated candidate in
+  /// PlanResult::candidates (for benchmark databases). Off: nothing is
+  /// recorded and the planner does no extra work.
+  bool record_candidates = false;
+  /// With record_candidates: also keep the grasp of every candidate that
+  /// reached the force-closure stage, so that a caller can evaluate other
+  /// closure tests and metrics on exactly the planner's candidates.
+  bool record_candidate_grasps = false;
+};
+
+/// The stage a candidate stopped at: the filter that rejected it, or
+/// Accepted (passed every filter and the ranking metric decided).
+enum class CandidateStage { Generation, Reachability, Collision, Closure, Quality, Accepted };
+
+/// "generation", "reachability", "collision", "closure", "quality", "accepted".
+[[nodiscard]] const char* to_string(CandidateStage stage);
+
+/// What happened to one candidate (PlanOptions::record_candidates).
+struct CandidateRecord {
+  std::uint64_t index = 0;  ///< k in the generator's sequence
+  CandidateStage stage = CandidateStage::Generation;
+  /// Why the candidate stopped: the generation failure (failure::*), the
+  /// closure test's reason, or the metric's reason; empty when accepted or
+  /// rejected by reachability or collision.
+  std::string reason;
+  std::optional<double> score;        ///< the ranking metric's value, when accepted
+  std::optional<GraspOrigin> origin;  ///< set when the generator produced a grasp
+  /// With record_candidate_grasps: the grasp, for stages Closure, Quality
+  /// and Accepted.
+  std::optional<Grasp> grasp;
 };
 
 struct PlannedGrasp {
@@ -98,6 +128,10 @@ struct PlanResult {
   wrench::WrenchConventions conventions;
   std::string generator, closure, metric;
   bool higher_is_better = true;
+  /// With PlanOptions::record_candidates: every evaluated candidate in index
+  /// order (the same for any thread count; a stop_when_found run ends at the
+  /// candidate that completed it). Empty otherwise.
+  std::vector<CandidateRecord> candidates;
 };
 
 class Planner {

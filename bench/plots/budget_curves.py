@@ -25,14 +25,8 @@ import plotlib as pl
 
 
 def load_runs(conn, exp_id):
-    runs = pl.require(pl.ok_runs(conn, exp_id), "finished runs")
-    scores = defaultdict(list)
-    for r in conn.execute(
-            """SELECT k.run_id, k.idx, k.score FROM candidates k JOIN runs r ON r.id = k.run_id
-               JOIN configurations c ON c.id = r.configuration_id
-               WHERE c.experiment_id = ? AND k.stage = 'accepted' AND k.score IS NOT NULL""", (exp_id,)):
-        scores[r["run_id"]].append((r["idx"], r["score"]))
-    return runs, scores
+    runs = pl.largest_budget_runs(pl.require(pl.ok_runs(conn, exp_id), "finished runs"))
+    return runs, pl.accepted_scores(conn, exp_id)
 
 
 def curve(budgets, accepted, candidates, lower_is_better):

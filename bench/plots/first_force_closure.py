@@ -23,7 +23,7 @@ def main():
     def body():
         conn = pl.connect(args.db)
         exp_id = pl.experiment_id(conn, args.experiment, args.size)
-        runs = pl.require(pl.ok_runs(conn, exp_id), "finished runs")
+        runs = pl.largest_budget_runs(pl.require(pl.ok_runs(conn, exp_id), "finished runs"))
         found = defaultdict(list)
         censored = defaultdict(list)
         for r in runs:

@@ -96,6 +96,32 @@ def ok_runs(conn, exp_id):
     return [dict(r) for r in conn.execute(OK_RUNS_SQL, (exp_id,))]
 
 
+def largest_budget_runs(runs):
+    """Keeps, among configurations that differ only in their budget, the runs
+    of the largest budget: candidates are evaluated in index order, so a run
+    with budget B contains every smaller budget's run as its prefix, and
+    mixing budgets would count the same candidates twice."""
+    def family(r):
+        return (r["object_name"], r["facets"], r["gripper"], r["generator"], r["closure"], r["metric"],
+                r["stop_after"], r["obstacle"], r["refine"], r["decimate_to"])
+    largest = {}
+    for r in runs:
+        largest[family(r)] = max(largest.get(family(r), 0), r["budget"] or 0)
+    return [r for r in runs if (r["budget"] or 0) == largest[family(r)]]
+
+
+def accepted_scores(conn, exp_id):
+    """run id -> [(candidate index, ranking score)] of the accepted candidates."""
+    scores = {}
+    for r in conn.execute(
+            """SELECT k.run_id, k.idx, k.score FROM candidates k JOIN runs r ON r.id = k.run_id
+               JOIN configurations c ON c.id = r.configuration_id
+               WHERE c.experiment_id = ? AND k.stage = 'accepted' AND k.score IS NOT NULL
+               ORDER BY k.run_id, k.idx""", (exp_id,)):
+        scores.setdefault(r["run_id"], []).append((r["idx"], r["score"]))
+    return scores
+
+
 def require(rows, what):
     if not rows:
         raise MissingData(f"no {what}")

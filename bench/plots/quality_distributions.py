@@ -3,8 +3,8 @@
 of every force-closure candidate, per generator, pooled over objects and
 seeds (histograms), and per object and generator (violins).
 
-Reads candidates (stage 'accepted', score) joined with their run and
-configuration. Writes quality_histogram.{png,pdf} and
+Reads candidates (stage 'accepted', score) of the runs with the largest
+budget of each configuration family (plotlib.largest_budget_runs). Writes quality_histogram.{png,pdf} and
 quality_violins.{png,pdf}.
 """
 
@@ -16,19 +16,21 @@ import plotlib as pl
 
 
 def load(conn, exp_id):
-    rows = conn.execute(
-        """SELECT c.object_name, c.generator, c.metric, k.score
-           FROM candidates k JOIN runs r ON r.id = k.run_id JOIN configurations c ON c.id = r.configuration_id
-           WHERE c.experiment_id = ? AND c.status = 'ok' AND r.status = 'ok' AND k.stage = 'accepted'
-             AND k.score IS NOT NULL""", (exp_id,)).fetchall()
-    pl.require(rows, "accepted candidates with a score")
+    runs = pl.largest_budget_runs(pl.require(pl.ok_runs(conn, exp_id), "finished runs"))
+    scores = pl.accepted_scores(conn, exp_id)
     by_gen = defaultdict(list)
     by_obj_gen = defaultdict(list)
     metrics = set()
-    for r in rows:
-        by_gen[r["generator"]].append(r["score"])
-        by_obj_gen[(r["object_name"], r["generator"])].append(r["score"])
-        metrics.add(r["metric"])
+    for r in runs:
+        values = [s for _, s in scores.get(r["id"], [])]
+        by_gen[r["generator"]] += values
+        by_obj_gen[(r["object_name"], r["generator"])] += values
+        if values:
+            metrics.add(r["metric"])
+    if not metrics:
+        raise pl.MissingData("no accepted candidates with a score")
+    by_gen = {g: v for g, v in by_gen.items() if v}
+    by_obj_gen = {k: v for k, v in by_obj_gen.items() if v}
     return by_gen, by_obj_gen, sorted(metrics)
 
 

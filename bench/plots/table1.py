@@ -1,0 +1,155 @@
+#!/usr/bin/python3
+"""Table I of the seed paper reproduced (issue 6, experiment 1), as a LaTeX
+table: for each of the paper's objects, the paper's own row (from
+bench/experiments/paper_table1.tsv: object, facets, FC grasps, total time,
+quality; copied from the paper) above our rows from the database, one per
+configuration of the `table1` experiment (full resolution and decimated to
+about the paper's facet count).
+
+Our columns: facets after repair/decimation, total time (runs.total_seconds:
+reading the file to the result, mean over seeds), force-closure grasps found
+and best quality (the ranking metric; the inertia generator is deterministic
+so seeds agree, the median is shown). A configuration the harness skipped
+(e.g. a missing mesh file) is listed with its reason, never left out.
+
+Writes table1.tex (a complete table environment body: tabular only) and
+table1.tsv (the same numbers, machine-readable).
+"""
+
+import csv
+import os
+import statistics
+
+import plotlib as pl
+
+# Paper object -> words that identify our mesh for it (object_name or file).
+OBJECT_KEYWORDS = {
+    "horse": ["horse"],
+    "couch": ["couch", "sofa"],
+    "spaceship": ["spaceship", "fighter", "gl117", "gl-29"],
+    "doll": ["doll", "mannequin", "cheburashka", "knight"],
+    "cube": ["cube"],
+}
+
+DEFAULT_PAPER_TABLE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "experiments",
+                                   "paper_table1.tsv")
+
+
+def read_paper_table(path):
+    """Rows of the paper's Table I as dicts with keys object, facets, grasps,
+    seconds, quality. Header names are matched loosely (the file is hand-made)."""
+    with open(path, encoding="utf-8") as f:
+        lines = [l for l in f if l.strip() and not l.startswith("#")]
+    reader = csv.reader(lines, delimiter="\t")
+    header = [h.strip().lower() for h in next(reader)]
+
+    def column(*words):
+        for i, h in enumerate(header):
+            if any(w in h for w in words):
+                return i
+        raise SystemExit(f"table1: {path}: no column like {words[0]!r} in header {header}")
+
+    c_obj, c_fac = column("object"), column("facet")
+    c_gr, c_t, c_q = column("grasp", "fc"), column("time", "second"), column("quality")
+    rows = []
+    for cells in reader:
+        value = lambda i: cells[i].strip().rstrip("s").strip()  # noqa: E731 ("7.41 s" -> "7.41")
+        rows.append(dict(object=cells[c_obj].strip(), facets=int(float(value(c_fac))),
+                         grasps=int(float(value(c_gr))), seconds=float(value(c_t)), quality=float(value(c_q))))
+    return rows
+
+
+def matches(paper_object, configuration):
+    name = paper_object.lower()
+    ours = (configuration["object_name"] + " " + os.path.basename(configuration["object_file"])).lower()
+    if name == configuration["object_name"].lower():
+        return True
+    return any(w in ours for w in OBJECT_KEYWORDS.get(name, [name]))
+
+
+def our_rows(conn, exp_id):
+    configurations = [dict(r) for r in conn.execute(
+        "SELECT * FROM configurations WHERE experiment_id = ? ORDER BY id", (exp_id,))]
+    pl.require(configurations, "configurations")
+    runs = pl.ok_runs(conn, exp_id)
+    out = []
+    for c in configurations:
+        rs = [r for r in runs if r["config_id"] == c["id"]]
+        row = dict(configuration=c, runs=len(rs), status=c["status"], reason=c["skip_reason"])
+        if rs:
+            row["seconds"] = statistics.mean(r["total_seconds"] for r in rs if r["total_seconds"] is not None)
+            row["grasps"] = statistics.median(r["force_closure_grasps"] or 0 for r in rs)
+            qualities = [r["best_quality"] for r in rs if r["best_quality"] is not None]
+            row["quality"] = statistics.median(qualities) if qualities else None
+            first = [r["first_force_closure_candidate"] + 1 for r in rs
+                     if r["first_force_closure_candidate"] is not None]
+            row["first"] = statistics.median(first) if first else None
+            row["candidates"] = statistics.median(r["candidates"] or 0 for r in rs)
+        out.append(row)
+    return out
+
+
+def describe(c):
+    if c["decimate_to"]:
+        return f"ours, decimated to {c['decimate_to']}"
+    return "ours, full resolution"
+
+
+def main():
+    def extra(parser):
+        parser.add_argument("--paper-table", default=DEFAULT_PAPER_TABLE, help="the paper's Table I rows (TSV)")
+
+    args = pl.parse_args(__doc__, "table1", extra)
+
+    def body():
+        if not os.path.isfile(args.paper_table):
+            raise pl.MissingData(f"the paper's Table I file {args.paper_table} does not exist")
+        paper = read_paper_table(args.paper_table)
+        conn = pl.connect(args.db)
+        exp_id = pl.experiment_id(conn, args.experiment, args.size)
+        ours = our_rows(conn, exp_id)
+        used = set()
+        tex = [r"\begin{tabular}{llrrrrr}", r"\toprule",
+               r"object & source & facets & total time (s) & FC grasps & best quality & candidates \\",
+               r"\midrule"]
+        tsv = ["paper_object\tsource\tobject_name\tfacets\ttotal_seconds\tfc_grasps\tbest_quality\tcandidates\t"
+               "first_fc\tstatus"]
+        for p in paper:
+            tex.append(f"{pl.latex_escape(p['object'])} & paper (500 MHz SunBlade) & {p['facets']} & "
+                       f"{p['seconds']:g} & {p['grasps']} & {p['quality']:g} & -- \\\\")
+            tsv.append(f"{p['object']}\tpaper\t\t{p['facets']}\t{p['seconds']}\t{p['grasps']}\t{p['quality']}\t\t\t")
+            mine = [o for o in ours if matches(p["object"], o["configuration"])]
+            if not mine:
+                tex.append(r" & ours & \multicolumn{5}{l}{not in this database} \\")
+            for o in sorted(mine, key=lambda o: o["configuration"]["decimate_to"] or 0, reverse=True):
+                c = o["configuration"]
+                used.add(c["id"])
+                label = f"{describe(c)} ({pl.latex_escape(c['object_name'])})"
+                if o["status"] != "ok" or not o["runs"]:
+                    reason = o["reason"] or "no finished run"
+                    tex.append(f" & {label} & \\multicolumn{{5}}{{l}}{{skipped: {pl.latex_escape(reason)[:60]}}} \\\\")
+                    tsv.append(f"{p['object']}\t{describe(c)}\t{c['object_name']}\t\t\t\t\t\t\t{o['status']}")
+                    continue
+                tex.append(f" & {label} & {pl.fmt(c['facets'])} & {pl.fmt(o['seconds'])} & {pl.fmt(o['grasps'])} & "
+                           f"{pl.fmt(o['quality'])} & {pl.fmt(o['candidates'])} \\\\")
+                tsv.append(f"{p['object']}\t{describe(c)}\t{c['object_name']}\t{c['facets']}\t{o['seconds']:.6g}\t"
+                           f"{o['grasps']}\t{o['quality'] if o['quality'] is not None else ''}\t{o['candidates']}\t"
+                           f"{o['first'] if o['first'] is not None else ''}\tok")
+            tex.append(r"\midrule")
+        extra_rows = [o for o in ours if o["configuration"]["id"] not in used and o["runs"]]
+        for o in extra_rows:  # objects of the experiment the paper did not have
+            c = o["configuration"]
+            tex.append(f"{pl.latex_escape(c['object_name'])} & {describe(c)} & {pl.fmt(c['facets'])} & "
+                       f"{pl.fmt(o['seconds'])} & {pl.fmt(o['grasps'])} & {pl.fmt(o['quality'])} & "
+                       f"{pl.fmt(o['candidates'])} \\\\")
+        if tex[-1] == r"\midrule":
+            tex.pop()
+        tex += [r"\bottomrule", r"\end{tabular}", ""]
+        pl.write_text(args.out, "table1.tex", "\n".join(tex))
+        pl.write_text(args.out, "table1.tsv", "\n".join(tsv) + "\n")
+
+    pl.run_main("table1", body)
+
+
+if __name__ == "__main__":
+    main()

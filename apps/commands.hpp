@@ -20,4 +20,7 @@ CommandRun add_evaluate_command(CLI::App& app);
 /// `inertigrasp plan MESH`: the planning pipeline.
 CommandRun add_plan_command(CLI::App& app);
 
+/// `inertigrasp view RESULT.json --html OUT`: the plan as a browser page.
+CommandRun add_view_command(CLI::App& app);
+
 }  // namespace inertigrasp::apps

@@ -3,6 +3,7 @@
 #include "cli_checks.hpp"
 #include "commands.hpp"
 #include "json_conversions.hpp"
+#include "plan_html.hpp"
 #include "plan_output.hpp"
 #include "plan_scene.hpp"
 
@@ -53,6 +54,7 @@ struct PlanArgs {
   std::string glb_file;
   std::size_t glb_grasps = 3;
   std::string png_file;
+  std::string html_file;
   bool quiet = false;
 };
 
@@ -218,6 +220,12 @@ int run_plan(const PlanArgs& a) {
     if (!out) throw InputError(a.json_file + ": cannot write the JSON output");
     out << plan_to_json(planner, result, total_seconds).dump(2) << '\n';
   }
+  if (!a.html_file.empty()) {
+    std::vector<ViewerObstacle> obstacles;
+    for (const planner::Obstacle& o : planner.collision_world().environment().obstacles)
+      obstacles.push_back({o.name, o.X_OB, o.mesh});
+    write_viewer_html(plan_to_json(planner, result, total_seconds), object->mesh(), obstacles, a.html_file);
+  }
   if (!a.glb_file.empty() || !a.png_file.empty()) {
     const std::vector<ScenePart> scene = plan_scene(planner, result, a.glb_file.empty() ? 1 : a.glb_grasps);
     if (!a.glb_file.empty()) write_plan_glb(scene, a.glb_file);
@@ -273,6 +281,8 @@ CommandRun add_plan_command(CLI::App& app) {
   cmd->add_option("--glb-grasps", a->glb_grasps, "Grasps drawn in the GLB scene, best first")
       ->check(integer_between(1, 1000));
   cmd->add_option("--png", a->png_file, "Write a ray-traced 640x480 picture of the best grasp");
+  cmd->add_option("--html", a->html_file,
+                  "Write a self-contained browser page: object, obstacles, gripper, contacts, cones, grasp list");
   cmd->add_flag("--quiet", a->quiet, "Do not print the table");
   return [a] { return run_plan(*a); };
 }

@@ -1,6 +1,8 @@
 #include "json_conversions.hpp"
 #include "plan_output.hpp"
 
+#include <inertigrasp/planner/gripper_body.hpp>
+
 #include <Eigen/Geometry>
 
 namespace inertigrasp::apps {
@@ -13,7 +15,30 @@ nlohmann::json matrix4(const Eigen::Isometry3d& X) {
   return rows;
 }
 
-nlohmann::json grasp_json(const planner::PlannedGrasp& planned) {
+/// The gripper's collision body (gripper_body.hpp) in the gripper frame G,
+/// for viewers: X_OG places it.
+nlohmann::json gripper_body_json(const planner::GripperDescription& gripper, const planner::Grasp& g) {
+  const planner::GripperBody body = planner::gripper_body(gripper, g);
+  const Eigen::Isometry3d X_GO = g.X_OG.inverse(Eigen::Isometry);
+  nlohmann::json fingertips = nlohmann::json::array(), links = nlohmann::json::array();
+  for (const auto& s : body.fingertips)
+    fingertips.push_back({{"center", to_json(Eigen::Vector3d(X_GO * s.center))}, {"radius", s.radius}});
+  for (const auto& c : body.links)
+    links.push_back({{"a", to_json(Eigen::Vector3d(X_GO * c.a))}, {"b", to_json(Eigen::Vector3d(X_GO * c.b))},
+                     {"radius", c.radius}});
+  return {{"fingertips", fingertips},
+          {"links", links},
+          {"palm", {{"X_GB", matrix4(X_GO * body.palm.X_OB)}, {"half_extents", to_json(body.palm.half_extents)}}}};
+}
+
+nlohmann::json environment_json(const planner::Environment& env) {
+  nlohmann::json obstacles = nlohmann::json::array();
+  for (const auto& o : env.obstacles) obstacles.push_back({{"file", o.name}, {"X_OB", matrix4(o.X_OB)}});
+  return {{"obstacles", obstacles},
+          {"table_height", env.table_height ? nlohmann::json(*env.table_height) : nlohmann::json()}};
+}
+
+nlohmann::json grasp_json(const planner::PlannedGrasp& planned, const planner::GripperDescription& gripper) {
   const planner::Grasp& g = planned.grasp;
   nlohmann::json contacts = nlohmann::json::array();
   for (std::size_t i = 0; i < g.contacts.size(); ++i)
@@ -42,6 +67,7 @@ nlohmann::json grasp_json(const planner::PlannedGrasp& planned) {
           {"position", to_json(Eigen::Vector3d(g.X_OG.translation()))},
           {"quat_wxyz", {q.w(), q.x(), q.y(), q.z()}},
           {"contacts", contacts},
+          {"gripper_body", gripper_body_json(gripper, g)},
           {"metrics", planned.metrics},
           {"closure", planned.closure},
           {"refinement", refinement},
@@ -62,7 +88,7 @@ nlohmann::json plan_to_json(const planner::Planner& planner, const planner::Plan
   const geometry::GraspObject& object = planner.object();
   const auto& s = result.stats;
   nlohmann::json grasps = nlohmann::json::array();
-  for (const auto& g : result.grasps) grasps.push_back(grasp_json(g));
+  for (const auto& g : result.grasps) grasps.push_back(grasp_json(g, planner.gripper()));
   nlohmann::json failures = nlohmann::json::object();
   for (const auto& [reason, count] : s.generation_failure_reasons) failures[reason] = count;
   return {
@@ -77,6 +103,7 @@ nlohmann::json plan_to_json(const planner::Planner& planner, const planner::Plan
         {"wrapped", object.repair_report().wrapped},
         {"repair", to_json(object.repair_report())}}},
       {"gripper", planner.gripper().name},
+      {"environment", environment_json(planner.collision_world().environment())},
       {"generator", result.generator},
       {"closure_test", result.closure},
       {"metric", result.metric},

@@ -9,3 +9,10 @@ set_tests_properties(evaluate_cli_test PROPERTIES TIMEOUT 600)
 add_test(NAME plan_cli_test
          COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plan_cli_test.py $<TARGET_FILE:inertigrasp>)
 set_tests_properties(plan_cli_test PROPERTIES TIMEOUT 600)
+# The HTML viewer in headless Chromium (Debian's), driven by playwright-core
+# from the viewer's build-tree npm packages (apps/viewer); skipped (77) when
+# /usr/bin/chromium is absent. Screenshots land in viewer_test_output/.
+add_test(NAME viewer_test
+         COMMAND ${INERTIGRASP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer_test.js $<TARGET_FILE:inertigrasp>
+                 ${INERTIGRASP_VIEWER_NODE_MODULES} ${CMAKE_CURRENT_BINARY_DIR}/viewer_test_output)
+set_tests_properties(viewer_test PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)

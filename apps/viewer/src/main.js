@@ -1,0 +1,209 @@
+// The inertigrasp grasp viewer: renders the plan inlined in the page (see
+// scene_data.js) with three.js and lists its grasps best quality first;
+// clicking a row moves the gripper there and shows that grasp's metrics.
+//
+// For tests and scripts the page exposes window.inertigraspViewer:
+//   ready (first frame drawn), error (message or null), graspCount,
+//   order (plan.grasps indices in list order), selected (plan.grasps index or
+//   -1), select(index), gripperMatrix() (X_OG of the drawn gripper, 16
+//   numbers row-major, null without grasps), frames (frames drawn).
+import * as THREE from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+
+import { graspsByQuality, readScene } from './scene_data.js';
+import { COLORS, contactsGroup, disposeGroup, gripperGroup, matrixFromRows, tablePlane, triangleMesh }
+  from './scene_objects.js';
+
+const state = { ready: false, error: null, graspCount: 0, order: [], selected: -1, frames: 0,
+                select: () => {}, gripperMatrix: () => null };
+window.inertigraspViewer = state;
+
+function fail(message) {
+  state.error = message;
+  const box = document.getElementById('message');
+  box.textContent = message;
+  box.className = 'error';
+  console.error(`inertigrasp viewer: ${message}`);
+}
+
+function formatNumber(x) {
+  if (typeof x !== 'number') return String(x);
+  if (x === 0) return '0';
+  const a = Math.abs(x);
+  return a >= 1e4 || a < 1e-3 ? x.toExponential(3) : x.toPrecision(4);
+}
+
+function cell(row, text, className) {
+  const td = document.createElement('td');
+  td.textContent = text;
+  if (className) td.className = className;
+  row.appendChild(td);
+}
+
+function describe(plan) {
+  const o = plan.object;
+  const c = plan.conventions;
+  document.getElementById('title').textContent = o.file;
+  document.title = `inertigrasp: ${o.file}`;
+  const mu = plan.grasps.length && plan.grasps[0].contacts.length ? plan.grasps[0].contacts[0].mu : null;
+  document.getElementById('summary').textContent =
+    `${o.facets} facets, scale ${formatNumber(o.scale)}; gripper ${plan.gripper}; generator ${plan.generator}; ` +
+    `ranked by ${plan.metric} (${plan.metric_higher_is_better ? 'higher' : 'lower'} is better); ` +
+    `cones: ${c.edges} edges${mu === null ? '' : `, mu ${mu}`}; ${plan.grasps.length} grasps`;
+}
+
+function showDetails(plan, index) {
+  const box = document.getElementById('details');
+  box.replaceChildren();
+  if (index < 0) {
+    box.textContent = 'The plan has no grasps.';
+    return;
+  }
+  const g = plan.grasps[index];
+  const table = document.createElement('table');
+  const add = (name, value) => {
+    const row = table.insertRow();
+    cell(row, name);
+    cell(row, value, 'num');
+  };
+  add('candidate', g.candidate);
+  add(`score (${plan.metric})`, formatNumber(g.score));
+  for (const [id, value] of Object.entries(g.metrics || {})) add(id, formatNumber(value));
+  for (const [id, value] of Object.entries(g.closure || {})) add(`closure ${id}`, value ? 'yes' : 'no');
+  add('position (m)', g.position.map(formatNumber).join(', '));
+  add('quat wxyz', g.quat_wxyz.map((x) => x.toFixed(4)).join(', '));
+  add('contacts', g.contacts.length);
+  if (g.origin) add('origin', `${g.origin.generator} axis ${g.origin.axis} sample ${g.origin.sample}`);
+  if (g.refinement) add('refined', `${formatNumber(g.refinement.quality_before)} → ${formatNumber(g.refinement.quality_after)}`);
+  box.appendChild(table);
+}
+
+function main() {
+  const { plan, object, obstacles } = readScene(document);
+  describe(plan);
+  const order = graspsByQuality(plan);
+  state.graspCount = plan.grasps.length;
+  state.order = order;
+
+  const container = document.getElementById('view');
+  let renderer;
+  try {
+    renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  } catch (e) {
+    fail(`WebGL is not available in this browser (${e.message})`);
+    return;
+  }
+  renderer.setPixelRatio(window.devicePixelRatio);
+  renderer.setClearColor(COLORS.background);
+  container.appendChild(renderer.domElement);
+
+  const scene = new THREE.Scene();
+  scene.add(new THREE.HemisphereLight(0xffffff, 0x666666, 1.4));
+  const sun = new THREE.DirectionalLight(0xffffff, 1.6);
+  scene.add(sun);
+
+  const objectMesh = triangleMesh(object.positions, object.indices, COLORS.object, 'object');
+  scene.add(objectMesh);
+  const sphere = objectMesh.geometry.boundingSphere;
+  const radius = Math.max(sphere.radius, 1e-6);
+  for (const [i, o] of obstacles.entries()) {
+    const mesh = triangleMesh(o.positions, o.indices, COLORS.obstacle, `obstacle ${i} ${o.name}`);
+    mesh.matrixAutoUpdate = false;
+    mesh.matrix.copy(matrixFromRows(o.X_OB));
+    scene.add(mesh);
+  }
+  const tableHeight = plan.environment ? plan.environment.table_height : null;
+  if (typeof tableHeight === 'number')
+    scene.add(tablePlane(tableHeight, sphere.center.x, sphere.center.y, 8 * radius));
+
+  // Camera: z_O up (the table's normal), looking at the object's bounding
+  // sphere from the front-right, far enough for the gripper around it.
+  const camera = new THREE.PerspectiveCamera(35, 1, radius * 0.01, radius * 200);
+  camera.up.set(0, 0, 1);
+  const viewDirection = new THREE.Vector3(1.0, -1.4, 0.9).normalize();
+  camera.position.copy(sphere.center).addScaledVector(viewDirection, radius * 5.5);
+  const controls = new OrbitControls(camera, renderer.domElement);
+  controls.target.copy(sphere.center);
+  controls.update();
+
+  const coneHeight = radius * 0.35;
+  const markerRadius = radius * 0.035;
+  let gripper = null, contacts = null;
+
+  const resize = () => {
+    const w = Math.max(container.clientWidth, 1), h = Math.max(container.clientHeight, 1);
+    renderer.setSize(w, h);
+    camera.aspect = w / h;
+    camera.updateProjectionMatrix();
+  };
+  const render = () => {
+    sun.position.copy(camera.position).add(new THREE.Vector3(0, 0, radius * 3));
+    renderer.render(scene, camera);
+    state.frames += 1;
+  };
+
+  const rows = [];
+  const tbody = document.querySelector('#grasp-list tbody');
+  for (const [rank, index] of order.entries()) {
+    const g = plan.grasps[index];
+    const row = document.createElement('tr');
+    row.dataset.grasp = String(index);
+    cell(row, String(rank + 1));
+    cell(row, formatNumber(g.score), 'num');
+    cell(row, String(g.candidate), 'num');
+    cell(row, g.origin ? `${g.origin.generator} axis ${g.origin.axis}` : '');
+    row.addEventListener('click', () => state.select(index));
+    tbody.appendChild(row);
+    rows[index] = row;
+  }
+
+  state.select = (index) => {
+    if (!Number.isInteger(index) || index < 0 || index >= plan.grasps.length) return;
+    const g = plan.grasps[index];
+    if (!g.gripper_body) {
+      fail(`grasp ${index} has no gripper_body (plan JSON written by an older inertigrasp?)`);
+      return;
+    }
+    for (const group of [gripper, contacts])
+      if (group) {
+        scene.remove(group);
+        disposeGroup(group);
+      }
+    gripper = gripperGroup(g.gripper_body);
+    gripper.matrix.copy(matrixFromRows(g.X_OG));
+    contacts = contactsGroup(g.contacts, plan.conventions.edges, coneHeight, markerRadius);
+    scene.add(gripper, contacts);
+    if (state.selected >= 0 && rows[state.selected]) rows[state.selected].classList.remove('selected');
+    rows[index].classList.add('selected');
+    state.selected = index;
+    showDetails(plan, index);
+    render();
+  };
+  state.gripperMatrix = () => {
+    if (!gripper) return null;
+    // Matrix4.elements is column-major; report row-major like X_OG.
+    const e = gripper.matrix.elements;
+    return [0, 1, 2, 3].flatMap((r) => [e[r], e[r + 4], e[r + 8], e[r + 12]]);
+  };
+
+  resize();
+  if (order.length) state.select(order[0]);
+  else showDetails(plan, -1);
+  document.getElementById('message').textContent =
+    order.length ? 'drag to orbit, wheel to zoom; click a grasp in the list' : 'the plan has no grasps: the object alone';
+  controls.addEventListener('change', render);
+  window.addEventListener('resize', () => {
+    resize();
+    render();
+  });
+  render();
+  requestAnimationFrame(() => {
+    state.ready = true;
+  });
+}
+
+try {
+  main();
+} catch (e) {
+  fail(e.message || String(e));
+}

@@ -1,0 +1,311 @@
+// End-to-end test of the HTML viewer (`inertigrasp plan --html`,
+// `inertigrasp view`), in Debian's headless Chromium driven by
+// playwright-core. On a generated 6 x 10 x 8 cm box with an obstacle and a
+// table it checks:
+// - the JSON's gripper_body (frame G) placed by X_OG puts the fingertips on
+//   the contacts' fingertip_center, and the environment names the obstacle;
+// - both pages inline the plan (same grasps) and the object triangles (their
+//   bounding box is the box's), load nothing from the network, and `view`
+//   reads back the same object and obstacle as `plan --html` drew;
+// - the page renders (WebGL): the screenshot is not blank (many colours) and
+//   the object's blue fills part of the view's centre; the grasp list has one
+//   row per grasp, best quality first; clicking the second row selects it,
+//   highlights it, moves the gripper to its X_OG (window.inertigraspViewer)
+//   and changes the picture;
+// - a plan without grasps renders the object alone; `view` of a missing
+//   file, of JSON without gripper_body, or naming a missing mesh exits 2 with
+//   one line naming the problem.
+// Usage (CTest): node viewer_test.js TOOL NODE_MODULES OUTPUT_DIR
+// Exits 77 (skipped) when /usr/bin/chromium is absent.
+'use strict';
+const childProcess = require('child_process');
+const fs = require('fs');
+const os = require('os');
+const path = require('path');
+const { decodePng } = require('./viewer_test_png.js');
+
+const [tool, nodeModules, outputDir] = process.argv.slice(2).map((a) => path.resolve(a));
+const CHROMIUM = '/usr/bin/chromium';
+if (!tool || !nodeModules || !outputDir) {
+  console.error('usage: node viewer_test.js TOOL NODE_MODULES OUTPUT_DIR');
+  process.exit(2);
+}
+if (!fs.existsSync(CHROMIUM)) {
+  console.log(`SKIP: ${CHROMIUM} is not installed (./scripts/setup installs Debian's chromium)`);
+  process.exit(77);
+}
+const { chromium } = require(path.join(nodeModules, 'playwright-core'));
+
+const failures = [];
+function check(condition, message) {
+  if (!condition) {
+    failures.push(message);
+    console.log(`FAIL: ${message}`);
+  }
+}
+
+function run(...args) {
+  const r = childProcess.spawnSync(tool, args, { encoding: 'utf8', timeout: 300000 });
+  return { code: r.status, stdout: r.stdout, stderr: r.stderr };
+}
+
+function boxOff(sx, sy, sz, cx = 0, cy = 0, cz = 0) {
+  const v = [];
+  for (let i = 0; i < 8; ++i)
+    v.push([cx + ((i & 1 ? 1 : -1) * sx) / 2, cy + ((i & 2 ? 1 : -1) * sy) / 2, cz + ((i & 4 ? 1 : -1) * sz) / 2]);
+  const f = [[0, 2, 1], [1, 2, 3], [4, 5, 6], [5, 7, 6], [0, 1, 4], [1, 5, 4],
+             [2, 6, 3], [3, 6, 7], [0, 4, 2], [2, 4, 6], [1, 3, 5], [3, 7, 5]];
+  return ['OFF', '8 12 0', ...v.map((p) => p.join(' ')), ...f.map((t) => `3 ${t.join(' ')}`)].join('\n') + '\n';
+}
+
+function apply(X, p) {
+  return [0, 1, 2].map((r) => X[r][0] * p[0] + X[r][1] * p[1] + X[r][2] * p[2] + X[r][3]);
+}
+
+const near = (a, b, tol) => a.length === b.length && a.every((x, i) => Math.abs(x - b[i]) <= tol);
+
+/// The scene JSON a page inlines, with its mesh buffers decoded.
+function pageScene(html) {
+  const m = html.match(/<script type="application\/json" id="inertigrasp-scene">([\s\S]*?)<\/script>/);
+  if (!m) return null;
+  const scene = JSON.parse(m[1]);
+  const floats = (b64) => {
+    const bytes = Buffer.from(b64, 'base64');
+    return new Float32Array(bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.length));
+  };
+  scene.objectPositions = floats(scene.object.positions);
+  scene.obstaclePositions = scene.obstacles.map((o) => floats(o.positions));
+  return scene;
+}
+
+function boundingSize(positions) {
+  const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < positions.length; ++i) {
+    lo[i % 3] = Math.min(lo[i % 3], positions[i]);
+    hi[i % 3] = Math.max(hi[i % 3], positions[i]);
+  }
+  return hi.map((h, k) => h - lo[k]);
+}
+
+/// Pixel statistics of a decoded screenshot inside a rectangle.
+function regionStats(png, x0, y0, x1, y1) {
+  const colours = new Set();
+  let blue = 0, total = 0;
+  [x0, y0, x1, y1] = [x0, y0, x1, y1].map(Math.round);
+  for (let y = Math.max(0, y0); y < Math.min(png.height, y1); ++y)
+    for (let x = Math.max(0, x0); x < Math.min(png.width, x1); ++x) {
+      const i = 3 * (y * png.width + x);
+      const r = png.rgb[i], g = png.rgb[i + 1], b = png.rgb[i + 2];
+      colours.add((r << 16) | (g << 8) | b);
+      // The object's colour 0x3d7fd6 under any lighting: blue well above red.
+      if (b > r + 60 && b > g + 20) ++blue;
+      ++total;
+    }
+  return { colours: colours.size, blueFraction: blue / Math.max(total, 1) };
+}
+
+function differingPixels(a, b) {
+  if (a.width !== b.width || a.height !== b.height) return Infinity;
+  let n = 0;
+  for (let i = 0; i < a.width * a.height; ++i)
+    if (Math.abs(a.rgb[3 * i] - b.rgb[3 * i]) + Math.abs(a.rgb[3 * i + 1] - b.rgb[3 * i + 1]) +
+        Math.abs(a.rgb[3 * i + 2] - b.rgb[3 * i + 2]) > 24) ++n;
+  return n;
+}
+
+async function openPage(context, file) {
+  const page = await context.newPage();
+  const requests = [];
+  page.on('request', (r) => requests.push(r.url()));
+  const consoleErrors = [];
+  page.on('console', (m) => {
+    if (m.type() === 'error') consoleErrors.push(m.text());
+  });
+  page.on('pageerror', (e) => consoleErrors.push(e.message));
+  await page.goto(`file://${file}`);
+  await page.waitForFunction(() => window.inertigraspViewer && (window.inertigraspViewer.ready ||
+                                                                window.inertigraspViewer.error), null,
+                             { timeout: 60000 });
+  return { page, requests, consoleErrors };
+}
+
+async function main() {
+  fs.mkdirSync(outputDir, { recursive: true });
+  const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'inertigrasp-viewer-'));
+  const write = (name, text) => {
+    const p = path.join(tmp, name);
+    fs.writeFileSync(p, text);
+    return p;
+  };
+  const box = write('box.off', boxOff(0.06, 0.10, 0.08));
+  const wall = write('wall.off', boxOff(0.01, 0.30, 0.20));
+  const planJson = path.join(tmp, 'plan.json'), planHtml = path.join(tmp, 'plan.html');
+  const planned = run('plan', box, '--grasps', '6', '--obstacle', wall, '--obstacle-pose', '0.25,0,0',
+                      '--table-height', '-0.045', '--json', planJson, '--html', planHtml, '--quiet');
+  check(planned.code === 0, `plan --html exit ${planned.code}: ${planned.stderr}`);
+  if (planned.code !== 0) return;
+  const plan = JSON.parse(fs.readFileSync(planJson, 'utf8'));
+  check(plan.grasps.length >= 2, `the plan has ${plan.grasps.length} grasps, the test needs 2`);
+
+  // The JSON's viewer keys, against the grasp's own fingertip centres.
+  check(plan.environment && plan.environment.obstacles.length === 1 &&
+        plan.environment.obstacles[0].file === wall && near(plan.environment.obstacles[0].X_OB[0], [1, 0, 0, 0.25], 0),
+        `environment.obstacles ${JSON.stringify(plan.environment && plan.environment.obstacles)}`);
+  check(plan.environment.table_height === -0.045, `environment.table_height ${plan.environment.table_height}`);
+  for (const [i, g] of plan.grasps.entries()) {
+    const body = g.gripper_body;
+    check(body && body.fingertips.length === g.contacts.length && body.links.length === g.contacts.length,
+          `grasp ${i}: gripper_body has one fingertip and link per contact`);
+    for (const [k, tip] of body.fingertips.entries())
+      check(near(apply(g.X_OG, tip.center), g.contacts[k].fingertip_center, 1e-9),
+            `grasp ${i} fingertip ${k}: X_OG * center_G ${apply(g.X_OG, tip.center)} is not fingertip_center ` +
+            `${g.contacts[k].fingertip_center}`);
+    check(near(body.links[0].a, body.fingertips[0].center, 1e-12), `grasp ${i}: link 0 rises from fingertip 0`);
+    check(body.palm.half_extents.every((h) => h > 0), `grasp ${i}: palm half extents > 0`);
+  }
+
+  // `view` of the JSON writes the same scene.
+  const viewHtml = path.join(tmp, 'view.html');
+  const viewed = run('view', planJson, '--html', viewHtml);
+  check(viewed.code === 0, `view exit ${viewed.code}: ${viewed.stderr}`);
+  const pages = { plan: fs.readFileSync(planHtml, 'utf8'), view: fs.readFileSync(viewHtml, 'utf8') };
+  for (const [name, html] of Object.entries(pages)) {
+    check(!/<script[^>]+src=|<link[^>]+href=/i.test(html), `${name}.html refers to an outside script or style`);
+    const scene = pageScene(html);
+    check(scene !== null, `${name}.html has no inertigrasp-scene data`);
+    if (!scene) continue;
+    check(scene.plan.grasps.length === plan.grasps.length &&
+          scene.plan.grasps.every((g, i) => near(g.X_OG.flat(), plan.grasps[i].X_OG.flat(), 1e-12)),
+          `${name}.html: the inlined plan's grasps are the JSON's`);
+    check(near(boundingSize(scene.objectPositions), [0.06, 0.10, 0.08], 1e-6),
+          `${name}.html: object bounding box ${boundingSize(scene.objectPositions)} (expected 0.06 0.1 0.08)`);
+    check(scene.obstacles.length === 1 && near(boundingSize(scene.obstaclePositions[0]), [0.01, 0.30, 0.20], 1e-6),
+          `${name}.html: one 1 x 30 x 20 cm obstacle`);
+  }
+
+  const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'inertigrasp-chromium-'));
+  // The flags of the environment notes for Debian's chromium as root on a
+  // closed network; WebGL comes from SwiftShader (software), asked for
+  // explicitly since Chromium deprecates falling back to it silently.
+  const context = await chromium.launchPersistentContext(userDataDir, {
+    executablePath: CHROMIUM,
+    headless: true,
+    viewport: { width: 1000, height: 700 },
+    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+           '--disable-background-networking', '--disable-component-update', '--disable-sync',
+           '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
+  });
+  try {
+    // The decoder, on a picture of one known colour.
+    const probe = await context.newPage();
+    await probe.setContent('<body style="margin:0;background:rgb(10,200,30)"></body>');
+    const solid = decodePng(await probe.screenshot());
+    let wrong = 0;
+    for (let i = 0; i < solid.width * solid.height; ++i)
+      if (solid.rgb[3 * i] !== 10 || solid.rgb[3 * i + 1] !== 200 || solid.rgb[3 * i + 2] !== 30) ++wrong;
+    check(solid.width === 1000 && solid.height === 700 && wrong === 0,
+          `PNG decoder: ${solid.width}x${solid.height}, ${wrong} pixels not rgb(10,200,30)`);
+    await probe.close();
+
+    const { page, requests, consoleErrors } = await openPage(context, viewHtml);
+    const state = await page.evaluate(() => ({ ...window.inertigraspViewer }));
+    check(state.error === null, `viewer error: ${state.error}`);
+    check(consoleErrors.length === 0, `console errors: ${consoleErrors.join(' | ')}`);
+    check(requests.every((u) => u.startsWith('file://')) && requests.length === 1,
+          `the page loaded more than itself: ${requests.join(', ')}`);
+    const canvas = await page.evaluate(() => {
+      const r = document.querySelector('#view canvas').getBoundingClientRect();
+      return { x: r.x, y: r.y, w: r.width, h: r.height };
+    });
+    check(canvas.w > 300 && canvas.h > 300, `canvas ${canvas.w}x${canvas.h}`);
+
+    const before = decodePng(await page.screenshot({ path: path.join(outputDir, 'viewer_best.png') }));
+    const whole = regionStats(before, canvas.x, canvas.y, canvas.x + canvas.w, canvas.y + canvas.h);
+    const centre = regionStats(before, canvas.x + canvas.w / 3, canvas.y + canvas.h / 3,
+                               canvas.x + (2 * canvas.w) / 3, canvas.y + (2 * canvas.h) / 3);
+    console.log(`view: ${whole.colours} distinct colours, object blue in ${centre.blueFraction.toFixed(3)} of the centre`);
+    check(whole.colours > 200, `the view has only ${whole.colours} distinct colours (blank?)`);
+    check(centre.blueFraction > 0.1, `the object's blue covers ${centre.blueFraction} of the view's centre`);
+
+    // The list: one row per grasp, best first.
+    const rows = await page.$$eval('#grasp-list tbody tr', (trs) => trs.map((tr) => Number(tr.dataset.grasp)));
+    check(rows.length === plan.grasps.length, `${rows.length} rows for ${plan.grasps.length} grasps`);
+    const sign = plan.metric_higher_is_better ? -1 : 1;
+    const sorted = plan.grasps.map((_, i) => i).sort((a, b) =>
+      sign * (plan.grasps[a].score - plan.grasps[b].score) || a - b);
+    check(JSON.stringify(rows) === JSON.stringify(sorted), `row order ${rows} (expected ${sorted})`);
+    check(state.selected === rows[0], `first selected grasp ${state.selected} (expected ${rows[0]})`);
+    const matrixBefore = await page.evaluate(() => window.inertigraspViewer.gripperMatrix());
+    check(near(matrixBefore, plan.grasps[rows[0]].X_OG.flat(), 1e-6), 'the gripper starts at the best X_OG');
+
+    await page.click('#grasp-list tbody tr:nth-child(2)');
+    await page.waitForTimeout(300);
+    const after = await page.evaluate(() => ({
+      selected: window.inertigraspViewer.selected,
+      matrix: window.inertigraspViewer.gripperMatrix(),
+      highlighted: [...document.querySelectorAll('#grasp-list tbody tr.selected')].map((tr) => Number(tr.dataset.grasp)),
+      details: document.getElementById('details').textContent,
+    }));
+    check(after.selected === rows[1], `after the click grasp ${after.selected} is selected (expected ${rows[1]})`);
+    check(JSON.stringify(after.highlighted) === JSON.stringify([rows[1]]), `highlighted rows ${after.highlighted}`);
+    check(near(after.matrix, plan.grasps[rows[1]].X_OG.flat(), 1e-6), 'the gripper moved to the second X_OG');
+    check(!near(after.matrix, matrixBefore, 1e-9), 'the gripper transform did not change');
+    check(after.details.includes(String(plan.grasps[rows[1]].candidate)), 'details show the second grasp');
+    const clicked = decodePng(await page.screenshot({ path: path.join(outputDir, 'viewer_second.png') }));
+    const changed = differingPixels(before, clicked);
+    console.log(`the click changed ${changed} pixels`);
+    check(changed > 500, `the picture changed in only ${changed} pixels after the click`);
+    await page.close();
+
+    // A plan without grasps: the object alone.
+    const empty = { ...plan, grasps: [] };
+    const emptyJson = write('empty.json', JSON.stringify(empty));
+    const emptyHtml = path.join(tmp, 'empty.html');
+    const emptyRun = run('view', emptyJson, '--html', emptyHtml);
+    check(emptyRun.code === 0, `view of a plan without grasps: exit ${emptyRun.code} ${emptyRun.stderr}`);
+    if (emptyRun.code === 0) {
+      const opened = await openPage(context, emptyHtml);
+      const s = await opened.page.evaluate(() => ({
+        error: window.inertigraspViewer.error,
+        rows: document.querySelectorAll('#grasp-list tbody tr').length,
+        matrix: window.inertigraspViewer.gripperMatrix(),
+      }));
+      check(s.error === null && s.rows === 0 && s.matrix === null, `empty plan page: ${JSON.stringify(s)}`);
+      const shot = decodePng(await opened.page.screenshot({ path: path.join(outputDir, 'viewer_empty.png') }));
+      const c = regionStats(shot, canvas.x + canvas.w / 3, canvas.y + canvas.h / 3,
+                            canvas.x + (2 * canvas.w) / 3, canvas.y + (2 * canvas.h) / 3);
+      check(c.blueFraction > 0.1, `empty plan: the object's blue covers ${c.blueFraction} of the centre`);
+      await opened.page.close();
+    }
+  } finally {
+    await context.close();
+    fs.rmSync(userDataDir, { recursive: true, force: true });
+  }
+
+  // Bad input: one line on stderr, exit 2.
+  const bad = (what, args, pattern) => {
+    const r = run(...args);
+    const lines = r.stderr.trim().split('\n');
+    check(r.code === 2 && lines.length === 1 && pattern.test(r.stderr),
+          `${what}: exit ${r.code}, stderr ${JSON.stringify(r.stderr)}`);
+  };
+  bad('missing JSON', ['view', path.join(tmp, 'nothing.json'), '--html', path.join(tmp, 'x.html')], /nothing\.json/);
+  const noBody = { ...plan, grasps: plan.grasps.map(({ gripper_body, ...rest }) => rest) };
+  bad('no gripper_body', ['view', write('nobody.json', JSON.stringify(noBody)), '--html', path.join(tmp, 'x.html')],
+      /gripper_body/);
+  const noMesh = { ...plan, object: { ...plan.object, file: path.join(tmp, 'gone.off') } };
+  bad('missing mesh', ['view', write('nomesh.json', JSON.stringify(noMesh)), '--html', path.join(tmp, 'x.html')],
+      /gone\.off/);
+  bad('not JSON', ['view', write('broken.json', '{"object": '), '--html', path.join(tmp, 'x.html')], /not valid JSON/);
+  fs.rmSync(tmp, { recursive: true, force: true });
+}
+
+main()
+  .catch((e) => {
+    failures.push(`exception: ${e.stack || e}`);
+    console.log(`FAIL: ${e.stack || e}`);
+  })
+  .finally(() => {
+    console.log(failures.length ? `viewer_test: ${failures.length} failures` : 'viewer_test: all checks passed');
+    process.exit(failures.length ? 1 : 0);
+  });

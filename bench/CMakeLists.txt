@@ -46,3 +46,42 @@ add_executable(plan_bench plan_bench.cpp)
 target_compile_definitions(plan_bench PRIVATE INERTIGRASP_SHARED_MESHES="${INERTIGRASP_SHARED_MESHES}")
 target_link_libraries(plan_bench PRIVATE inertigrasp::planner benchmark::benchmark)
 inertigrasp_warnings(plan_bench)
+# The comparison harness (issue 6): inertigrasp-bench runs an experiment config
+# (bench/experiments/*.json) into an SQLite database created from
+# bench/harness/schema.sql, compiled in below.
+set(INERTIGRASP_CGAL_DATA "${CMAKE_BINARY_DIR}/cgal-data/data")
+if(NOT EXISTS "${INERTIGRASP_CGAL_DATA}/meshes" AND EXISTS /usr/share/doc/libcgal-dev/data.tar.gz)
+  # ${CGAL_DATA} of the configs: libcgal-demo's meshes, extracted once.
+  file(ARCHIVE_EXTRACT INPUT /usr/share/doc/libcgal-dev/data.tar.gz
+       DESTINATION "${CMAKE_BINARY_DIR}/cgal-data" PATTERNS "data/meshes/*")
+endif()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS harness/schema.sql)
+file(READ harness/schema.sql INERTIGRASP_SCHEMA_SQL)
+file(CONFIGURE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/harness_schema.cpp"
+     CONTENT "// Generated from bench/harness/schema.sql by bench/CMakeLists.txt.\nnamespace inertigrasp::bench {\nextern const char* const kSchemaSql;\nconst char* const kSchemaSql = R\"sql(@INERTIGRASP_SCHEMA_SQL@)sql\";\n}\n"
+     @ONLY)
+execute_process(COMMAND git -C "${PROJECT_SOURCE_DIR}" rev-parse HEAD
+                OUTPUT_VARIABLE INERTIGRASP_CONFIGURE_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+add_library(inertigrasp_bench_harness STATIC
+  harness/config.cpp
+  harness/database.cpp
+  harness/system_info.cpp
+  harness/prepared_object.cpp
+  harness/obstacles.cpp
+  harness/runner.cpp
+  "${CMAKE_CURRENT_BINARY_DIR}/harness_schema.cpp")
+target_include_directories(inertigrasp_bench_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/harness)
+target_compile_definitions(inertigrasp_bench_harness PRIVATE
+  INERTIGRASP_BENCH_SHARED_MESHES="${INERTIGRASP_SHARED_MESHES}"
+  INERTIGRASP_BENCH_CGAL_DATA="${INERTIGRASP_CGAL_DATA}"
+  INERTIGRASP_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  INERTIGRASP_BENCH_VERSION="${PROJECT_VERSION}"
+  INERTIGRASP_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  INERTIGRASP_BENCH_CONFIGURE_COMMIT="${INERTIGRASP_CONFIGURE_COMMIT}")
+target_link_libraries(inertigrasp_bench_harness
+  PUBLIC inertigrasp::planner nlohmann_json::nlohmann_json
+  PRIVATE SQLite::SQLite3 TBB::tbb)
+inertigrasp_warnings(inertigrasp_bench_harness)
+add_executable(inertigrasp-bench harness/main.cpp)
+target_link_libraries(inertigrasp-bench PRIVATE inertigrasp_bench_harness CLI11::CLI11)
+inertigrasp_warnings(inertigrasp-bench)

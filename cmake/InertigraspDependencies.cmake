@@ -33,3 +33,9 @@ find_package(NLopt 2.7 REQUIRED)     # NLopt::nlopt
 
 # The PNG encoder of `inertigrasp plan --png` (apps/png_writer.cpp).
 find_package(ZLIB REQUIRED)          # ZLIB::ZLIB
+
+# The grasp files of `inertigrasp batch` (apps/hdf5_file.cpp): HDF5's C API.
+find_package(HDF5 REQUIRED COMPONENTS C)  # HDF5::HDF5 (Debian: libhdf5-dev, serial)
+
+# The results database of the benchmark harness (bench/harness/).
+find_package(SQLite3 REQUIRED)     # SQLite::SQLite3

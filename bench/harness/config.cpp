@@ -1,0 +1,415 @@
+#include "config.hpp"
+
+#include <inertigrasp/closure/force_closure.hpp>
+#include <inertigrasp/geometry/error.hpp>
+#include <inertigrasp/planner/generator.hpp>
+#include <inertigrasp/planner/gripper.hpp>
+#include <inertigrasp/planner/refinement.hpp>
+#include <inertigrasp/quality/quality_metric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace inertigrasp::bench {
+namespace {
+
+using nlohmann::json;
+
+/// Where messages point: "<config>: <key path>".
+struct Where {
+  std::string source;
+  std::string path;
+  [[nodiscard]] Where operator/(const std::string& key) const { return {source, path.empty() ? key : path + "." + key}; }
+  [[nodiscard]] Where operator[](std::size_t i) const { return {source, path + "[" + std::to_string(i) + "]"}; }
+  [[noreturn]] void fail(const std::string& problem) const {
+    throw InputError(source + ": " + (path.empty() ? "" : path + ": ") + problem);
+  }
+};
+
+const std::set<std::string> kAxisKeys = {"objects",  "grippers",   "generators", "closures",          "metrics",
+                                         "budgets",  "stop_after", "obstacles",  "refine",            "seeds",
+                                         "generator_options", "compare_closures", "compare_metrics", "description"};
+
+void refuse_unknown_keys(const json& object, const std::set<std::string>& known, const Where& where) {
+  for (const auto& [key, value] : object.items()) {
+    (void)value;
+    if (!known.contains(key)) {
+      std::string list;
+      for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+      (where / key).fail("unknown key (accepted: " + list + ")");
+    }
+  }
+}
+
+/// An axis: one value or a list of them.
+std::vector<json> as_list(const json& value) {
+  if (value.is_array()) return std::vector<json>(value.begin(), value.end());
+  return {value};
+}
+
+std::string as_string(const json& value, const Where& where) {
+  if (!value.is_string()) where.fail("expected a string, got " + value.dump());
+  return value.get<std::string>();
+}
+
+double as_positive(const json& value, const Where& where) {
+  if (!value.is_number() || !std::isfinite(value.get<double>()) || value.get<double>() <= 0)
+    where.fail("expected a finite number > 0, got " + value.dump());
+  return value.get<double>();
+}
+
+std::uint64_t as_count(const json& value, const Where& where) {
+  if (!value.is_number_integer() || value.get<std::int64_t>() < 0)
+    where.fail("expected an integer >= 0, got " + value.dump());
+  return value.get<std::uint64_t>();
+}
+
+std::array<double, 3> as_vector3(const json& value, const Where& where, bool positive) {
+  if (!value.is_array() || value.size() != 3) where.fail("expected [x, y, z], got " + value.dump());
+  std::array<double, 3> out{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!value[i].is_number() || !std::isfinite(value[i].get<double>()) || (positive && value[i].get<double>() <= 0))
+      where[i].fail(std::string("expected a finite number") + (positive ? " > 0" : "") + ", got " + value[i].dump());
+    out[i] = value[i].get<double>();
+  }
+  return out;
+}
+
+std::filesystem::path env_or(const char* name, const std::filesystem::path& fallback) {
+  if (const char* value = std::getenv(name); value && *value) return value;
+  return fallback;
+}
+
+std::filesystem::path resolve_path(const std::string& written, const std::filesystem::path& base_dir) {
+  std::string text = written;
+  for (const auto& [variable, dir] : {std::pair<std::string, std::filesystem::path>{"${SHARED_MESHES}", shared_meshes_dir()},
+                                      std::pair<std::string, std::filesystem::path>{"${CGAL_DATA}", cgal_data_dir()}}) {
+    if (text.starts_with(variable)) return dir.string() + text.substr(variable.size());
+  }
+  std::filesystem::path path(text);
+  return path.is_absolute() ? path : base_dir / path;
+}
+
+ObjectSpec parse_object(const json& value, const Where& where, const std::filesystem::path& base_dir) {
+  if (!value.is_object()) where.fail("expected an object {\"file\": ..., ...}, got " + value.dump());
+  refuse_unknown_keys(value, {"name", "file", "longest_side", "scale", "decimate_to", "subdivide"}, where);
+  ObjectSpec spec;
+  if (!value.contains("file")) where.fail("missing \"file\"");
+  spec.file_as_written = as_string(value["file"], where / "file");
+  spec.file = resolve_path(spec.file_as_written, base_dir);
+  spec.name = value.contains("name") ? as_string(value["name"], where / "name") : spec.file.stem().string();
+  if (value.contains("longest_side")) spec.longest_side = as_positive(value["longest_side"], where / "longest_side");
+  if (value.contains("scale")) spec.scale = as_positive(value["scale"], where / "scale");
+  if (spec.longest_side && spec.scale) where.fail("give longest_side or scale, not both");
+  if (value.contains("decimate_to")) {
+    spec.decimate_to = as_count(value["decimate_to"], where / "decimate_to");
+    if (*spec.decimate_to < 4) (where / "decimate_to").fail("expected >= 4 triangles");
+  }
+  if (value.contains("subdivide")) {
+    const std::uint64_t steps = as_count(value["subdivide"], where / "subdivide");
+    if (steps > 8) (where / "subdivide").fail("expected 0 to 8 Loop steps");
+    spec.subdivide = static_cast<int>(steps);
+  }
+  return spec;
+}
+
+std::optional<ObstacleSpec> parse_obstacle(const json& value, const Where& where) {
+  if (value.is_null()) return std::nullopt;
+  if (!value.is_object()) where.fail("expected null or an object {\"kind\": ...}, got " + value.dump());
+  refuse_unknown_keys(value, {"name", "kind", "size", "offset", "height"}, where);
+  ObstacleSpec spec;
+  if (!value.contains("kind")) where.fail("missing \"kind\" (accepted: palm-box, box, table)");
+  spec.kind = as_string(value["kind"], where / "kind");
+  if (spec.kind != "palm-box" && spec.kind != "box" && spec.kind != "table")
+    (where / "kind").fail("'" + spec.kind + "' (accepted: palm-box, box, table)");
+  spec.name = value.contains("name") ? as_string(value["name"], where / "name") : spec.kind;
+  if (value.contains("size")) spec.size = as_vector3(value["size"], where / "size", true);
+  if (value.contains("offset")) spec.offset = as_vector3(value["offset"], where / "offset", false);
+  if (value.contains("height")) {
+    if (!value["height"].is_number() || !std::isfinite(value["height"].get<double>()))
+      (where / "height").fail("expected a finite number, got " + value["height"].dump());
+    spec.height = value["height"].get<double>();
+  }
+  return spec;
+}
+
+std::optional<RefineSpec> parse_refine(const json& value, const Where& where) {
+  if (value.is_null()) return std::nullopt;
+  if (!value.is_object()) where.fail("expected null or an object {\"method\": ...}, got " + value.dump());
+  refuse_unknown_keys(value, {"method", "evaluations", "grasps"}, where);
+  RefineSpec spec;
+  if (value.contains("method")) spec.method = as_string(value["method"], where / "method");
+  try {
+    (void)planner::parse_refine_method(spec.method);
+  } catch (const InputError& e) {
+    (where / "method").fail(e.what());
+  }
+  if (value.contains("evaluations")) {
+    const std::uint64_t n = as_count(value["evaluations"], where / "evaluations");
+    if (n < 1 || n > 100000) (where / "evaluations").fail("expected 1 to 100000");
+    spec.evaluations = static_cast<int>(n);
+  }
+  if (value.contains("grasps")) {
+    spec.grasps = as_count(value["grasps"], where / "grasps");
+    if (spec.grasps < 1) (where / "grasps").fail("expected >= 1");
+  }
+  return spec;
+}
+
+const std::set<std::string> kGeneratorOptionKeys = {
+    "tilt_steps", "tilt_step_deg", "roll_steps", "offset_steps", "offset_step", "both_z_signs",
+    "interior_attempts", "mu", "approach_cone_half_angle_deg"};
+
+void check_generator_options(const json& value, const Where& where) {
+  if (!value.is_object()) where.fail("expected an object, got " + value.dump());
+  refuse_unknown_keys(value, kGeneratorOptionKeys, where);
+  for (const auto& [key, v] : value.items()) {
+    if (key == "both_z_signs") {
+      if (!v.is_boolean()) (where / key).fail("expected true or false, got " + v.dump());
+    } else if (!v.is_number() || !std::isfinite(v.get<double>())) {
+      (where / key).fail("expected a finite number, got " + v.dump());
+    }
+  }
+}
+
+template <typename Registry>
+std::vector<std::string> ids_of(const Registry& registry) {
+  std::vector<std::string> ids;
+  for (const auto* member : registry) ids.emplace_back(member->id());
+  return ids;
+}
+
+std::string joined(const std::vector<std::string>& ids) {
+  std::string text;
+  for (const std::string& id : ids) text += (text.empty() ? "" : ", ") + id;
+  return text;
+}
+
+std::vector<std::string> parse_ids(const json& value, const Where& where, const std::vector<std::string>& known,
+                                   bool allow_all) {
+  std::vector<std::string> ids;
+  const std::vector<json> items = as_list(value);
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    std::string id = as_string(items[i], where[i]);
+    if (allow_all && id == "all") {
+      for (const std::string& k : known)
+        if (std::find(ids.begin(), ids.end(), k) == ids.end()) ids.push_back(k);
+      continue;
+    }
+    if (id == "epsilon-l1") id = "epsilon-l1/fast";  // the registry's alias
+    if (std::find(known.begin(), known.end(), id) == known.end())
+      where[i].fail("unknown id '" + id + "' (known: " + joined(known) + (allow_all ? ", or all" : "") + ")");
+    if (std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
+  }
+  return ids;
+}
+
+std::string parse_gripper(const json& value, const Where& where, const std::filesystem::path& base_dir) {
+  const std::string written = as_string(value, where);
+  const std::vector<std::string> builtins = planner::builtin_gripper_names();
+  if (std::find(builtins.begin(), builtins.end(), written) != builtins.end()) return written;
+  const std::filesystem::path file = resolve_path(written, base_dir);
+  try {
+    (void)planner::load_gripper(file);
+  } catch (const InputError& e) {
+    where.fail("'" + written + "' is neither a built-in gripper (" + joined(builtins) + ") nor a usable file: " +
+               e.what());
+  }
+  return file.string();
+}
+
+json object_json(const ObjectSpec& o) {
+  json j = {{"name", o.name}, {"file", o.file_as_written}, {"subdivide", o.subdivide}};
+  j["longest_side"] = o.longest_side ? json(*o.longest_side) : json(nullptr);
+  j["scale"] = o.scale ? json(*o.scale) : json(nullptr);
+  j["decimate_to"] = o.decimate_to ? json(*o.decimate_to) : json(nullptr);
+  return j;
+}
+
+}  // namespace
+
+std::filesystem::path shared_meshes_dir() { return env_or("SHARED_MESHES", INERTIGRASP_BENCH_SHARED_MESHES); }
+std::filesystem::path cgal_data_dir() { return env_or("CGAL_DATA", INERTIGRASP_BENCH_CGAL_DATA); }
+
+json Configuration::parameters() const {
+  json j;
+  j["object"] = object_json(object);
+  j["gripper"] = gripper;
+  j["generator"] = generator;
+  j["closure"] = closure;
+  j["metric"] = metric;
+  j["budget"] = budget;
+  j["stop_after"] = stop_after ? json(*stop_after) : json(nullptr);
+  if (obstacle) {
+    j["obstacle"] = {{"name", obstacle->name}, {"kind", obstacle->kind}, {"size", obstacle->size},
+                     {"offset", obstacle->offset}, {"height", obstacle->height}};
+  } else {
+    j["obstacle"] = nullptr;
+  }
+  if (refine) {
+    j["refine"] = {{"method", refine->method}, {"evaluations", refine->evaluations}, {"grasps", refine->grasps}};
+  } else {
+    j["refine"] = nullptr;
+  }
+  j["generator_options"] = generator_options;
+  j["compare_closures"] = compare_closures;
+  j["compare_metrics"] = compare_metrics;
+  return j;
+}
+
+Experiment parse_experiment(const std::string& text, const std::string& source,
+                            const std::filesystem::path& base_dir, const std::string& size) {
+  const Where root{source, ""};
+  if (size != "tiny" && size != "paper" && size != "full")
+    throw InputError("--size " + size + " (accepted: tiny, paper, full)");
+  json file;
+  try {
+    file = json::parse(text);
+  } catch (const json::parse_error& e) {
+    root.fail(std::string("not valid JSON: ") + e.what());
+  }
+  if (!file.is_object()) root.fail("expected a JSON object at the top level");
+  std::set<std::string> top = kAxisKeys;
+  top.insert("experiment");
+  top.insert("sizes");
+  refuse_unknown_keys(file, top, root);
+  if (!file.contains("experiment")) root.fail("missing \"experiment\" (the experiment's name)");
+
+  Experiment experiment;
+  experiment.name = as_string(file["experiment"], root / "experiment");
+  if (experiment.name.empty()) (root / "experiment").fail("empty name");
+  experiment.size = size;
+
+  // Apply the size's overrides: they replace whole top-level keys.
+  json effective = file;
+  effective.erase("sizes");
+  if (file.contains("sizes")) {
+    const json& sizes = file["sizes"];
+    if (!sizes.is_object()) (root / "sizes").fail("expected an object {\"tiny\": {...}, ...}");
+    refuse_unknown_keys(sizes, {"tiny", "paper", "full"}, root / "sizes");
+    if (sizes.contains(size)) {
+      const json& overrides = sizes[size];
+      if (!overrides.is_object()) (root / "sizes" / size).fail("expected an object of overrides");
+      refuse_unknown_keys(overrides, kAxisKeys, root / "sizes" / size);
+      for (const auto& [key, value] : overrides.items()) effective[key] = value;
+    }
+  }
+  experiment.effective_config = effective;
+  if (effective.contains("description"))
+    experiment.description = as_string(effective["description"], root / "description");
+
+  auto axis = [&](const std::string& key, json fallback) {
+    return as_list(effective.contains(key) ? effective[key] : std::move(fallback));
+  };
+
+  if (!effective.contains("objects")) root.fail("missing \"objects\"");
+  std::vector<ObjectSpec> objects;
+  {
+    const std::vector<json> items = as_list(effective["objects"]);
+    if (items.empty()) (root / "objects").fail("empty list");
+    for (std::size_t i = 0; i < items.size(); ++i) objects.push_back(parse_object(items[i], (root / "objects")[i], base_dir));
+  }
+  std::vector<std::string> grippers;
+  {
+    const std::vector<json> items = axis("grippers", "two-finger-three-contact");
+    for (std::size_t i = 0; i < items.size(); ++i) grippers.push_back(parse_gripper(items[i], (root / "grippers")[i], base_dir));
+  }
+  const std::vector<std::string> generators =
+      parse_ids(effective.value("generators", json("inertia")), root / "generators", ids_of(planner::grasp_generators()), false);
+  const std::vector<std::string> closure_ids = ids_of(closure::force_closure_tests());
+  const std::vector<std::string> metric_ids = ids_of(quality::quality_metrics());
+  const std::vector<std::string> closures =
+      parse_ids(effective.value("closures", json("li-geometric")), root / "closures", closure_ids, false);
+  const std::vector<std::string> metrics =
+      parse_ids(effective.value("metrics", json("epsilon-l1/fast")), root / "metrics", metric_ids, false);
+  std::vector<std::uint64_t> budgets;
+  {
+    const std::vector<json> items = axis("budgets", 0);
+    for (std::size_t i = 0; i < items.size(); ++i) budgets.push_back(as_count(items[i], (root / "budgets")[i]));
+  }
+  std::vector<std::optional<std::uint64_t>> stops;
+  {
+    const std::vector<json> items = axis("stop_after", nullptr);
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      if (items[i].is_null()) {
+        stops.emplace_back();
+      } else {
+        const std::uint64_t n = as_count(items[i], (root / "stop_after")[i]);
+        if (n == 0) (root / "stop_after")[i].fail("expected null (no stop) or >= 1");
+        stops.emplace_back(n);
+      }
+    }
+  }
+  std::vector<std::optional<ObstacleSpec>> obstacles;
+  {
+    const std::vector<json> items = axis("obstacles", nullptr);
+    for (std::size_t i = 0; i < items.size(); ++i) obstacles.push_back(parse_obstacle(items[i], (root / "obstacles")[i]));
+  }
+  std::vector<std::optional<RefineSpec>> refines;
+  {
+    const std::vector<json> items = axis("refine", nullptr);
+    for (std::size_t i = 0; i < items.size(); ++i) refines.push_back(parse_refine(items[i], (root / "refine")[i]));
+  }
+  {
+    const std::vector<json> items = axis("seeds", 0);
+    for (std::size_t i = 0; i < items.size(); ++i) experiment.seeds.push_back(as_count(items[i], (root / "seeds")[i]));
+    std::set<std::uint64_t> unique(experiment.seeds.begin(), experiment.seeds.end());
+    if (unique.size() != experiment.seeds.size()) (root / "seeds").fail("repeated seed");
+  }
+  json generator_options = effective.value("generator_options", json::object());
+  check_generator_options(generator_options, root / "generator_options");
+  const std::vector<std::string> compare_closures =
+      effective.contains("compare_closures")
+          ? parse_ids(effective["compare_closures"], root / "compare_closures", closure_ids, true)
+          : std::vector<std::string>{};
+  const std::vector<std::string> compare_metrics =
+      effective.contains("compare_metrics")
+          ? parse_ids(effective["compare_metrics"], root / "compare_metrics", metric_ids, true)
+          : std::vector<std::string>{};
+
+  std::set<std::string> keys;
+  for (const ObjectSpec& object : objects)
+    for (const std::string& gripper : grippers)
+      for (const std::string& generator : generators)
+        for (const std::string& closure : closures)
+          for (const std::string& metric : metrics)
+            for (const std::uint64_t budget : budgets)
+              for (const auto& stop : stops)
+                for (const auto& obstacle : obstacles)
+                  for (const auto& refine : refines) {
+                    Configuration c;
+                    c.object = object;
+                    c.gripper = gripper;
+                    c.generator = generator;
+                    c.closure = closure;
+                    c.metric = metric;
+                    c.budget = budget;
+                    c.stop_after = stop;
+                    c.obstacle = obstacle;
+                    c.refine = refine;
+                    c.generator_options = generator_options;
+                    c.compare_closures = compare_closures;
+                    c.compare_metrics = compare_metrics;
+                    if (!keys.insert(c.parameters().dump()).second)
+                      root.fail("two identical configurations (a value repeated in a list?): " + c.parameters().dump());
+                    experiment.configurations.push_back(std::move(c));
+                  }
+  return experiment;
+}
+
+Experiment load_experiment(const std::filesystem::path& config_file, const std::string& size) {
+  std::ifstream in(config_file);
+  if (!in) throw InputError(config_file.string() + ": cannot read the config file");
+  std::stringstream text;
+  text << in.rdbuf();
+  Experiment experiment =
+      parse_experiment(text.str(), config_file.string(), config_file.parent_path().empty() ? "." : config_file.parent_path(), size);
+  experiment.config_file = config_file;
+  return experiment;
+}
+
+}  // namespace inertigrasp::bench

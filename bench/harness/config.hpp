@@ -1,0 +1,120 @@
+// Experiment configurations of inertigrasp-bench (issue 6): a JSON file
+// names an experiment and lists, per parameter, the values to take the cross
+// product of; each point of that product is one Configuration, run once per
+// seed. Per-size overrides (tiny for tests, paper for ./scripts/paper, full)
+// replace top-level keys.
+//
+//   { "experiment": "table1",                    required, the experiments.name
+//     "description": "...",                      free text
+//     "objects": [ { "name": "horse",            default: the file's stem
+//                    "file": "${SHARED_MESHES}/horse_gatech.ply",
+//                    "longest_side": 0.12 | "scale": 1.0,   metres / factor
+//                    "decimate_to": 600,         edge collapse to ~N triangles
+//                    "subdivide": 2 } ],         Loop steps after decimation
+//     "grippers":   ["two-finger-three-contact"],   built-in name or JSON file
+//     "generators": ["inertia"],
+//     "closures":   ["li-geometric"],            the planner's filter test
+//     "metrics":    ["epsilon-l1/fast"],         the ranking metric
+//     "budgets":    [0],                         candidates (0: planner default)
+//     "stop_after": [null, 17],                  stop at the first N FC grasps
+//     "obstacles":  [null, {"name": "palm-box", "kind": "palm-box",
+//                           "size": [0.1, 0.1, 0.04]}],
+//     "refine":     [null, {"method": "cobyla", "evaluations": 60, "grasps": 1}],
+//     "seeds":      [0, 1, 2],
+//     "generator_options": { "tilt_steps": 2, ... },  one set, not an axis
+//     "compare_closures": ["li-geometric", "lp-margin"] | ["all"],
+//     "compare_metrics":  ["epsilon-l1/fast", ...] | ["all"],
+//     "sizes": { "tiny": { <any key above but experiment/sizes> }, "paper": {...}, "full": {...} } }
+//
+// Every axis accepts one value or a list. Paths: ${SHARED_MESHES} and
+// ${CGAL_DATA} expand from the environment, defaulting to the project's
+// ../shared/meshes and the build's extracted libcgal-demo data
+// (<build>/cgal-data/data); other relative paths are relative to the config
+// file. Obstacle kinds (environment.hpp, in the object frame):
+//   palm-box  a box of `size` (m) centred on the palm of the first
+//             force-closure grasp of the obstacle-free inertia plan (the
+//             grasp nearest the CM; the seed paper's Figs. 3-4), aligned with
+//             its grasp frame, shifted by `offset` (m, grasp frame);
+//   box       a box of `size` centred at CM + `offset` (object frame);
+//   table     the support plane z = (lowest point of the object) + `height`.
+// compare_closures: every listed test is evaluated on each candidate that
+// reached the planner's closure stage; compare_metrics: every listed metric
+// on each force-closure grasp; both timed per evaluation.
+//
+// Errors: a key not listed above, a value of the wrong type or range, an
+// unknown id: InputError "<config>: <key path>: <problem>". A missing mesh
+// file is not an error here: the runner records it as skipped.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace inertigrasp::bench {
+
+struct ObjectSpec {
+  std::string name;
+  std::string file_as_written;  ///< before ${...} expansion, for the database
+  std::filesystem::path file;   ///< resolved
+  std::optional<double> longest_side;
+  std::optional<double> scale;
+  std::optional<std::uint64_t> decimate_to;
+  int subdivide = 0;
+};
+
+struct ObstacleSpec {
+  std::string name;
+  std::string kind;  ///< "palm-box" | "box" | "table"
+  std::array<double, 3> size{0.1, 0.1, 0.04};
+  std::array<double, 3> offset{0.0, 0.0, 0.0};
+  double height = 0.0;
+};
+
+struct RefineSpec {
+  std::string method = "cobyla";
+  int evaluations = 60;
+  std::uint64_t grasps = 1;
+};
+
+/// One point of the cross product.
+struct Configuration {
+  ObjectSpec object;
+  std::string gripper, generator, closure, metric;
+  std::uint64_t budget = 0;
+  std::optional<std::uint64_t> stop_after;
+  std::optional<ObstacleSpec> obstacle;
+  std::optional<RefineSpec> refine;
+  nlohmann::json generator_options = nlohmann::json::object();
+  std::vector<std::string> compare_closures, compare_metrics;
+  /// Canonical JSON of every field above (sorted keys): the configuration's
+  /// identity in the database.
+  [[nodiscard]] nlohmann::json parameters() const;
+};
+
+struct Experiment {
+  std::string name, size, description;
+  std::filesystem::path config_file;
+  nlohmann::json effective_config;  ///< the file with the size's overrides applied
+  std::vector<Configuration> configurations;  ///< objects outermost, so objects load once
+  std::vector<std::uint64_t> seeds;
+};
+
+/// Reads and validates the config for one size ("tiny", "paper", "full").
+/// Throws InputError (one line) for anything unusable.
+[[nodiscard]] Experiment load_experiment(const std::filesystem::path& config_file, const std::string& size);
+
+/// The same from text; `source` names it in messages and `base_dir`
+/// resolves relative paths.
+[[nodiscard]] Experiment parse_experiment(const std::string& text, const std::string& source,
+                                          const std::filesystem::path& base_dir, const std::string& size);
+
+/// ${SHARED_MESHES} and ${CGAL_DATA} as the runner resolves them.
+[[nodiscard]] std::filesystem::path shared_meshes_dir();
+[[nodiscard]] std::filesystem::path cgal_data_dir();
+
+}  // namespace inertigrasp::bench

@@ -1,0 +1,47 @@
+#include "prepared_object.hpp"
+
+#include <inertigrasp/geometry/error.hpp>
+#include <inertigrasp/geometry/simplify.hpp>
+
+#include <chrono>
+#include <filesystem>
+
+namespace inertigrasp::bench {
+
+PreparedObject prepare_object(const ObjectSpec& spec) {
+  PreparedObject prepared;
+  const auto start = std::chrono::steady_clock::now();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(spec.file, ec)) {
+    prepared.skip_reason = "file not found: " + spec.file.string() + " (written as " + spec.file_as_written + ")";
+    return prepared;
+  }
+  try {
+    geometry::GraspObjectOptions options;
+    options.longest_side = spec.longest_side;
+    if (spec.scale) options.import.scale = *spec.scale;
+    std::shared_ptr<const geometry::GraspObject> object = geometry::GraspObject::load(spec.file, options);
+    if (spec.decimate_to || spec.subdivide > 0) {
+      geometry::TriangleMesh mesh = object->mesh();
+      if (spec.decimate_to) mesh = geometry::simplify_edge_collapse(mesh, *spec.decimate_to);
+      if (spec.subdivide > 0) mesh = geometry::subdivide_loop(mesh, spec.subdivide);
+      // Already scaled and repaired: analyse the new surface as it is.
+      geometry::GraspObjectOptions again;
+      again.import.scale = 1.0;
+      object = geometry::GraspObject::from_mesh(mesh, again, spec.name);
+    }
+    if (!object->has_mass_properties()) {
+      prepared.skip_reason = spec.file.string() + ": the repaired surface bounds no volume";
+      return prepared;
+    }
+    prepared.facets = object->mesh().num_triangles();
+    prepared.object = std::move(object);
+  } catch (const std::exception& e) {
+    prepared.skip_reason = e.what();
+  }
+  prepared.preprocessing_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return prepared;
+}
+
+}  // namespace inertigrasp::bench

@@ -1,0 +1,328 @@
+#include "runner.hpp"
+
+#include "obstacles.hpp"
+#include "prepared_object.hpp"
+#include "system_info.hpp"
+
+#include <inertigrasp/closure/force_closure.hpp>
+#include <inertigrasp/geometry/error.hpp>
+#include <inertigrasp/planner/plan.hpp>
+#include <inertigrasp/quality/object_context.hpp>
+#include <inertigrasp/quality/quality_metric.hpp>
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <numbers>
+#include <sstream>
+
+namespace inertigrasp::bench {
+namespace {
+
+using nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+double seconds_of(Clock::duration d) {
+  return static_cast<double>(std::chrono::duration_cast<std::chrono::nanoseconds>(d).count()) * 1e-9;
+}
+
+planner::GeneratorOptions generator_options(const json& j, std::uint64_t seed) {
+  planner::GeneratorOptions o;
+  o.seed = seed;
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  if (j.contains("tilt_steps")) o.tilt_steps = j["tilt_steps"].get<int>();
+  if (j.contains("tilt_step_deg")) o.tilt_step = j["tilt_step_deg"].get<double>() * kDeg;
+  if (j.contains("roll_steps")) o.roll_steps = j["roll_steps"].get<int>();
+  if (j.contains("offset_steps")) o.offset_steps = j["offset_steps"].get<int>();
+  if (j.contains("offset_step")) o.offset_step = j["offset_step"].get<double>();
+  if (j.contains("both_z_signs")) o.both_z_signs = j["both_z_signs"].get<bool>();
+  if (j.contains("interior_attempts")) o.interior_attempts = j["interior_attempts"].get<int>();
+  if (j.contains("mu")) o.mu = j["mu"].get<double>();
+  if (j.contains("approach_cone_half_angle_deg"))
+    o.approach_cone_half_angle = j["approach_cone_half_angle_deg"].get<double>() * kDeg;
+  return o;
+}
+
+planner::PlanOptions plan_options(const Configuration& c, std::uint64_t seed, int threads) {
+  planner::PlanOptions o;
+  o.generator = c.generator;
+  o.generation = generator_options(c.generator_options, seed);
+  o.budget = c.budget;
+  o.closure = c.closure;
+  o.metric = c.metric;
+  if (c.stop_after) {
+    o.max_grasps = *c.stop_after;
+    o.stop_when_found = true;
+  }
+  if (c.refine) {
+    o.refine.enabled = true;
+    o.refine.method = planner::parse_refine_method(c.refine->method);
+    o.refine.max_evaluations = c.refine->evaluations;
+    o.refine.grasps = c.refine->grasps;
+  }
+  o.threads = threads;
+  o.record_candidates = true;
+  o.record_candidate_grasps = !c.compare_closures.empty() || !c.compare_metrics.empty();
+  return o;
+}
+
+/// A one-line description of the configuration for progress messages.
+std::string describe(const Configuration& c) {
+  std::ostringstream s;
+  s << c.object.name << " " << c.gripper << " " << c.generator << " " << c.closure << " " << c.metric
+    << " budget=" << c.budget;
+  if (c.stop_after) s << " stop=" << *c.stop_after;
+  if (c.obstacle) s << " obstacle=" << c.obstacle->name;
+  if (c.refine) s << " refine=" << c.refine->method;
+  return s.str();
+}
+
+void record_plan(const planner::PlanResult& result, RunRecord& run) {
+  const planner::PlanStats& s = result.stats;
+  run.seconds["planning_seconds"] = s.planning_seconds;
+  run.seconds["generate_seconds"] = s.generate_seconds;
+  run.seconds["reachability_seconds"] = s.reachability_seconds;
+  run.seconds["collision_seconds"] = s.collision_seconds;
+  run.seconds["closure_seconds"] = s.closure_seconds;
+  run.seconds["quality_seconds"] = s.quality_seconds;
+  run.seconds["refine_seconds"] = s.refine_seconds;
+  run.seconds["setup_seconds"] = s.setup_seconds;
+  run.seconds["total_seconds"] = s.setup_seconds + s.planning_seconds;
+  auto count = [&](const char* column, std::uint64_t v) { run.counts[column] = static_cast<std::int64_t>(v); };
+  count("candidates", s.candidates);
+  count("generation_failures", s.generation_failures);
+  count("rejected_reachability", s.rejected_reachability);
+  count("rejected_collision", s.rejected_collision);
+  count("rejected_closure", s.rejected_closure);
+  count("rejected_quality", s.rejected_quality);
+  count("force_closure_grasps", s.force_closure_grasps);
+  count("refine_evaluations", s.refine_evaluations);
+  if (s.first_force_closure_candidate)
+    run.first_force_closure_candidate = static_cast<std::int64_t>(*s.first_force_closure_candidate);
+  if (!result.grasps.empty()) run.best_quality = result.grasps.front().score;
+  json reasons = json::object();
+  for (const auto& [reason, n] : s.generation_failure_reasons) reasons[reason] = n;
+  run.generation_failure_reasons = reasons.dump();
+
+  run.candidates.reserve(result.candidates.size());
+  for (const planner::CandidateRecord& r : result.candidates) {
+    CandidateRow row;
+    row.idx = static_cast<std::int64_t>(r.index);
+    row.stage = planner::to_string(r.stage);
+    row.reason = r.reason;
+    row.score = r.score;
+    if (r.origin) {
+      if (r.origin->axis >= 0) row.origin_axis = r.origin->axis;
+      row.origin_tilt_x = r.origin->tilt_x;
+      row.origin_tilt_y = r.origin->tilt_y;
+      row.origin_roll = r.origin->roll;
+      row.origin_offset = r.origin->offset;
+    }
+    run.candidates.push_back(std::move(row));
+  }
+  for (const planner::PlannedGrasp& g : result.grasps) {
+    if (!g.refinement) continue;
+    const planner::RefinementReport& r = *g.refinement;
+    run.refinements.push_back({static_cast<std::int64_t>(g.candidate), planner::to_string(r.method), r.quality_before,
+                               r.quality_after, r.evaluations, r.infeasible, r.seconds, r.improved, r.stop_reason});
+  }
+}
+
+/// Every compare_closures test on each candidate that reached the closure
+/// stage, every compare_metrics metric on each accepted one; results in
+/// candidate order whatever the thread count.
+void record_comparisons(const Configuration& c, const geometry::GraspObject& object,
+                        const planner::PlanResult& result, tbb::task_arena& arena, RunRecord& run) {
+  if (c.compare_closures.empty() && c.compare_metrics.empty()) return;
+  std::vector<const planner::CandidateRecord*> reached;
+  for (const planner::CandidateRecord& r : result.candidates)
+    if (r.grasp) reached.push_back(&r);
+
+  std::vector<const closure::ForceClosureTest*> tests;
+  for (const std::string& id : c.compare_closures) tests.push_back(closure::find_force_closure_test(id));
+  std::vector<const quality::QualityMetric*> metrics;
+  for (const std::string& id : c.compare_metrics) metrics.push_back(quality::find_quality_metric(id));
+
+  closure::ClosureOptions closure_options;
+  closure_options.conventions = result.conventions;
+  std::optional<quality::ObjectContext> context;
+  if (!metrics.empty()) context = quality::make_object_context(object, result.conventions);
+  const quality::QualityOptions quality_options{result.conventions, context ? &*context : nullptr};
+
+  std::vector<std::vector<ClosureDecisionRow>> decisions(reached.size());
+  std::vector<std::vector<MetricValueRow>> values(reached.size());
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, reached.size(), [&](std::size_t i) {
+      const planner::CandidateRecord& r = *reached[i];
+      const auto idx = static_cast<std::int64_t>(r.index);
+      for (const closure::ForceClosureTest* test : tests) {
+        const auto start = Clock::now();
+        const closure::ClosureResult closed = test->test(r.grasp->contacts, closure_options);
+        const double seconds = seconds_of(Clock::now() - start);
+        std::optional<bool> decision;
+        if (closed.status == closure::ClosureStatus::Decided) decision = closed.force_closure;
+        decisions[i].push_back({idx, std::string(test->id()), decision, seconds, closure::to_string(closed.status)});
+      }
+      if (r.stage != planner::CandidateStage::Accepted) return;
+      for (const quality::QualityMetric* metric : metrics) {
+        const auto start = Clock::now();
+        const quality::QualityResult q = metric->evaluate(r.grasp->contacts, quality_options);
+        const double seconds = seconds_of(Clock::now() - start);
+        values[i].push_back({idx, std::string(metric->id()), q.decided() ? std::optional<double>(q.value) : std::nullopt,
+                             seconds});
+      }
+    });
+  });
+  for (auto& d : decisions) run.closure_decisions.insert(run.closure_decisions.end(), d.begin(), d.end());
+  for (auto& v : values) run.metric_values.insert(run.metric_values.end(), v.begin(), v.end());
+}
+
+/// Built once per (object, gripper, obstacle) and reused over seeds and
+/// the other parameters.
+struct PlannerSlot {
+  std::string key;
+  std::unique_ptr<planner::Planner> planner;
+  std::optional<std::string> problem;
+};
+
+}  // namespace
+
+RunnerSummary run_experiment(const Experiment& experiment, Database& database, const RunnerOptions& options) {
+  RunnerSummary summary;
+  const SystemInfo system = system_info();
+  const std::int64_t experiment_id =
+      database.begin_experiment(experiment.name, experiment.size, experiment.effective_config.dump(), system);
+  const std::string tag = "[" + experiment.name + "/" + experiment.size + "]";
+  tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+
+  std::string object_key;
+  PreparedObject prepared;
+  PlannerSlot slot;
+  const std::size_t total = experiment.configurations.size();
+  for (std::size_t ci = 0; ci < total; ++ci) {
+    const Configuration& c = experiment.configurations[ci];
+    const json parameters = c.parameters();
+    const std::string key = parameters.dump();
+    const std::string progress = tag + " (" + std::to_string(ci + 1) + "/" + std::to_string(total) + ") " + describe(c);
+
+    std::set<std::uint64_t> done;
+    if (const auto id = database.find_configuration(experiment_id, key)) done = database.finished_seeds(*id);
+    std::vector<std::uint64_t> todo;
+    for (std::uint64_t seed : experiment.seeds)
+      if (!done.contains(seed)) todo.push_back(seed);
+    summary.runs_skipped += experiment.seeds.size() - todo.size();
+    if (todo.empty()) {
+      std::cerr << progress << ": all " << experiment.seeds.size() << " seeds already in the database\n";
+      continue;
+    }
+    if (options.max_runs && summary.runs_written >= *options.max_runs) {
+      summary.stopped_early = true;
+      break;
+    }
+
+    const std::string this_object = parameters["object"].dump();
+    if (this_object != object_key) {
+      slot = PlannerSlot{};
+      prepared = prepare_object(c.object);
+      object_key = this_object;
+    }
+    ConfigurationRow row;
+    row.experiment_id = experiment_id;
+    row.key = key;
+    row.object_name = c.object.name;
+    row.object_file = c.object.file.string();
+    row.longest_side = c.object.longest_side;
+    if (c.object.decimate_to) row.decimate_to = static_cast<std::int64_t>(*c.object.decimate_to);
+    row.subdivide = c.object.subdivide;
+    row.gripper = c.gripper;
+    row.generator = c.generator;
+    row.closure = c.closure;
+    row.metric = c.metric;
+    row.budget = static_cast<std::int64_t>(c.budget);
+    if (c.stop_after) row.stop_after = static_cast<std::int64_t>(*c.stop_after);
+    if (c.obstacle) row.obstacle = c.obstacle->name;
+    if (c.refine) row.refine = c.refine->method;
+    row.params_json = key;
+    if (prepared.skip_reason) {
+      row.status = "skipped";
+      row.skip_reason = prepared.skip_reason;
+      (void)database.upsert_configuration(row);
+      ++summary.configurations_skipped;
+      std::cerr << progress << ": SKIPPED: " << *prepared.skip_reason << "\n";
+      continue;
+    }
+    row.status = "ok";
+    row.facets = static_cast<std::int64_t>(prepared.facets);
+    row.preprocessing_seconds = prepared.preprocessing_seconds;
+    const std::int64_t configuration_id = database.upsert_configuration(row);
+
+    const std::string planner_key = this_object + c.gripper + parameters["obstacle"].dump();
+    if (slot.key != planner_key) {
+      slot = PlannerSlot{};
+      slot.key = planner_key;
+      try {
+        const planner::GripperDescription gripper = planner::gripper_by_name_or_file(c.gripper);
+        ObstacleEnvironment env = make_environment(c.obstacle, prepared.object, gripper);
+        if (env.problem) slot.problem = env.problem;
+        else slot.planner = std::make_unique<planner::Planner>(prepared.object, gripper, std::move(env.environment));
+      } catch (const std::exception& e) {
+        slot.problem = e.what();
+      }
+    }
+
+    for (const std::uint64_t seed : todo) {
+      if (options.max_runs && summary.runs_written >= *options.max_runs) {
+        summary.stopped_early = true;
+        break;
+      }
+      const std::string started_at = utc_now();
+      auto fresh_run = [&] {
+        RunRecord r;
+        r.configuration_id = configuration_id;
+        r.seed = seed;
+        r.threads = options.threads;
+        r.host = system.host;
+        r.git_commit = system.git_commit;
+        r.started_at = started_at;
+        return r;
+      };
+      RunRecord run = fresh_run();
+      std::string outcome;
+      if (slot.problem) {
+        run.status = "error";
+        run.error = *slot.problem;
+      } else {
+        try {
+          const planner::PlanResult result = slot.planner->plan(plan_options(c, seed, options.threads));
+          record_plan(result, run);
+          record_comparisons(c, *prepared.object, result, arena, run);
+          std::ostringstream s;
+          s << result.stats.candidates << " candidates, " << result.stats.force_closure_grasps << " FC";
+          if (run.best_quality) s << ", best " << *run.best_quality;
+          s << ", " << run.seconds["total_seconds"] << " s";
+          outcome = s.str();
+        } catch (const std::exception& e) {
+          run = fresh_run();  // nothing half-recorded
+          run.status = "error";
+          run.error = e.what();
+        }
+      }
+      if (run.status == "error") {
+        ++summary.runs_failed;
+        outcome = "ERROR: " + run.error.value_or("");
+      }
+      (void)database.write_run(run);
+      ++summary.runs_written;
+      std::cerr << progress << " seed=" << seed << ": " << outcome << "\n";
+    }
+    if (summary.stopped_early) break;
+  }
+  if (!summary.stopped_early) database.finish_experiment(experiment_id);
+  return summary;
+}
+
+}  // namespace inertigrasp::bench

@@ -1,0 +1,16 @@
+# The reproduction report's plot and table scripts (bench/plots), driven by
+# Debian's Python: on a synthetic database with every experiment and on an
+# empty one (paper_plots_synthetic_test), and on the real database the
+# harness writes for bench/experiments/tiny.json (paper_plots_tiny_test).
+# The full PDF build (./scripts/paper) is not a test.
+find_package(Python 3.11 REQUIRED COMPONENTS Interpreter)
+add_test(NAME paper_plots_synthetic_test
+         COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plots_test.py synthetic ${PROJECT_SOURCE_DIR})
+set_tests_properties(paper_plots_synthetic_test PROPERTIES TIMEOUT 600)
+if(INERTIGRASP_BUILD_BENCH)
+  add_test(NAME paper_plots_tiny_test
+           COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plots_test.py tiny ${PROJECT_SOURCE_DIR}
+                   $<TARGET_FILE:inertigrasp-bench>)
+  set_tests_properties(paper_plots_tiny_test PROPERTIES TIMEOUT 900
+    ENVIRONMENT "INERTIGRASP_SHARED_MESHES=${INERTIGRASP_SHARED_MESHES}")
+endif()

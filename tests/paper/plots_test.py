@@ -1,0 +1,209 @@
+"""End-to-end tests of the plot and table scripts (bench/plots), run by CTest
+with Debian's /usr/bin/python3.
+
+    plots_test.py synthetic REPO          every script on a synthetic database
+                                          holding every canonical experiment
+                                          (tests/paper/synthetic_db.py), and on
+                                          an empty one (each must skip cleanly)
+    plots_test.py tiny REPO BENCH_EXE     inertigrasp-bench on
+                                          bench/experiments/tiny.json, then the
+                                          scripts on that real database
+
+An image passes when the PNG and the PDF exist, are not tiny, and the PNG is
+not a single colour (read back with matplotlib.image). Failures print what
+was wrong and exit 1.
+"""
+
+import os
+import sqlite3
+import subprocess
+import sys
+import tempfile
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.image as mpimg  # noqa: E402
+import numpy as np  # noqa: E402
+
+PYTHON = sys.executable
+
+# script -> images it must write when its experiment is present
+IMAGES = {
+    "quality_distributions": ["quality_histogram", "quality_violins"],
+    "budget_curves": ["budget_curves"],
+    "first_force_closure": ["first_force_closure"],
+    "closure_agreement": ["closure_agreement"],
+    "metric_correlation": ["metric_correlation", "metric_time"],
+    "scaling": ["scaling"],
+    "obstacles": ["obstacles"],
+    "refinement": ["refinement"],
+}
+TABLES = {"closure_agreement": ["closure_table.tex"], "metric_correlation": ["metric_table.tex"],
+          "refinement": ["refinement_table.tex"], "table1": ["table1.tex", "table1.tsv"],
+          "results": ["results.tex", "experiments.tex", "skipped.tex"]}
+PAPER_OBJECTS = ["Horse", "Couch", "Spaceship", "Doll", "Cube"]
+
+failures = []
+
+
+def check(condition, message):
+    if not condition:
+        failures.append(message)
+        print("FAIL:", message, file=sys.stderr)
+
+
+def run_script(repo, script, db, out, *extra):
+    path = os.path.join(repo, "bench", "plots", script + ".py")
+    proc = subprocess.run([PYTHON, path, "--db", db, "--out", out, *extra], capture_output=True, text=True,
+                          timeout=600)
+    check(proc.returncode == 0, f"{script} exited {proc.returncode}: {proc.stderr.strip()[-800:]}")
+    return proc
+
+
+def check_image(out, name, context):
+    png = os.path.join(out, name + ".png")
+    pdf = os.path.join(out, name + ".pdf")
+    for path in (png, pdf):
+        if not os.path.isfile(path):
+            check(False, f"{context}: {os.path.basename(path)} was not written")
+            return
+        check(os.path.getsize(path) > 2000, f"{context}: {os.path.basename(path)} is only "
+                                            f"{os.path.getsize(path)} bytes")
+    pixels = mpimg.imread(png)
+    check(pixels.ndim == 3 and pixels.shape[0] > 100 and pixels.shape[1] > 100,
+          f"{context}: {name}.png has shape {pixels.shape}")
+    flat = pixels.reshape(-1, pixels.shape[-1])
+    check(np.ptp(flat, axis=0).max() > 0.1, f"{context}: {name}.png is a single colour")
+    # A figure with data has more than the frame and the text: many distinct colours.
+    check(len(np.unique(flat.round(2), axis=0)) > 8, f"{context}: {name}.png has almost no distinct colours")
+
+
+def check_table1(out, context, expect_ours):
+    path = os.path.join(out, "table1.tex")
+    if not os.path.isfile(path):
+        check(False, f"{context}: table1.tex was not written")
+        return
+    text = open(path, encoding="utf-8").read()
+    for obj in PAPER_OBJECTS:
+        check(f"{obj} & paper" in text, f"{context}: table1.tex lacks the paper's {obj} row")
+    check("7.41 & 17 & 0.66" in text, f"{context}: the paper's horse row (7.41 s, 17 grasps, 0.66) is not verbatim")
+    ours = [l for l in text.splitlines() if "& ours," in l and "multicolumn" not in l]
+    for obj in expect_ours:
+        check(any(f"({obj})" in l for l in ours), f"{context}: table1.tex has no measured row for {obj}")
+
+
+def synthetic(repo):
+    schema = os.path.join(repo, "bench", "harness", "schema.sql")
+    sys.path.insert(0, os.path.join(repo, "tests", "paper"))
+    import synthetic_db
+    with tempfile.TemporaryDirectory() as tmp:
+        db = os.path.join(tmp, "synthetic.sqlite")
+        synthetic_db.make(schema, db)
+        out = os.path.join(tmp, "out")
+        for script, images in IMAGES.items():
+            proc = run_script(repo, script, db, out)
+            check("skipped" not in proc.stderr, f"synthetic: {script} skipped: {proc.stderr.strip()}")
+            for image in images:
+                check_image(out, image, f"synthetic {script}")
+        for script in ("table1", "results"):
+            run_script(repo, script, db, out)
+        for script, tables in TABLES.items():
+            for t in tables:
+                check(os.path.isfile(os.path.join(out, t)) and os.path.getsize(os.path.join(out, t)) > 20,
+                      f"synthetic: {script} did not write {t}")
+        check_table1(out, "synthetic", expect_ours=["horse", "cube"])
+        table = open(os.path.join(out, "table1.tex"), encoding="utf-8").read()
+        check("skipped: file missing" in table, "synthetic: the skipped doll configuration is not listed with its reason")
+        results = open(os.path.join(out, "results.tex"), encoding="utf-8").read()
+        for name in ("GenFinding", "GenInertiaFirstFC", "ClosureFastestRate", "MetricStrongestRho",
+                     "ScalingCandidateSlope", "ObstObstacleSuccessPercent", "RefineImproved", "TabOneMaxSeconds"):
+            check("\\defres{" + name + "}" in results, f"synthetic: results.tex lacks {name}")
+        # The fixture's closure table is known: li-geometric is fastest (10 us per decision vs 110 and 210).
+        check("\\defres{ClosureFastest}{\\texttt{li-geometric}}" in results,
+              "synthetic: results.tex does not name li-geometric the fastest closure test")
+        # Budget curves are non-decreasing in the budget (best so far), per object and generator.
+        rows = [l.split("\t") for l in open(os.path.join(out, "budget_curves.tsv")).read().splitlines()[1:]]
+        series = {}
+        for obj, gen, budget, _, mean, _, _ in rows:
+            series.setdefault((obj, gen), []).append((int(budget), float(mean)))
+        for key, points in series.items():
+            means = [m for _, m in sorted(points)]
+            check(all(b >= a - 1e-12 for a, b in zip(means, means[1:])), f"synthetic: budget curve {key} decreases")
+
+        # An empty database (schema only): every script skips with a message and draws nothing.
+        empty = os.path.join(tmp, "empty.sqlite")
+        conn = sqlite3.connect(empty)
+        conn.executescript(open(schema, encoding="utf-8").read())
+        conn.close()
+        empty_out = os.path.join(tmp, "empty_out")
+        for script in list(IMAGES) + ["table1"]:
+            proc = run_script(repo, script, empty, empty_out)
+            check("skipped" in proc.stderr, f"empty: {script} did not say it skipped: {proc.stderr.strip()}")
+        run_script(repo, "results", empty, empty_out)
+        drawn = [f for f in os.listdir(empty_out) if f.endswith(".png")]
+        check(not drawn, f"empty: images drawn from an empty database: {drawn}")
+        results = open(os.path.join(empty_out, "results.tex"), encoding="utf-8").read()
+        check("\\defres{Gen" not in results, "empty: results.tex defines generator numbers without data")
+
+
+def tiny(repo, bench_exe):
+    config = os.path.join(repo, "bench", "experiments", "tiny.json")
+    if not os.path.isfile(config):
+        check(False, f"{config} does not exist")
+        return
+    with tempfile.TemporaryDirectory() as tmp:
+        db = os.path.join(tmp, "tiny.sqlite")
+        proc = subprocess.run([bench_exe, config, "--db", db, "--size", "tiny"], capture_output=True, text=True,
+                              timeout=900)
+        check(proc.returncode == 0, f"inertigrasp-bench exited {proc.returncode}: {proc.stderr.strip()[-800:]}")
+        if proc.returncode != 0:
+            return
+        conn = sqlite3.connect(db)
+        names = [r[0] for r in conn.execute("SELECT DISTINCT name FROM experiments")]
+        counts = {t: conn.execute(f"SELECT COUNT(*) FROM {t}").fetchone()[0]
+                  for t in ("runs", "candidates", "closure_decisions", "metric_values", "refinements")}
+        accepted = conn.execute("SELECT COUNT(*) FROM candidates WHERE stage = 'accepted'").fetchone()[0]
+        obstacle_kinds = conn.execute("SELECT COUNT(DISTINCT COALESCE(obstacle, '')) FROM configurations").fetchone()[0]
+        objects = [r[0] for r in conn.execute("SELECT DISTINCT object_name FROM configurations WHERE status = 'ok'")]
+        conn.close()
+        check(len(names) == 1, f"tiny: expected one experiment, found {names}")
+        check(counts["runs"] > 0 and counts["candidates"] > 0, f"tiny: empty database {counts}")
+        check(accepted > 0, "tiny: no accepted candidate, the plots would have nothing to draw")
+        name = names[0]
+        out = os.path.join(tmp, "out")
+        # Which plots the tiny config feeds: its data decides, and every plot
+        # whose data is present must draw it.
+        feeds = {"quality_distributions": accepted > 0, "budget_curves": True, "first_force_closure": True,
+                 "closure_agreement": counts["closure_decisions"] > 0, "metric_correlation": counts["metric_values"] > 0,
+                 "scaling": True, "obstacles": obstacle_kinds >= 1, "refinement": counts["refinements"] > 0}
+        for script, images in IMAGES.items():
+            proc = run_script(repo, script, db, out, "--experiment", name)
+            if feeds[script]:
+                check("skipped" not in proc.stderr, f"tiny: {script} skipped although its data is present: "
+                                                    f"{proc.stderr.strip()}")
+                for image in images:
+                    check_image(out, image, f"tiny {script}")
+        for script in ("closure_agreement", "metric_correlation", "refinement"):
+            check(feeds[script], f"tiny: the tiny config records no data for {script}")
+        run_script(repo, "table1", db, out, "--experiment", name)
+        paper_named = [o for o in objects if o.lower() in {p.lower() for p in PAPER_OBJECTS}]
+        check_table1(out, "tiny", expect_ours=paper_named)
+
+
+def main():
+    mode, repo = sys.argv[1], sys.argv[2]
+    if mode == "synthetic":
+        synthetic(repo)
+    elif mode == "tiny":
+        tiny(repo, sys.argv[3])
+    else:
+        sys.exit(f"unknown mode {mode}")
+    if failures:
+        print(f"{len(failures)} failure(s)", file=sys.stderr)
+        sys.exit(1)
+    print("ok")
+
+
+if __name__ == "__main__":
+    main()

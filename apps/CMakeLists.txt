@@ -12,10 +12,19 @@ add_executable(inertigrasp
   plan_png.cpp
   png_writer.cpp
   json_conversions.cpp
+  batch_command.cpp
+  batch_manifest.cpp
+  batch_job.cpp
+  batch_isolation.cpp
+  hdf5_file.cpp
+  hdf5_grasp_file.cpp
   view_command.cpp
   plan_html.cpp
 )
 target_link_libraries(inertigrasp PRIVATE inertigrasp::geometry inertigrasp::closure inertigrasp::quality inertigrasp::planner CLI11::CLI11 nlohmann_json::nlohmann_json
   assimp::assimp ZLIB::ZLIB)
 target_link_libraries(inertigrasp PRIVATE inertigrasp_viewer_assets)
+# `inertigrasp batch`: HDF5 grasp files, stamped with the library version.
+target_link_libraries(inertigrasp PRIVATE HDF5::HDF5)
+target_compile_definitions(inertigrasp PRIVATE INERTIGRASP_VERSION="${PROJECT_VERSION}")
 inertigrasp_warnings(inertigrasp)

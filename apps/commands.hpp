@@ -20,6 +20,9 @@ CommandRun add_evaluate_command(CLI::App& app);
 /// `inertigrasp plan MESH`: the planning pipeline.
 CommandRun add_plan_command(CLI::App& app);
 
+/// `inertigrasp batch MANIFEST --out DIR`: one HDF5 grasp file per object of a manifest.
+CommandRun add_batch_command(CLI::App& app);
+
 /// `inertigrasp view RESULT.json --html OUT`: the plan as a browser page.
 CommandRun add_view_command(CLI::App& app);
 

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   add(inertigrasp::apps::add_inspect_command);
   add(inertigrasp::apps::add_evaluate_command);
   add(inertigrasp::apps::add_plan_command);
+  add(inertigrasp::apps::add_batch_command);
   add(inertigrasp::apps::add_view_command);
 
   try {

@@ -1,0 +1,222 @@
+// One object of a batch: load, plan, write atomically (batch_job.hpp).
+#include "batch_job.hpp"
+
+#include "hdf5_grasp_file.hpp"
+
+#include <inertigrasp/closure/force_closure.hpp>
+#include <inertigrasp/geometry/error.hpp>
+#include <inertigrasp/geometry/grasp_object.hpp>
+#include <inertigrasp/planner/plan.hpp>
+#include <inertigrasp/quality/quality_metric.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <system_error>
+
+#ifndef INERTIGRASP_VERSION
+#define INERTIGRASP_VERSION "unknown"
+#endif
+
+namespace inertigrasp::apps {
+namespace {
+
+constexpr const char* kClearance = "clearance";  // the planner's report metric (plan.hpp)
+
+/// The --rho text as the planner takes it: a policy or a given length.
+void apply_rho(const std::string& text, planner::PlanOptions& options) {
+  if (const auto policy = wrench::parse_torque_scale_policy(text)) {
+    options.rho_policy = *policy;
+    return;
+  }
+  std::size_t used = 0;
+  double rho = std::nan("");
+  try {
+    rho = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(rho) || rho <= 0.0)
+    throw InputError("--rho " + text + " (accepted: a length > 0, max-radius, bbox-median or gyration)");
+  options.rho = rho;
+}
+
+planner::PlanOptions plan_options(const BatchPlanSettings& s) {
+  planner::PlanOptions o;
+  o.generator = s.generator;
+  o.generation.seed = s.seed;
+  o.generation.mu = s.mu;
+  o.budget = s.budget;
+  o.max_grasps = s.grasps;
+  o.stop_when_found = s.stop_when_found;
+  o.closure = s.closure;
+  o.metric = s.metric;
+  o.report_metrics = s.report_metrics;
+  o.cone.edges = s.edges;
+  apply_rho(s.rho, o);
+  o.threads = s.threads_per_object;
+  o.refine.enabled = s.refine;
+  o.refine.method = planner::parse_refine_method(s.refine_method);
+  o.refine.max_evaluations = s.refine_evaluations;
+  o.refine.grasps = s.refine_grasps;
+  return o;
+}
+
+std::string canonical_metric(const std::string& id) {
+  const quality::QualityMetric* metric = quality::find_quality_metric(id);
+  if (metric == nullptr) throw InputError("unknown metric '" + id + "'");
+  return std::string(metric->id());
+}
+
+/// The options used, as root attributes of the grasp file. Only what makes
+/// the result: no thread counts, paths or times.
+std::vector<std::pair<std::string, Hdf5Scalar>> option_attributes(const BatchPlanSettings& s,
+                                                                  const planner::Planner& planner,
+                                                                  const planner::PlanResult& result) {
+  using I = std::int64_t;
+  std::string report;
+  for (const auto& id : s.report_metrics) report += (report.empty() ? "" : ",") + id;
+  std::vector<std::pair<std::string, Hdf5Scalar>> a = {
+      {"format", std::string("inertigrasp-grasps")},
+      {"format_version", I{1}},
+      {"inertigrasp_version", std::string(INERTIGRASP_VERSION)},
+      {"gripper", planner.gripper().name},
+      {"gripper_kind", std::string(planner::to_string(planner.gripper().kind))},
+      {"generator", result.generator},
+      {"closure", result.closure},
+      {"metric", result.metric},
+      {"report_metrics", report},
+      {"budget", static_cast<I>(s.budget)},
+      {"max_grasps", static_cast<I>(s.grasps)},
+      {"stop_when_found", I{s.stop_when_found ? 1 : 0}},
+      {"seed", static_cast<I>(s.seed)},
+      {"edges", I{result.conventions.cone.edges}},
+      {"cone", std::string(wrench::to_string(result.conventions.cone.approximation))},
+      {"rho", result.conventions.rho.value},
+      {"rho_policy", std::string(wrench::to_string(result.conventions.rho.policy))},
+      {"normals", std::string("inward")},
+      {"frame", std::string("object (mesh file after scaling), metres")},
+      {"refine", I{s.refine ? 1 : 0}},
+  };
+  if (s.mu) a.emplace_back("mu", *s.mu);
+  if (s.table_height) a.emplace_back("table_height", *s.table_height);
+  if (s.refine) {
+    a.emplace_back("refine_method", s.refine_method);
+    a.emplace_back("refine_evaluations", I{s.refine_evaluations});
+    a.emplace_back("refine_grasps", static_cast<I>(s.refine_grasps));
+  }
+  return a;
+}
+
+/// Text written to a temporary name then renamed, so readers never see half.
+void write_text_atomically(const std::filesystem::path& file, const std::string& text) {
+  const std::filesystem::path partial = file.string() + ".partial";
+  {
+    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
+    out << text;
+    if (!out) throw std::runtime_error(partial.string() + ": cannot write");
+  }
+  std::filesystem::rename(partial, file);
+}
+
+}  // namespace
+
+void validate_batch_settings(BatchPlanSettings& s) {
+  (void)planner::gripper_by_name_or_file(s.gripper);
+  if (planner::find_grasp_generator(s.generator) == nullptr)
+    throw InputError("--generator " + s.generator + " (accepted: inertia, borst-random, surface-random)");
+  if (!s.closure.empty() && closure::find_force_closure_test(s.closure) == nullptr)
+    throw InputError("--closure " + s.closure + ": unknown force-closure test");
+  s.metric = canonical_metric(s.metric);
+  for (auto& id : s.report_metrics)
+    if (id != kClearance) id = canonical_metric(id);
+  if (s.threads_per_object < 0) throw InputError("--threads-per-object must be >= 0");
+  if (s.table_height && !std::isfinite(*s.table_height)) throw InputError("--table-height must be finite");
+  const planner::PlanOptions o = plan_options(s);  // --rho and --refine-method
+  wrench::validate(o.cone);
+  if (o.refine.enabled) planner::validate(o.refine);
+}
+
+const char* to_string(ObjectOutcome::Status status) {
+  switch (status) {
+    case ObjectOutcome::Status::Planned: return "planned";
+    case ObjectOutcome::Status::Skipped: return "skipped";
+    case ObjectOutcome::Status::Failed: return "failed";
+  }
+  return "?";
+}
+
+std::filesystem::path grasp_file_path(const std::filesystem::path& out_dir, const ManifestEntry& entry) {
+  return out_dir / (entry.name + ".h5");
+}
+
+std::filesystem::path error_file_path(const std::filesystem::path& out_dir, const ManifestEntry& entry) {
+  return out_dir / (entry.name + ".error.txt");
+}
+
+ObjectOutcome run_object_job(const ManifestEntry& entry, const BatchPlanSettings& settings,
+                             const std::filesystem::path& out_dir) {
+  ObjectOutcome outcome;
+  outcome.index = entry.index;
+  outcome.name = entry.name;
+  const std::filesystem::path final_file = grasp_file_path(out_dir, entry);
+  const std::filesystem::path error_file = error_file_path(out_dir, entry);
+
+  std::error_code ec;
+  if (std::filesystem::exists(final_file, ec)) {
+    outcome.status = ObjectOutcome::Status::Skipped;
+    try {
+      const Hdf5GraspFileSummary done = read_grasp_file_summary(final_file);
+      outcome.facets = done.facets;
+      outcome.grasps = done.grasps;
+      if (done.grasps > 0) outcome.best_quality = done.best_quality;
+    } catch (const std::exception& e) {
+      // A file under the final name is complete by construction (rename);
+      // one that does not read was put there by something else.
+      outcome.status = ObjectOutcome::Status::Failed;
+      outcome.error = std::string(e.what()) + " (remove it to plan the object again)";
+    }
+    return outcome;
+  }
+
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    geometry::GraspObjectOptions object_options;
+    object_options.import.scale = entry.scale.value_or(1.0);
+    object_options.longest_side = entry.longest_side;
+    object_options.mass.mass = entry.mass;
+    object_options.mass.density = entry.density;
+    const auto object = geometry::GraspObject::load(entry.path, object_options);
+    outcome.facets = object->mesh().num_triangles();
+
+    planner::Environment environment;
+    environment.table_height = settings.table_height;
+    const planner::Planner planner(object, planner::gripper_by_name_or_file(settings.gripper), environment);
+    const planner::PlanResult result = planner.plan(plan_options(settings));
+    outcome.grasps = result.grasps.size();
+    if (!result.grasps.empty()) outcome.best_quality = result.grasps.front().score;
+
+    GraspFileMetadata metadata;
+    metadata.name = entry.name;
+    metadata.file = entry.file;
+    metadata.attributes = option_attributes(settings, planner, result);
+    metadata.report_metrics = settings.report_metrics;
+    const std::filesystem::path partial = final_file.string() + ".partial";
+    write_grasp_file(partial, planner, result, metadata);
+    std::filesystem::rename(partial, final_file);
+    std::filesystem::remove(error_file, ec);
+    outcome.status = ObjectOutcome::Status::Planned;
+  } catch (const std::exception& e) {
+    outcome.status = ObjectOutcome::Status::Failed;
+    outcome.error = e.what();
+    try {
+      write_text_atomically(error_file, entry.file + ": " + outcome.error + "\n");
+    } catch (const std::exception& write_error) {
+      outcome.error += std::string("; and the error file could not be written: ") + write_error.what();
+    }
+  }
+  outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return outcome;
+}
+
+}  // namespace inertigrasp::apps

@@ -1,0 +1,71 @@
+// One object of `inertigrasp batch`: load it as the manifest says, plan with
+// the batch's options, and write DIR/<name>.h5 (hdf5_grasp_file.hpp) through
+// a temporary DIR/<name>.h5.partial renamed when complete, so an interrupted
+// run never leaves a half file under the final name. An object whose
+// <name>.h5 exists is skipped (resume); an object that fails (unreadable or
+// unrepairable mesh, a planning error) writes DIR/<name>.error.txt, one line,
+// and is retried by the next run (a success removes the error file).
+#pragma once
+
+#include "batch_manifest.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace inertigrasp::apps {
+
+/// The planning options of a batch (the subset of `plan`'s that make sense
+/// for a dataset: no obstacles, no pictures). Defaults as `plan`'s, except
+/// `grasps` (0: keep every force-closure grasp).
+struct BatchPlanSettings {
+  std::string gripper = "two-finger-three-contact";
+  std::string generator = "inertia";
+  std::string closure;  ///< empty: the planner's default for the gripper
+  std::string metric = "epsilon-l1/fast";
+  std::vector<std::string> report_metrics;
+  std::optional<double> table_height;
+  std::optional<double> mu;
+  int edges = 8;
+  std::string rho = "max-radius";
+  std::size_t grasps = 0;
+  std::uint64_t budget = 0;
+  bool stop_when_found = false;
+  std::uint64_t seed = 0;
+  bool refine = false;
+  std::string refine_method = "cobyla";
+  int refine_evaluations = 60;
+  std::size_t refine_grasps = 1;
+  int threads_per_object = 1;  ///< results do not depend on it
+};
+
+/// Checks every id and value once, before any object is planned, and
+/// canonicalises metric aliases (InputError on anything unknown), so that a
+/// bad option stops the batch instead of failing every object.
+void validate_batch_settings(BatchPlanSettings& settings);
+
+struct ObjectOutcome {
+  enum class Status { Planned, Skipped, Failed };
+  std::size_t index = 0;
+  std::string name;
+  Status status = Status::Failed;
+  std::optional<std::uint64_t> facets, grasps;
+  std::optional<double> best_quality;  ///< the ranking metric of the best grasp
+  double seconds = 0.0;                ///< wall clock of this object (0 when skipped)
+  std::string error;                   ///< why it failed
+};
+
+[[nodiscard]] const char* to_string(ObjectOutcome::Status status);
+
+/// DIR/<name>.h5, DIR/<name>.error.txt.
+[[nodiscard]] std::filesystem::path grasp_file_path(const std::filesystem::path& out_dir, const ManifestEntry& entry);
+[[nodiscard]] std::filesystem::path error_file_path(const std::filesystem::path& out_dir, const ManifestEntry& entry);
+
+/// Plans one object (or skips it when its file exists). Never throws for
+/// a problem of the object: that is a Failed outcome with the message.
+[[nodiscard]] ObjectOutcome run_object_job(const ManifestEntry& entry, const BatchPlanSettings& settings,
+                                           const std::filesystem::path& out_dir);
+
+}  // namespace inertigrasp::apps

@@ -35,6 +35,7 @@ add_subdirectory(closure)
 add_subdirectory(quality)
 add_subdirectory(planner)
 add_subdirectory(apps)
+add_subdirectory(python)
 
 if(INERTIGRASP_BUILD_TESTS)
   enable_testing()

@@ -12,4 +12,5 @@ add_subdirectory(closure)
 add_subdirectory(quality)
 add_subdirectory(planner)
 add_subdirectory(apps)
+add_subdirectory(python)  # pytest suites of the Python bindings
 add_subdirectory(paper)  # plot/table scripts of the reproduction report (bench/plots)

@@ -1,0 +1,330 @@
+// Bindings of inertigrasp::geometry: mesh import and repair, mass
+// properties and the principal frame (seed paper, section III.2), and the
+// GraspObject bundle the planner works on.
+//
+// Zero-copy: TriangleMesh.vertices (N x 3 float64) and .triangles (N x 3
+// uint32) are read-only views of the C++ vectors (Eigen::Vector3d and
+// std::array<uint32_t, 3> are packed, 24 and 12 bytes); their numpy `base`
+// is the TriangleMesh object, which for GraspObject.mesh keeps the
+// GraspObject alive. Inputs given as arrays are copied (the library owns
+// std::vectors). The GIL is released while a file is read and repaired.
+#include "bindings.hpp"
+
+#include <inertigrasp/geometry/grasp_object.hpp>
+#include <inertigrasp/geometry/import.hpp>
+#include <inertigrasp/geometry/mass_properties.hpp>
+#include <inertigrasp/geometry/repair.hpp>
+
+#include <memory>
+
+namespace inertigrasp::python {
+
+using namespace geometry;
+
+static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double), "vertex views need packed Vector3d");
+static_assert(sizeof(Triangle) == 3 * sizeof(Index), "triangle views need packed index triples");
+
+namespace {
+
+py::array vertices_view(const TriangleMesh& mesh, const py::handle& owner) {
+  static const double none[3] = {0, 0, 0};
+  const double* data = mesh.vertices.empty() ? none : mesh.vertices.data()->data();
+  return readonly_view(data, mesh.vertices.size(), 3, sizeof(Eigen::Vector3d), owner);
+}
+
+py::array triangles_view(const TriangleMesh& mesh, const py::handle& owner) {
+  static const Index none[3] = {0, 0, 0};
+  const Index* data = mesh.triangles.empty() ? none : mesh.triangles.data()->data();
+  return readonly_view(data, mesh.triangles.size(), 3, sizeof(Triangle), owner);
+}
+
+/// X_OP: the principal frame P in the object frame O (origin at the CM,
+/// columns the principal axes, ascending moments).
+Eigen::Matrix4d principal_pose(const MassProperties& mass) {
+  Eigen::Matrix4d X = Eigen::Matrix4d::Identity();
+  X.topLeftCorner<3, 3>() = mass.principal.axes;
+  X.topRightCorner<3, 1>() = mass.center_of_mass;
+  return X;
+}
+
+std::shared_ptr<GraspObject> mutable_pointer(std::shared_ptr<const GraspObject> object) {
+  // pybind11 holders cannot be shared_ptr<const T>; every bound method is const.
+  return std::const_pointer_cast<GraspObject>(std::move(object));
+}
+
+}  // namespace
+
+void bind_geometry(py::module_& m) {
+  bind_enum<WrapPolicy>(m, "WrapPolicy", "When repair replaces a mesh by its alpha-wrap envelope (repair.hpp).",
+                        {{"never", WrapPolicy::Never},
+                         {"when-not-closed", WrapPolicy::WhenNotClosed},
+                         {"always", WrapPolicy::Always}});
+  bind_enum<MassMethod>(m, "MassMethod", "Mass-property integration: Mirtich 1996 (the paper's) or signed tetrahedra.",
+                        {{to_string(MassMethod::Mirtich), MassMethod::Mirtich},
+                         {to_string(MassMethod::SignedTetrahedra), MassMethod::SignedTetrahedra}});
+
+  OptionsClass<ImportOptions>(m, "ImportOptions", "How a mesh file is read (assimp): scale and vertex joining.")
+      .field("scale", &ImportOptions::scale, "Multiplies every coordinate (finite, > 0).")
+      .field("join_identical_vertices", &ImportOptions::join_identical_vertices,
+             "assimp's JoinIdenticalVertices (off in GraspObjectOptions: repair welds exactly).")
+      .done();
+  OptionsClass<RepairOptions>(m, "RepairOptions", "Mesh repair before mass properties (repair.hpp).")
+      .field("fill_holes", &RepairOptions::fill_holes, "Fill small holes.")
+      .field("max_hole_fraction", &RepairOptions::max_hole_fraction,
+             "Largest hole filled, as a fraction of the bounding-box diagonal.")
+      .field("check_self_intersections", &RepairOptions::check_self_intersections,
+             "Count self-intersecting face pairs (the slowest step).")
+      .field("max_self_intersection_area_fraction", &RepairOptions::max_self_intersection_area_fraction,
+             "Tolerated self-intersecting area within one component, fraction of the surface.")
+      .field("wrap", &RepairOptions::wrap, "WrapPolicy (or its name: 'never', 'when-not-closed', 'always').")
+      .field("wrap_alpha", &RepairOptions::wrap_alpha, "alpha_wrap_3 alpha, fraction of the bbox diagonal.")
+      .field("wrap_offset", &RepairOptions::wrap_offset, "alpha_wrap_3 offset, fraction of the bbox diagonal.")
+      .field("require_closed", &RepairOptions::require_closed,
+             "True: InputError when the result bounds no volume; False: volume_valid=False.")
+      .done();
+  OptionsClass<MassOptions>(m, "MassOptions", "Mass-property options (density or mass, method, checks).")
+      .field("method", &MassOptions::method, "MassMethod or 'mirtich' / 'signed-tetrahedra'.")
+      .field("density", &MassOptions::density, "Mass per cubed length (None: 1 unless mass is set).")
+      .field("mass", &MassOptions::mass, "Total mass (None: from the density).")
+      .field("repeated_moment_tolerance", &MassOptions::repeated_moment_tolerance,
+             "Relative tolerance under which principal moments count as equal.")
+      .field("allow_inverted", &MassOptions::allow_inverted, "Flip an inward mesh instead of refusing it.")
+      .field("max_closure_error", &MassOptions::max_closure_error, "Upper bound on the closure error (inf: off).")
+      .done();
+  OptionsClass<FeatureOptions>(m, "FeatureOptions", "Feature edges and facet regions (seed paper, section V.B).")
+      .field("sharp_angle_deg", &FeatureOptions::sharp_angle_deg, "Normal angle above which an edge is sharp.")
+      .field("coplanar_angle_deg", &FeatureOptions::coplanar_angle_deg,
+             "Max normal angle between neighbours of one region.")
+      .field("plane_distance_rel", &FeatureOptions::plane_distance_rel,
+             "Max distance from the seed plane, relative to the bbox diagonal.")
+      .done();
+  OptionsClass<GraspObjectOptions>(m, "GraspObjectOptions",
+                                   "Everything GraspObject.load does: import, scaling, repair, mass, features.")
+      .field("import_options", &GraspObjectOptions::import, "ImportOptions (C++ field `import`).")
+      .property(
+          "scale", [](const GraspObjectOptions& o) { return o.import.scale; },
+          [](GraspObjectOptions& o, double scale) { o.import.scale = scale; },
+          "Shortcut for import_options.scale: multiplies the file's coordinates.")
+      .field("longest_side", &GraspObjectOptions::longest_side,
+             "Rescale so that the longest bounding-box side is this length (None: keep).")
+      .field("repair", &GraspObjectOptions::repair, "RepairOptions.")
+      .field("mass", &GraspObjectOptions::mass, "MassOptions.")
+      .field("features", &GraspObjectOptions::features, "FeatureOptions.")
+      .done();
+
+  RecordClass<RepairReport>(m, "RepairReport", "What repair found and did (repair.hpp); str() gives the text report.")
+      .field("input_vertices", &RepairReport::input_vertices, "")
+      .field("input_triangles", &RepairReport::input_triangles, "")
+      .field("signed_volume_before", &RepairReport::signed_volume_before, "")
+      .field("merged_vertices", &RepairReport::merged_vertices, "")
+      .field("unreferenced_vertices", &RepairReport::unreferenced_vertices, "")
+      .field("degenerate_faces_removed", &RepairReport::degenerate_faces_removed, "")
+      .field("duplicate_faces_removed", &RepairReport::duplicate_faces_removed, "")
+      .field("back_to_back_pairs_removed", &RepairReport::back_to_back_pairs_removed, "")
+      .field("components", &RepairReport::components, "")
+      .field("boundary_edges", &RepairReport::boundary_edges, "")
+      .field("non_manifold_edges", &RepairReport::non_manifold_edges, "")
+      .field("non_manifold_vertices", &RepairReport::non_manifold_vertices, "")
+      .field("misoriented_edges", &RepairReport::misoriented_edges, "")
+      .field("zero_area_faces", &RepairReport::zero_area_faces, "")
+      .field("vertices_split_to_orient", &RepairReport::vertices_split_to_orient, "")
+      .field("faces_flipped_for_consistency", &RepairReport::faces_flipped_for_consistency, "")
+      .field("stitched_edges", &RepairReport::stitched_edges, "")
+      .field("zero_area_faces_removed", &RepairReport::zero_area_faces_removed, "")
+      .field("holes", &RepairReport::holes, "")
+      .field("holes_filled", &RepairReport::holes_filled, "")
+      .field("hole_faces_added", &RepairReport::hole_faces_added, "")
+      .field("open_boundary_cycles", &RepairReport::open_boundary_cycles, "")
+      .field("faces_reversed_to_bound_volume", &RepairReport::faces_reversed_to_bound_volume, "")
+      .field("orientation_reversed", &RepairReport::orientation_reversed, "")
+      .field("self_intersections_checked", &RepairReport::self_intersections_checked, "")
+      .field("self_intersections", &RepairReport::self_intersections, "")
+      .field("self_intersections_between_components", &RepairReport::self_intersections_between_components, "")
+      .field("self_intersecting_area_fraction", &RepairReport::self_intersecting_area_fraction, "")
+      .field("self_intersections_spoil_volume", &RepairReport::self_intersections_spoil_volume, "")
+      .field("closed", &RepairReport::closed, "")
+      .field("outward", &RepairReport::outward, "")
+      .field("wrapped", &RepairReport::wrapped, "")
+      .field("wrap_is_thin_shell", &RepairReport::wrap_is_thin_shell, "")
+      .field("wrap_alpha", &RepairReport::wrap_alpha, "")
+      .field("wrap_offset", &RepairReport::wrap_offset, "")
+      .field("volume_valid", &RepairReport::volume_valid, "The output bounds a volume.")
+      .field("signed_volume_after", &RepairReport::signed_volume_after, "")
+      .field("output_vertices", &RepairReport::output_vertices, "")
+      .field("output_triangles", &RepairReport::output_triangles, "")
+      .field("notes", &RepairReport::notes, "One line per defect found or action taken.")
+      .done()
+      .def("__str__", [](const RepairReport& r) { return to_text(r); });
+
+  RecordClass<PrincipalFrame>(m, "PrincipalFrame",
+                              "Principal moments (ascending) and axes (columns, det +1) of an inertia tensor.")
+      .field("moments", &PrincipalFrame::moments, "3 moments, ascending.")
+      .field("axes", &PrincipalFrame::axes, "3 x 3 rotation R_OP: column k is the axis of moments[k].")
+      .field("distinct_moments", &PrincipalFrame::distinct_moments, "3, 2 or 1.")
+      .done();
+  RecordClass<MassProperties>(m, "MassProperties",
+                              "Volume, mass, centre of mass, inertia about the CM (world axes) and principal frame.")
+      .field("volume", &MassProperties::volume, "> 0.")
+      .field("signed_volume", &MassProperties::signed_volume, "As integrated (< 0 when inverted).")
+      .field("density", &MassProperties::density, "")
+      .field("mass", &MassProperties::mass, "")
+      .field("center_of_mass", &MassProperties::center_of_mass, "3-vector.")
+      .field("inertia", &MassProperties::inertia, "3 x 3 tensor about the CM: tr(S) E - S (ALGORITHMS.md 1).")
+      .field("principal", &MassProperties::principal, "PrincipalFrame.")
+      .property("X_OP", &principal_pose, "4 x 4 pose of the principal frame (origin the CM) in the object frame.")
+      .field("method", &MassProperties::method, "MassMethod used.")
+      .field("inverted", &MassProperties::inverted, "")
+      .field("closure_error", &MassProperties::closure_error, "|sum of area vectors| / diagonal^2.")
+      .done();
+  RecordClass<PreprocessingTimes>(m, "PreprocessingTimes", "Wall-clock seconds of each preprocessing stage.")
+      .field("import_", &PreprocessingTimes::import, "Reading the file (C++ field `import`).")
+      .field("repair", &PreprocessingTimes::repair, "")
+      .field("mass", &PreprocessingTimes::mass, "")
+      .field("rays", &PreprocessingTimes::rays, "Building the Embree scene.")
+      .field("features", &PreprocessingTimes::features, "")
+      .field("total", &PreprocessingTimes::total, "")
+      .done();
+  RecordClass<Box3>(m, "Box3", "Axis-aligned bounding box.")
+      .field("min", &Box3::min, "")
+      .field("max", &Box3::max, "")
+      .property("extent", &Box3::extent, "max - min.")
+      .property("diagonal", &Box3::diagonal, "|max - min|.")
+      .done();
+
+  py::class_<TriangleMesh>(m, "TriangleMesh",
+                           "Indexed triangle mesh (float64 vertices, uint32 triangles, counter-clockwise "
+                           "from outside after repair). vertices / triangles are read-only views, no copy.")
+      .def(py::init([](const py::object& vertices, const py::object& triangles) {
+             TriangleMesh mesh = mesh_from_arrays(vertices, triangles);
+             validate(mesh, "TriangleMesh");
+             return mesh;
+           }),
+           py::arg("vertices"), py::arg("triangles"),
+           "Copies N x 3 vertices and M x 3 vertex indices; InputError for bad shapes, indices or NaN.")
+      .def_property_readonly(
+          "vertices", [](const py::object& self) { return vertices_view(self.cast<const TriangleMesh&>(), self); },
+          "N x 3 float64, read-only view (base keeps the mesh alive).")
+      .def_property_readonly(
+          "triangles", [](const py::object& self) { return triangles_view(self.cast<const TriangleMesh&>(), self); },
+          "M x 3 uint32 vertex indices, read-only view.")
+      .def_property_readonly("num_vertices", &TriangleMesh::num_vertices, "")
+      .def_property_readonly("num_triangles", &TriangleMesh::num_triangles, "")
+      .def("bounding_box", &bounding_box, "Box3 of the referenced vertices.")
+      .def("surface_area", &surface_area, "Total area.")
+      .def("signed_volume", &signed_volume, "Divergence-theorem volume about the bbox centre.")
+      .def("__repr__", [](const TriangleMesh& mesh) {
+        return "TriangleMesh(" + std::to_string(mesh.num_vertices()) + " vertices, " +
+               std::to_string(mesh.num_triangles()) + " triangles)";
+      });
+
+  m.def(
+      "import_mesh",
+      [](const std::string& path, double scale, bool join_identical_vertices) {
+        ImportOptions options;
+        options.scale = scale;
+        options.join_identical_vertices = join_identical_vertices;
+        py::gil_scoped_release release;
+        return import_mesh(path, options);
+      },
+      py::arg("path"), py::arg("scale") = 1.0, py::arg("join_identical_vertices") = true,
+      "Reads a mesh file through assimp (OBJ, STL, PLY, OFF, glTF, ...), unrepaired. InputError naming the file.");
+  m.def(
+      "repair_mesh",
+      [](const py::object& vertices, const py::object& triangles, const py::object& options, const py::kwargs& kw) {
+        const TriangleMesh mesh = mesh_from_arrays(vertices, triangles);
+        const RepairOptions o = options_from<RepairOptions>(options, kw, "RepairOptions");
+        RepairedMesh repaired = [&] {
+          py::gil_scoped_release release;
+          return repair_mesh(mesh, o);
+        }();
+        return py::make_tuple(std::move(repaired.mesh), std::move(repaired.report));
+      },
+      py::arg("vertices"), py::arg("triangles"), py::arg("options") = py::none(),
+      "Repairs a mesh (repair.hpp): returns (TriangleMesh, RepairReport). Keyword arguments set RepairOptions fields.");
+  m.def(
+      "mass_properties",
+      [](const py::object& vertices, const py::object& triangles, const py::object& options, const py::kwargs& kw) {
+        const TriangleMesh mesh = mesh_from_arrays(vertices, triangles);
+        return mass_properties(mesh, options_from<MassOptions>(options, kw, "MassOptions"));
+      },
+      py::arg("vertices"), py::arg("triangles"), py::arg("options") = py::none(),
+      "Mass properties of a closed, outward mesh of uniform density (no repair). Keyword arguments set "
+      "MassOptions fields (density=..., method='signed-tetrahedra', ...).");
+  m.def("principal_frame", &principal_frame, py::arg("inertia"), py::arg("relative_tolerance") = 1e-9,
+        "Principal moments (ascending) and axes of a symmetric 3 x 3 tensor (canonical signs).");
+
+  py::class_<GraspObject, std::shared_ptr<GraspObject>>(
+      m, "GraspObject",
+      "An object ready for planning, immutable: the repaired (or wrapped) surface, its mass properties, "
+      "ray scene and features. Build it with GraspObject.load(file) or GraspObject.from_mesh(...).")
+      .def_static(
+          "load",
+          [](const std::string& file, const py::object& options, const py::kwargs& kw) {
+            const GraspObjectOptions o = options_from<GraspObjectOptions>(options, kw, "GraspObjectOptions");
+            std::shared_ptr<const GraspObject> object;
+            {
+              py::gil_scoped_release release;
+              object = GraspObject::load(file, o);
+            }
+            return mutable_pointer(std::move(object));
+          },
+          py::arg("file"), py::arg("options") = py::none(),
+          "Reads, scales, repairs and analyses a mesh file (the GIL is released meanwhile). `options` is a "
+          "GraspObjectOptions; keyword arguments set its fields, e.g. scale=0.001, longest_side=0.12, "
+          "repair={'fill_holes': True}, mass={'density': 1000}. InputError naming the file.")
+      .def_static(
+          "from_mesh",
+          [](const py::object& vertices, const py::object& triangles, const std::string& name,
+             const py::object& options, const py::kwargs& kw) {
+            const TriangleMesh mesh = mesh_from_arrays(vertices, triangles);
+            const GraspObjectOptions o = options_from<GraspObjectOptions>(options, kw, "GraspObjectOptions");
+            std::shared_ptr<const GraspObject> object;
+            {
+              py::gil_scoped_release release;
+              object = GraspObject::from_mesh(mesh, o, name);
+            }
+            return mutable_pointer(std::move(object));
+          },
+          py::arg("vertices"), py::arg("triangles"), py::arg("name") = "mesh", py::arg("options") = py::none(),
+          "The same from N x 3 vertices and M x 3 triangles (copied); `name` stands in for the file name.")
+      .def_property_readonly("name", &GraspObject::name, "The file (or given name).")
+      .def_property_readonly("mesh", &GraspObject::mesh, py::return_value_policy::reference_internal,
+                             "The repaired surface (TriangleMesh; keeps this object alive).")
+      .def_property_readonly(
+          "vertices",
+          [](const py::object& self) { return vertices_view(self.cast<const GraspObject&>().mesh(), self); },
+          "Repaired vertices, N x 3 float64 read-only view (base: this object).")
+      .def_property_readonly(
+          "triangles",
+          [](const py::object& self) { return triangles_view(self.cast<const GraspObject&>().mesh(), self); },
+          "Repaired triangles, M x 3 uint32 read-only view (base: this object).")
+      .def_property_readonly("repair_report", &GraspObject::repair_report, py::return_value_policy::reference_internal,
+                             "RepairReport of the preprocessing.")
+      .def_property_readonly("has_mass_properties", &GraspObject::has_mass_properties,
+                             "False only when the options accepted an open mesh.")
+      .def_property_readonly("mass", &GraspObject::mass, py::return_value_policy::reference_internal,
+                             "MassProperties (InputError when the surface bounds no volume).")
+      .def_property_readonly(
+          "X_OP", [](const GraspObject& o) { return principal_pose(o.mass()); },
+          "4 x 4 pose of the principal frame (CM, principal axes) in the object frame.")
+      .def_property_readonly("bounds", &GraspObject::bounds, py::return_value_policy::reference_internal, "Box3.")
+      .def_property_readonly("scale", &GraspObject::scale, "File units to object units.")
+      .def_property_readonly("imported_triangles", &GraspObject::imported_triangles, "Triangles as read.")
+      .def_property_readonly("times", &GraspObject::times, py::return_value_policy::reference_internal,
+                             "PreprocessingTimes.")
+      .def(
+          "distance_to_feature_edge",
+          [](const GraspObject& o, const py::object& points) {
+            const std::vector<Eigen::Vector3d> p = points_from_array(points, "points");
+            Eigen::VectorXd d(static_cast<Eigen::Index>(p.size()));
+            for (std::size_t i = 0; i < p.size(); ++i)
+              d[static_cast<Eigen::Index>(i)] = o.features().distance_to_feature_edge(p[i]);
+            return d;
+          },
+          py::arg("points"), "Distance of N x 3 points to the nearest sharp/boundary edge (inf when none).")
+      .def("__repr__", [](const GraspObject& o) {
+        return "GraspObject('" + o.name() + "', " + std::to_string(o.mesh().num_triangles()) + " triangles)";
+      });
+}
+
+}  // namespace inertigrasp::python

@@ -1,0 +1,115 @@
+"""GraspObject loading, repair report, mass properties and the read-only,
+owner-keeping mesh views, against closed forms (ALGORITHMS.md section 1)."""
+import gc
+
+import numpy as np
+import pytest
+
+import inertigrasp as ig
+from conftest import BOX_CENTER, BOX_SIZE, box_arrays, write_off
+
+
+def box_inertia(mass, size):
+    a, b, c = size
+    return mass / 12.0 * np.diag([b * b + c * c, a * a + c * c, a * a + b * b])
+
+
+def test_box_mass_properties_match_the_closed_form(box_off):
+    # assimp reads coordinates in single precision: 1e-7 relative from a file.
+    obj = ig.GraspObject.load(str(box_off), mass={"density": 1000.0})
+    a, b, c = BOX_SIZE
+    m = obj.mass
+    assert m.volume == pytest.approx(a * b * c, rel=1e-6)
+    assert m.mass == pytest.approx(1000.0 * m.volume, rel=1e-14)
+    np.testing.assert_allclose(m.center_of_mass, BOX_CENTER, atol=1e-8)
+    np.testing.assert_allclose(m.inertia, box_inertia(m.mass, BOX_SIZE), rtol=1e-6, atol=1e-14)
+    # Principal moments ascending: about the long (y) axis smallest.
+    expected = np.sort(np.diag(box_inertia(m.mass, BOX_SIZE)))
+    np.testing.assert_allclose(m.principal.moments, expected, rtol=1e-6)
+    assert abs(m.principal.axes[1, 0]) == pytest.approx(1.0)  # smallest moment about Y
+    X_OP = obj.X_OP
+    assert X_OP.shape == (4, 4)
+    np.testing.assert_allclose(X_OP[:3, 3], BOX_CENTER, atol=1e-8)
+    np.testing.assert_allclose(X_OP[:3, :3] @ X_OP[:3, :3].T, np.eye(3), atol=1e-12)
+    assert np.linalg.det(X_OP[:3, :3]) == pytest.approx(1.0)
+
+
+def test_both_integration_methods_on_arrays_agree_with_the_closed_form():
+    vertices, faces = box_arrays()  # double precision all the way
+    for method in ("mirtich", "signed-tetrahedra", ig.MassMethod.mirtich):
+        m = ig.mass_properties(np.array(vertices), np.array(faces), method=method, mass=2.0)
+        assert m.mass == pytest.approx(2.0)
+        assert m.volume == pytest.approx(np.prod(BOX_SIZE), rel=1e-12)
+        np.testing.assert_allclose(m.center_of_mass, BOX_CENTER, atol=1e-15)
+        np.testing.assert_allclose(m.inertia, box_inertia(2.0, BOX_SIZE), rtol=1e-12, atol=1e-18)
+
+
+def test_options_objects_and_keywords_are_the_same():
+    options = ig.GraspObjectOptions(scale=2.0, mass={"density": 10.0}, repair={"fill_holes": True})
+    assert options.import_options.scale == 2.0 and options.scale == 2.0
+    assert options.mass.density == 10.0 and options.repair.fill_holes
+    assert options.repair.wrap == ig.WrapPolicy.when_not_closed
+    options.repair.wrap = "never"  # enums accept the library's names
+    assert options.repair.wrap == ig.WrapPolicy.never
+    assert options.to_dict()["repair"]["wrap"] == "never"
+    with pytest.raises(TypeError, match="unknown option 'colour'"):
+        ig.GraspObjectOptions(colour=1)
+    with pytest.raises(ig.InputError, match="accepted: never, when-not-closed, always"):
+        options.repair.wrap = "sometimes"
+
+
+def test_scaling_and_repair_report(tmp_path):
+    vertices, faces = box_arrays(size=(1.0, 2.0, 3.0), center=(0.0, 0.0, 0.0))
+    inward = write_off(tmp_path / "inward.off", vertices, [list(reversed(f)) for f in faces])
+    obj = ig.GraspObject.load(str(inward), scale=0.01)
+    report = obj.repair_report
+    assert report.orientation_reversed and report.closed and report.volume_valid
+    assert report.input_triangles == 12
+    assert "orientation_reversed" in report.to_dict()
+    assert str(report)  # the C++ text report
+    assert obj.scale == pytest.approx(0.01)
+    assert obj.mass.volume == pytest.approx(6e-6, rel=1e-12)  # integers are exact in float
+    np.testing.assert_allclose(obj.bounds.extent, [0.01, 0.02, 0.03], rtol=1e-12)
+
+
+def test_mesh_views_are_read_only_zero_copy_and_keep_the_object_alive(box_off):
+    obj = ig.GraspObject.load(str(box_off))
+    v, t = obj.vertices, obj.triangles
+    assert v.dtype == np.float64 and v.shape == (obj.mesh.num_vertices, 3)
+    assert t.dtype == np.uint32 and t.shape == (obj.mesh.num_triangles, 3)
+    assert not v.flags.writeable and not t.flags.writeable
+    with pytest.raises(ValueError):
+        v[0, 0] = 1.0
+    # The same C++ memory, not copies.
+    assert np.shares_memory(v, obj.mesh.vertices) and np.shares_memory(t, obj.mesh.triangles)
+    mesh_vertices = obj.mesh.vertices
+    expected = np.array(v)
+    del obj
+    gc.collect()
+    np.testing.assert_array_equal(v, expected)  # the base keeps the GraspObject alive
+    np.testing.assert_array_equal(mesh_vertices, expected)
+    assert isinstance(v.base, ig.GraspObject)
+    assert isinstance(mesh_vertices.base, ig.TriangleMesh)
+
+
+def test_bad_input_raises_input_error_with_the_library_message(tmp_path):
+    missing = tmp_path / "missing.off"
+    with pytest.raises(ig.InputError) as error:
+        ig.GraspObject.load(str(missing))
+    assert isinstance(error.value, ValueError)
+    assert str(missing) in str(error.value)
+    with pytest.raises(ig.InputError, match=r"vertices: shape \(4, 2\) \(accepted: N x 3\)"):
+        ig.mass_properties(np.zeros((4, 2)), [[0, 1, 2]])
+    with pytest.raises(ig.InputError):
+        ig.mass_properties([[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0, 1, 7]])  # index out of range
+    with pytest.raises(ig.InputError):
+        ig.mass_properties([[0, 0, 0], [1, 0, np.nan], [0, 1, 0]], [[0, 1, 2]])
+    with pytest.raises(ig.InputError):
+        ig.mass_properties(np.zeros((0, 3)), np.zeros((0, 3), dtype=int))
+
+
+def test_principal_frame_of_a_diagonal_tensor():
+    frame = ig.principal_frame(np.diag([3.0, 1.0, 2.0]))
+    np.testing.assert_allclose(frame.moments, [1.0, 2.0, 3.0])
+    assert frame.distinct_moments == 3
+    np.testing.assert_allclose(np.abs(frame.axes), [[0, 0, 1], [1, 0, 0], [0, 1, 0]], atol=1e-12)

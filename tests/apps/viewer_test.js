@@ -137,10 +137,12 @@ async function main() {
     fs.writeFileSync(p, text);
     return p;
   };
-  const box = write('box.off', boxOff(0.06, 0.10, 0.08));
+  // Half size in the file: --longest-side 0.1 scales it to 6 x 10 x 8 cm,
+  // which `view` must reproduce from the recorded object.scale.
+  const box = write('box.off', boxOff(0.03, 0.05, 0.04));
   const wall = write('wall.off', boxOff(0.01, 0.30, 0.20));
   const planJson = path.join(tmp, 'plan.json'), planHtml = path.join(tmp, 'plan.html');
-  const planned = run('plan', box, '--grasps', '6', '--obstacle', wall, '--obstacle-pose', '0.25,0,0',
+  const planned = run('plan', box, '--longest-side', '0.1', '--grasps', '6', '--obstacle', wall, '--obstacle-pose', '0.25,0,0',
                       '--table-height', '-0.045', '--json', planJson, '--html', planHtml, '--quiet');
   check(planned.code === 0, `plan --html exit ${planned.code}: ${planned.stderr}`);
   if (planned.code !== 0) return;
@@ -169,11 +171,13 @@ async function main() {
   const viewed = run('view', planJson, '--html', viewHtml);
   check(viewed.code === 0, `view exit ${viewed.code}: ${viewed.stderr}`);
   const pages = { plan: fs.readFileSync(planHtml, 'utf8'), view: fs.readFileSync(viewHtml, 'utf8') };
+  const scenes = {};
   for (const [name, html] of Object.entries(pages)) {
     check(!/<script[^>]+src=|<link[^>]+href=/i.test(html), `${name}.html refers to an outside script or style`);
     const scene = pageScene(html);
     check(scene !== null, `${name}.html has no inertigrasp-scene data`);
     if (!scene) continue;
+    scenes[name] = scene;
     check(scene.plan.grasps.length === plan.grasps.length &&
           scene.plan.grasps.every((g, i) => near(g.X_OG.flat(), plan.grasps[i].X_OG.flat(), 1e-12)),
           `${name}.html: the inlined plan's grasps are the JSON's`);
@@ -181,6 +185,14 @@ async function main() {
           `${name}.html: object bounding box ${boundingSize(scene.objectPositions)} (expected 0.06 0.1 0.08)`);
     check(scene.obstacles.length === 1 && near(boundingSize(scene.obstaclePositions[0]), [0.01, 0.30, 0.20], 1e-6),
           `${name}.html: one 1 x 30 x 20 cm obstacle`);
+  }
+
+  if (scenes.plan && scenes.view) {
+    const a = scenes.plan, b = scenes.view;
+    check(a.object.indices === b.object.indices && a.objectPositions.length === b.objectPositions.length &&
+          a.objectPositions.every((x, i) => Math.abs(x - b.objectPositions[i]) <= 1e-7),
+          'view re-reads the same object triangles as plan --html drew');
+    check(a.obstacles[0].positions === b.obstacles[0].positions, 'view re-reads the same obstacle');
   }
 
   const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'inertigrasp-chromium-'));
@@ -255,6 +267,13 @@ async function main() {
     const changed = differingPixels(before, clicked);
     console.log(`the click changed ${changed} pixels`);
     check(changed > 500, `the picture changed in only ${changed} pixels after the click`);
+    if (rows.length >= 3) {
+      await page.keyboard.press('ArrowDown');
+      const third = await page.evaluate(() => ({ selected: window.inertigraspViewer.selected,
+                                                  matrix: window.inertigraspViewer.gripperMatrix() }));
+      check(third.selected === rows[2] && near(third.matrix, plan.grasps[rows[2]].X_OG.flat(), 1e-6),
+            `ArrowDown selects the third row (got grasp ${third.selected}, expected ${rows[2]})`);
+    }
     await page.close();
 
     // A plan without grasps: the object alone.

@@ -11,7 +11,7 @@ import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 
 import { graspsByQuality, readScene } from './scene_data.js';
-import { COLORS, contactsGroup, disposeGroup, gripperGroup, matrixFromRows, tablePlane, triangleMesh }
+import { COLORS, contactsGroup, disposeGroup, gripperGroup, inertiaFrame, matrixFromRows, tablePlane, triangleMesh }
   from './scene_objects.js';
 
 const state = { ready: false, error: null, graspCount: 0, order: [], selected: -1, frames: 0,
@@ -49,7 +49,8 @@ function describe(plan) {
   document.getElementById('summary').textContent =
     `${o.facets} facets, scale ${formatNumber(o.scale)}; gripper ${plan.gripper}; generator ${plan.generator}; ` +
     `ranked by ${plan.metric} (${plan.metric_higher_is_better ? 'higher' : 'lower'} is better); ` +
-    `cones: ${c.edges} edges${mu === null ? '' : `, mu ${mu}`}; ${plan.grasps.length} grasps`;
+    `cones: ${c.edges} edges${mu === null ? '' : `, mu ${mu}`}; ${plan.grasps.length} grasps. ` +
+    'Centre of mass: black dot; principal axes (moments ascending): red, green, blue.';
 }
 
 function showDetails(plan, index) {
@@ -112,6 +113,8 @@ function main() {
     mesh.matrix.copy(matrixFromRows(o.X_OB));
     scene.add(mesh);
   }
+  if (plan.object.center_of_mass && plan.object.principal_axes)
+    scene.add(inertiaFrame(plan.object.center_of_mass, plan.object.principal_axes, radius * 0.7, radius * 0.02));
   const tableHeight = plan.environment ? plan.environment.table_height : null;
   if (typeof tableHeight === 'number')
     scene.add(tablePlane(tableHeight, sphere.center.x, sphere.center.y, 8 * radius));
@@ -190,8 +193,18 @@ function main() {
   if (order.length) state.select(order[0]);
   else showDetails(plan, -1);
   document.getElementById('message').textContent =
-    order.length ? 'drag to orbit, wheel to zoom; click a grasp in the list' : 'the plan has no grasps: the object alone';
+    order.length ? 'drag to orbit, wheel to zoom; click a grasp in the list (or ↑/↓)' : 'the plan has no grasps: the object alone';
   controls.addEventListener('change', render);
+  // Up/down arrows step through the list.
+  window.addEventListener('keydown', (event) => {
+    if (event.key !== 'ArrowDown' && event.key !== 'ArrowUp') return;
+    const rank = order.indexOf(state.selected);
+    const next = rank + (event.key === 'ArrowDown' ? 1 : -1);
+    if (rank < 0 || next < 0 || next >= order.length) return;
+    event.preventDefault();
+    state.select(order[next]);
+    rows[order[next]].scrollIntoView({ block: 'nearest' });
+  });
   window.addEventListener('resize', () => {
     resize();
     render();

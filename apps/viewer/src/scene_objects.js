@@ -140,3 +140,29 @@ export function disposeGroup(group) {
     if (node.material) node.material.dispose();
   });
 }
+
+/// The object's inertial frame, which the seed paper's generator builds its
+/// grasps around: a dot at the centre of mass and the three principal axes
+/// (plan.object.principal_axes: the columns, moments ascending) drawn red,
+/// green, blue, `length` on each side, visible through the object.
+export function inertiaFrame(centerOfMass, principalAxes, length, dotRadius) {
+  const group = new THREE.Group();
+  group.name = 'inertial frame';
+  const c = vec(centerOfMass);
+  const dot = new THREE.Mesh(new THREE.SphereGeometry(dotRadius, 16, 8),
+                             new THREE.MeshBasicMaterial({ color: 0x111111, depthTest: false }));
+  dot.position.copy(c);
+  dot.renderOrder = 10;
+  group.add(dot);
+  for (const [k, color] of [0xd03030, 0x30a030, 0x3050e0].entries()) {
+    const axis = new THREE.Vector3(principalAxes[0][k], principalAxes[1][k], principalAxes[2][k]).normalize();
+    const a = c.clone().addScaledVector(axis, -length), b = c.clone().addScaledVector(axis, length);
+    const geometry = new THREE.BufferGeometry().setFromPoints([a, b]);
+    const line = new THREE.Line(geometry, new THREE.LineBasicMaterial({ color, depthTest: false, transparent: true,
+                                                                        opacity: 0.8 }));
+    line.renderOrder = 10;
+    line.name = `principal axis ${k}`;
+    group.add(line);
+  }
+  return group;
+}

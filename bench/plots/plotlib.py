@@ -97,17 +97,21 @@ def ok_runs(conn, exp_id):
 
 
 def largest_budget_runs(runs):
-    """Keeps, among configurations that differ only in their budget, the runs
-    of the largest budget: candidates are evaluated in index order, so a run
-    with budget B contains every smaller budget's run as its prefix, and
-    mixing budgets would count the same candidates twice."""
+    """The runs that count once each in a comparison of generators.
+    Among configurations that differ only in their budget, keeps the largest
+    budget: candidates are evaluated in index order, so a run with budget B
+    contains every smaller budget's run as its prefix, and mixing budgets
+    would count the same candidates twice. Among configurations that differ
+    only in refinement, keeps the unrefined one (refinement runs after
+    ranking on the same candidates)."""
     def family(r):
         return (r["object_name"], r["facets"], r["gripper"], r["generator"], r["closure"], r["metric"],
-                r["stop_after"], r["obstacle"], r["refine"], r["decimate_to"])
-    largest = {}
+                r["stop_after"], r["obstacle"], r["decimate_to"])
+    best = {}
     for r in runs:
-        largest[family(r)] = max(largest.get(family(r), 0), r["budget"] or 0)
-    return [r for r in runs if (r["budget"] or 0) == largest[family(r)]]
+        rank = (r["budget"] or 0, r["refine"] in (None, "", "none"))
+        best[family(r)] = max(best.get(family(r), rank), rank)
+    return [r for r in runs if (r["budget"] or 0, r["refine"] in (None, "", "none")) == best[family(r)]]
 
 
 def accepted_scores(conn, exp_id):

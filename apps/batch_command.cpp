@@ -127,13 +127,15 @@ int run_batch(BatchArgs& a) {
       if (shard.holds(e.index)) objects.push_back(e);
   }
 
+  // Before --list too, so that a driver listing the objects first learns
+  // about a bad option before it starts any job.
+  validate_batch_settings(a.settings);
   if (a.list) {
     for (const auto& e : objects)
       std::cout << nlohmann::json{{"index", e.index}, {"name", e.name}, {"file", e.file}}.dump() << "\n";
     return 0;
   }
   if (a.out_dir.empty()) throw InputError("--out DIR is required (the folder of the per-object files)");
-  validate_batch_settings(a.settings);
   std::error_code ec;
   std::filesystem::create_directories(a.out_dir, ec);
   if (!std::filesystem::is_directory(a.out_dir)) throw InputError("--out " + a.out_dir + ": cannot create the folder");
@@ -168,7 +170,7 @@ CommandRun add_batch_command(CLI::App& app) {
   cmd->add_option("--shard", a->shard, "I/N: only the objects with index % N == I (0 <= I < N)");
   cmd->add_option("--only", a->only, "Only the object with this manifest index (0-based)");
   cmd->add_option("--jobs", a->jobs, "Objects planned at the same time")->check(CLI::Range(1, 1024));
-  cmd->add_flag("--list", a->list, "Print the selected objects as JSON lines (index, name, file) and exit");
+  cmd->add_flag("--list", a->list, "Check the options, print the selected objects as JSON lines (index, name, file) and exit");
   cmd->add_flag("--in-process", a->in_process,
                 "Plan in this process instead of one child process per object (a crash then ends the batch)");
   cmd->add_option("--summary-json", a->summary_json, "Also write the summary rows as a JSON list");

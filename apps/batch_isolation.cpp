@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -79,6 +80,7 @@ ObjectOutcome run_object_job_isolated(const ManifestEntry& entry, const BatchPla
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   int fds[2];
   if (::pipe(fds) != 0) return failed(entry, out_dir, std::string("cannot create a pipe: ") + std::strerror(errno), 0);
+  const pid_t parent = ::getpid();
   const pid_t child = ::fork();
   if (child < 0) {
     ::close(fds[0]);
@@ -90,6 +92,10 @@ ObjectOutcome run_object_job_isolated(const ManifestEntry& entry, const BatchPla
     // write end would delay that job's end-of-answer until it exits.
     ::close_range(3, static_cast<unsigned>(fds[1]) - 1, 0);
     ::close_range(static_cast<unsigned>(fds[1]) + 1, ~0U, 0);
+    // Killing the batch (Ctrl-C reaches the whole process group anyway; a
+    // SIGKILL of the parent alone does not) also ends its planners.
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(3);
     int code = 0;
     try {
       write_all(fds[1], encode(run_object_job(entry, settings, out_dir)).dump());

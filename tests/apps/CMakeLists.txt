@@ -16,3 +16,9 @@ add_test(NAME viewer_test
          COMMAND ${INERTIGRASP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer_test.js $<TARGET_FILE:inertigrasp>
                  ${INERTIGRASP_VIEWER_NODE_MODULES} ${CMAKE_CURRENT_BINARY_DIR}/viewer_test_output)
 set_tests_properties(viewer_test PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+# `inertigrasp batch`: one process vs shards vs JSON lines byte-identical,
+# HDF5 layout and values against plan/inspect, interrupt + resume, broken
+# meshes, bad options (h5py from python3-h5py).
+add_test(NAME batch_cli_test
+         COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/batch_cli_test.py $<TARGET_FILE:inertigrasp>)
+set_tests_properties(batch_cli_test PROPERTIES TIMEOUT 300)

@@ -26,7 +26,7 @@ struct ViewArgs {
   std::string html_file;
 };
 
-/// `what` must be present with the given type; the message names the key.
+/// j[key], which must be present with the given type; messages name the key.
 const nlohmann::json& require(const nlohmann::json& j, const std::string& key, nlohmann::json::value_t type,
                               const std::string& where) {
   if (!j.is_object() || !j.contains(key))

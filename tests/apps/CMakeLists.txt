@@ -22,3 +22,8 @@ set_tests_properties(viewer_test PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 add_test(NAME batch_cli_test
          COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/batch_cli_test.py $<TARGET_FILE:inertigrasp>)
 set_tests_properties(batch_cli_test PROPERTIES TIMEOUT 300)
+# The Dask driver python/batch/dask_batch.py on a LocalCluster of 2 workers
+# (python3-distributed): byte-identical to the single-process batch.
+add_test(NAME batch_dask_test
+         COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/batch_dask_test.py $<TARGET_FILE:inertigrasp>)
+set_tests_properties(batch_dask_test PROPERTIES TIMEOUT 600)

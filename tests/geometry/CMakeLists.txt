@@ -7,3 +7,4 @@ inertigrasp_add_test(NAME import_test SOURCES import_test.cpp LIBS inertigrasp::
 inertigrasp_add_test(NAME repair_test SOURCES repair_test.cpp LIBS inertigrasp::geometry)
 inertigrasp_add_test(NAME grasp_object_test SOURCES grasp_object_test.cpp LIBS inertigrasp::geometry)
 inertigrasp_add_test(NAME features_test SOURCES features_test.cpp LIBS inertigrasp::geometry)
+inertigrasp_add_test(NAME simplify_test SOURCES simplify_test.cpp LIBS inertigrasp::geometry)

@@ -28,6 +28,7 @@ set(INERTIGRASP_SHARED_MESHES "${CMAKE_CURRENT_SOURCE_DIR}/../shared/meshes"
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(InertigraspDependencies)
 include(InertigraspHelpers)
+include(InertigraspSanitizers)  # ASan/UBSan, TSan, libFuzzer builds (off by default)
 
 add_subdirectory(geometry)
 add_subdirectory(wrench)

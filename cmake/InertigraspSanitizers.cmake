@@ -1,0 +1,45 @@
+# Sanitizer and fuzzing builds (issue 8). Included by the top-level
+# CMakeLists.txt before the modules, so that the flags reach every target of
+# the project (the library, the tests, the apps). Third-party libraries come
+# from Debian and are NOT instrumented: ASan still sees our heap, TSan may
+# report races inside TBB/Embree (tests/sanitizers/tsan.supp).
+#
+#   -DINERTIGRASP_SANITIZE=address  ASan + UBSan, UB is fatal
+#                                   (-fno-sanitize-recover=undefined): gcc or clang
+#   -DINERTIGRASP_SANITIZE=thread   TSan: gcc or clang
+#   -DINERTIGRASP_FUZZ=ON           clang only: ASan + UBSan + libFuzzer
+#                                   coverage everywhere, and the *_fuzz
+#                                   executables of tests/fuzz (scripts/fuzz)
+#
+# Without any of them nothing changes. Use a separate build directory for each
+# (scripts/test --sanitize, scripts/fuzz do).
+set(INERTIGRASP_SANITIZE "" CACHE STRING "Sanitizer build: empty, address (ASan+UBSan) or thread (TSan)")
+set_property(CACHE INERTIGRASP_SANITIZE PROPERTY STRINGS "" address thread)
+option(INERTIGRASP_FUZZ "Build the libFuzzer targets (clang), everything with ASan+UBSan" OFF)
+
+# -g1: line tables, so that sanitizer reports name files and lines without
+# the compile cost of full debug information.
+set(_inertigrasp_sanitizer_common -fno-omit-frame-pointer -g1)
+
+if(INERTIGRASP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "INERTIGRASP_FUZZ needs clang (libFuzzer): configure with CXX=clang++-14 CC=clang-14")
+  endif()
+  if(INERTIGRASP_SANITIZE)
+    message(FATAL_ERROR "INERTIGRASP_FUZZ already builds with ASan+UBSan: leave INERTIGRASP_SANITIZE empty")
+  endif()
+  # fuzzer-no-link: coverage instrumentation in every object; only the fuzz
+  # executables link libFuzzer itself (tests/fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined
+                      ${_inertigrasp_sanitizer_common})
+  add_link_options(-fsanitize=address,undefined)
+elseif(INERTIGRASP_SANITIZE STREQUAL "address")
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      ${_inertigrasp_sanitizer_common})
+  add_link_options(-fsanitize=address,undefined)
+elseif(INERTIGRASP_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread ${_inertigrasp_sanitizer_common})
+  add_link_options(-fsanitize=thread)
+elseif(INERTIGRASP_SANITIZE)
+  message(FATAL_ERROR "INERTIGRASP_SANITIZE='${INERTIGRASP_SANITIZE}': accepted are '', address, thread")
+endif()

@@ -12,6 +12,8 @@ add_subdirectory(closure)
 add_subdirectory(quality)
 add_subdirectory(planner)
 add_subdirectory(apps)
+add_subdirectory(bench)
+add_subdirectory(reliability)
 add_subdirectory(python)  # pytest suites of the Python bindings
 add_subdirectory(fuzz)  # fuzz targets' replay tests (and libFuzzer builds with INERTIGRASP_FUZZ)
 add_subdirectory(paper)  # plot/table scripts of the reproduction report (bench/plots)

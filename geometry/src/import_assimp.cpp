@@ -158,7 +158,12 @@ ImportedMesh import_mesh_detailed(const std::filesystem::path& path, const Impor
   install_error_collector();
   ErrorScope logged;
   Assimp::Importer importer;
-  const unsigned flags = aiProcess_Triangulate | (options.join_identical_vertices ? aiProcess_JoinIdenticalVertices : 0u);
+  // ValidateDataStructure runs first, before any post-processing step: the
+  // OFF and PLY readers build faces with missing indices from a truncated
+  // file, and Triangulate then aborts (an assimp assertion) or reads out of
+  // bounds; validation turns that into a read error instead.
+  const unsigned flags = aiProcess_ValidateDataStructure | aiProcess_Triangulate |
+                         (options.join_identical_vertices ? aiProcess_JoinIdenticalVertices : 0u);
   const aiScene* scene = importer.ReadFile(path.string(), flags);
   if (scene == nullptr) {
     std::string why = importer.GetErrorString();

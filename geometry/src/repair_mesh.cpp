@@ -152,6 +152,11 @@ RepairedMesh repair_mesh(const TriangleMesh& input, const RepairOptions& options
     r.open_boundary_cycles = oriented.boundary_cycles;
     mesh = std::move(oriented.mesh);
     closed = oriented.closed;
+    // Collapsing zero-area faces can leave nothing (every vertex on one
+    // line): an empty mesh counts as closed, and orient_to_bound_a_volume
+    // crashed on it.
+    if (mesh.empty())
+      throw InputError("repair_mesh: every triangle has zero area (the vertices are collinear); nothing bounds a volume");
   }
   r.closed = closed;
   if (closed) {

@@ -1,0 +1,22 @@
+# Reliability tests (issue 8): the hostile-mesh corpus through the CLI, option
+# and API validation, determinism and thread safety.
+find_package(Python 3.11 REQUIRED COMPONENTS Interpreter)
+
+# The corpus runs one subprocess per file; shards let CTest spread it over
+# the cores (each shard extracts or writes its own files under the build tree).
+set(corpus_work ${CMAKE_CURRENT_BINARY_DIR}/hostile_corpus)
+foreach(shard IN ITEMS "shared;0/2" "shared;1/2" "cgal;0/4" "cgal;1/4" "cgal;2/4" "cgal;3/4" "generated;0/1")
+  list(GET shard 0 source)
+  list(GET shard 1 part)
+  string(REPLACE "/" "_of_" part_name ${part})
+  set(name hostile_corpus_${source}_${part_name})
+  add_test(NAME ${name}
+           COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostile_corpus_test.py $<TARGET_FILE:inertigrasp>
+                   --source ${source} --shard ${part} --workdir ${corpus_work}
+                   --shared-meshes ${INERTIGRASP_SHARED_MESHES})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+endforeach()
+
+# Same seed, same plan: threads, runs, concurrent callers (run under TSan by
+# the sanitizer build).
+inertigrasp_add_test(NAME determinism_test SOURCES determinism_test.cpp LIBS inertigrasp::planner)

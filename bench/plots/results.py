@@ -98,20 +98,41 @@ def table1(conn, res, paper_table):
     paper = table1_mod.read_paper_table(paper_table)
     ours = [o for o in table1_mod.our_rows(conn, exp_id) if o["runs"]]
     pl.require(ours, "finished Table I runs")
-    speedups, matched = [], 0
+    speedups, stop_speedups, matched = [], [], 0
     for p in paper:
         mine = [o for o in ours if table1_mod.matches(p["object"], o["configuration"])]
         if mine:
             matched += 1
         for o in mine:
             if o["seconds"]:
-                speedups.append(p["seconds"] / o["seconds"])
+                (stop_speedups if o["configuration"]["stop_after"] else speedups).append(p["seconds"] / o["seconds"])
+    # Decimations that stopped far above their target (edge collapse keeps
+    # the mesh closed and may refuse collapses on thin parts or many shells).
+    misses = sorted({(o["configuration"]["object_name"], o["configuration"]["facets"], o["configuration"]["decimate_to"])
+                     for o in ours if o["configuration"]["decimate_to"] and o["configuration"]["facets"]
+                     and o["configuration"]["facets"] > 1.5 * o["configuration"]["decimate_to"]})
+    res.put("TabOneDecimationMisses", ", ".join(f"{pl.latex_escape(n)} ({f} facets for a target of {t})"
+                                                for n, f, t in misses) if misses else "none")
+    res.put("TabOneDecimationMissCount", len(misses))
+    full = [o for o in ours if not o["configuration"]["decimate_to"] and not o["configuration"]["stop_after"]]
+    if full:
+        res.put("TabOneFullMaxSeconds", max(o["seconds"] for o in full))
+        res.put("TabOneFullMaxFacets", max(o["configuration"]["facets"] or 0 for o in full))
+    first20 = [o for o in ours if o["configuration"]["stop_after"]]
+    if first20:
+        res.put("TabOneStopAfter", first20[0]["configuration"]["stop_after"])
+        res.put("TabOneStopMaxSeconds", max(o["seconds"] for o in first20))
+        res.put("TabOneStopMaxCandidates", max(o["candidates"] for o in first20))
     res.put("TabOneObjectsMatched", matched)
     res.put("TabOneObjectsPaper", len(paper))
     res.put("TabOneMaxSeconds", max(o["seconds"] for o in ours))
     res.put("TabOneMinSeconds", min(o["seconds"] for o in ours))
-    res.put("TabOneMinGrasps", min(o["grasps"] for o in ours))
-    res.put("TabOneMaxGrasps", max(o["grasps"] for o in ours))
+    # Grasp counts of the runs over the whole sequence (stop_after caps the others).
+    whole = [o for o in ours if not o["configuration"]["stop_after"]] or ours
+    res.put("TabOneMinGrasps", min(o["grasps"] for o in whole))
+    res.put("TabOneMaxGrasps", max(o["grasps"] for o in whole))
+    res.put("TabOneMinCandidates", min(o["candidates"] for o in whole))
+    res.put("TabOneMaxCandidates", max(o["candidates"] for o in whole))
     qualities = [o["quality"] for o in ours if o["quality"] is not None]
     if qualities:
         res.put("TabOneMinQuality", min(qualities))
@@ -121,6 +142,9 @@ def table1(conn, res, paper_table):
     if speedups:
         res.put("TabOneMinSpeedup", min(speedups), 2)
         res.put("TabOneMaxSpeedup", max(speedups), 2)
+    if stop_speedups:
+        res.put("TabOneStopMinSpeedup", min(stop_speedups), 2)
+        res.put("TabOneStopMaxSpeedup", max(stop_speedups), 2)
 
 
 def generators(conn, res):
@@ -330,10 +354,21 @@ def scaling(conn, res):
 
 
 def obstacles(conn, res):
+    """The paper's Figs. 3-4 scenario: the inertia generator without an
+    obstacle against the first obstacle setting whose name starts with
+    "palm-box" (a box on the palm of the free plan's first grasp), else the
+    first obstacle setting; the other settings are in obstacles_table.tex."""
     exp_id = pl.experiment_id(conn, "obstacles")
     runs = pl.require(pl.ok_runs(conn, exp_id), "obstacle runs")
-    for key, rs in (("Free", [r for r in runs if not pl.has_obstacle(r["obstacle"])]),
-                    ("Obstacle", [r for r in runs if pl.has_obstacle(r["obstacle"])])):
+    inertia = [r for r in runs if r["generator"] == "inertia"] or runs
+    labels = sorted({r["obstacle"] for r in inertia if pl.has_obstacle(r["obstacle"])})
+    if not labels:
+        raise pl.MissingData("no run with an obstacle")
+    chosen = next((l for l in labels if l.startswith("palm-box")), labels[0])
+    res.put("ObstName", f"\\texttt{{{pl.latex_escape(chosen)}}}")
+    res.put("ObstObjects", len({r["object_name"] for r in inertia}))
+    for key, rs in (("Free", [r for r in inertia if not pl.has_obstacle(r["obstacle"])]),
+                    ("Obstacle", [r for r in inertia if r["obstacle"] == chosen])):
         if not rs:
             continue
         ok = [r for r in rs if (r["force_closure_grasps"] or 0) > 0]
@@ -342,11 +377,17 @@ def obstacles(conn, res):
         q = [r["best_quality"] for r in ok if r["best_quality"] is not None]
         if q:
             res.put(f"Obst{key}Quality", float(np.mean(q)))
-        g = [r["force_closure_grasps"] or 0 for r in rs]
-        res.put(f"Obst{key}Grasps", float(np.mean(g)))
+        res.put(f"Obst{key}Grasps", float(np.mean([r["force_closure_grasps"] or 0 for r in rs])))
         first = [r["first_force_closure_candidate"] + 1 for r in ok if r["first_force_closure_candidate"] is not None]
         if first:
             res.put(f"Obst{key}FirstFC", statistics.median(first))
+    # Objects on which the obstacle moved the planner to another first grasp
+    # (its first force-closure candidate index changed).
+    free = {r["object_name"]: r["first_force_closure_candidate"] for r in inertia if not pl.has_obstacle(r["obstacle"])}
+    moved = [r for r in inertia if r["obstacle"] == chosen and r["object_name"] in free
+             and r["first_force_closure_candidate"] is not None
+             and r["first_force_closure_candidate"] != free[r["object_name"]]]
+    res.put("ObstMovedObjects", len({r["object_name"] for r in moved}))
 
 
 def refinement(conn, res):

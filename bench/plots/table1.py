@@ -90,9 +90,10 @@ def our_rows(conn, exp_id):
 
 
 def describe(c):
-    if c["decimate_to"]:
-        return f"ours, decimated to {c['decimate_to']}"
-    return "ours, full resolution"
+    text = f"ours, decimated to {c['decimate_to']}" if c["decimate_to"] else "ours, full resolution"
+    if c["stop_after"]:
+        text += f", first {c['stop_after']} FC"
+    return text
 
 
 def main():
@@ -121,7 +122,8 @@ def main():
             mine = [o for o in ours if matches(p["object"], o["configuration"])]
             if not mine:
                 tex.append(r" & ours & \multicolumn{5}{l}{not in this database} \\")
-            for o in sorted(mine, key=lambda o: o["configuration"]["decimate_to"] or 0, reverse=True):
+            for o in sorted(mine, key=lambda o: (-(o["configuration"]["decimate_to"] or 0),
+                                                 o["configuration"]["stop_after"] or 0)):
                 c = o["configuration"]
                 used.add(c["id"])
                 label = f"{describe(c)} ({pl.latex_escape(c['object_name'])})"

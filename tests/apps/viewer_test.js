@@ -12,7 +12,8 @@
 //   row per grasp, best quality first; clicking the second row selects it,
 //   highlights it, moves the gripper to its X_OG (window.inertigraspViewer)
 //   and changes the picture;
-// - a plan without grasps renders the object alone; `view` of a missing
+// - a plan without grasps renders the object alone (read from a file named
+//   "odd<!--<script>name.off": the inlined JSON is escaped); `view` of a missing
 //   file, of JSON without gripper_body, or naming a missing mesh exits 2 with
 //   one line naming the problem.
 // Usage (CTest): node viewer_test.js TOOL NODE_MODULES OUTPUT_DIR
@@ -276,8 +277,11 @@ async function main() {
     }
     await page.close();
 
-    // A plan without grasps: the object alone.
-    const empty = { ...plan, grasps: [] };
+    // A plan without grasps: the object alone, read from a file whose name
+    // would end or confuse the inlined <script> if the JSON were not escaped.
+    const oddName = path.join(tmp, 'odd<!--<script>name.off');
+    fs.copyFileSync(box, oddName);
+    const empty = { ...plan, grasps: [], object: { ...plan.object, file: oddName } };
     const emptyJson = write('empty.json', JSON.stringify(empty));
     const emptyHtml = path.join(tmp, 'empty.html');
     const emptyRun = run('view', emptyJson, '--html', emptyHtml);
@@ -285,11 +289,13 @@ async function main() {
     if (emptyRun.code === 0) {
       const opened = await openPage(context, emptyHtml);
       const s = await opened.page.evaluate(() => ({
+        title: document.getElementById('title').textContent,
         error: window.inertigraspViewer.error,
         rows: document.querySelectorAll('#grasp-list tbody tr').length,
         matrix: window.inertigraspViewer.gripperMatrix(),
       }));
-      check(s.error === null && s.rows === 0 && s.matrix === null, `empty plan page: ${JSON.stringify(s)}`);
+      check(s.error === null && s.rows === 0 && s.matrix === null && s.title === oddName,
+            `empty plan page: ${JSON.stringify(s)}`);
       const shot = decodePng(await opened.page.screenshot({ path: path.join(outputDir, 'viewer_empty.png') }));
       const c = regionStats(shot, canvas.x + canvas.w / 3, canvas.y + canvas.h / 3,
                             canvas.x + (2 * canvas.w) / 3, canvas.y + (2 * canvas.h) / 3);

@@ -123,8 +123,12 @@ void write_text_atomically(const std::filesystem::path& file, const std::string&
 
 void validate_batch_settings(BatchPlanSettings& s) {
   (void)planner::gripper_by_name_or_file(s.gripper);
-  if (planner::find_grasp_generator(s.generator) == nullptr)
-    throw InputError("--generator " + s.generator + " (accepted: inertia, borst-random, surface-random)");
+  if (planner::find_grasp_generator(s.generator) == nullptr) {
+    std::string known;
+    for (const planner::GraspGenerator* g : planner::grasp_generators())
+      known += (known.empty() ? "" : ", ") + std::string(g->id());
+    throw InputError("--generator " + s.generator + " (accepted: " + known + ")");
+  }
   if (!s.closure.empty() && closure::find_force_closure_test(s.closure) == nullptr)
     throw InputError("--closure " + s.closure + ": unknown force-closure test");
   s.metric = canonical_metric(s.metric);

@@ -1,7 +1,8 @@
 """The Dask driver (python/batch/dask_batch.py) on a LocalCluster with 2
 workers: the 10-object dataset of batch_fixtures.py gives byte-identical
 per-object files to the single-process `inertigrasp batch`, the same
-summary table (seconds aside), and a broken mesh added to the manifest is
+summary table (seconds aside); a rerun through --scheduler (a cluster
+started by the test) skips every object; and a broken mesh added to the manifest is
 reported (exit 1, error file) while the others complete; a bad option stops
 the driver before any task (exit 2). Run by CTest: batch_dask_test.py TOOL."""
 import os
@@ -59,9 +60,14 @@ def main():
         check(without_seconds(d.stdout) == without_seconds(reference_summary),
               f"dask summary differs:\n{d.stdout}\nvs\n{reference_summary}")
 
-        # The same run again: everything skipped, the summary from the files.
-        d = subprocess.run([sys.executable, DRIVER, manifest, "--out", out, "--workers", "2", "--tool", TOOL,
-                            *fx.PLAN_OPTIONS], capture_output=True, text=True, timeout=600)
+        # The same run again through --scheduler (a cluster started here):
+        # everything skipped, the summary read back from the files.
+        from dask.distributed import LocalCluster
+        with LocalCluster(n_workers=1, threads_per_worker=1, dashboard_address=None) as cluster:
+            d = subprocess.run([sys.executable, DRIVER, manifest, "--out", out, "--scheduler",
+                                cluster.scheduler_address, "--tool", TOOL, *fx.PLAN_OPTIONS],
+                               capture_output=True, text=True, timeout=600)
+        check(cluster.scheduler_address in d.stderr, f"--scheduler not used:\n{d.stderr}")
         check(d.returncode == 0 and "10 objects: 0 planned, 10 skipped" in d.stdout, f"dask rerun:\n{d.stdout}")
         check(without_seconds(d.stdout).replace("skipped", "planned").split("\n")[:11] ==
               without_seconds(reference_summary).split("\n")[:11], f"dask rerun table:\n{d.stdout}")

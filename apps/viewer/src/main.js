@@ -192,6 +192,23 @@ function main() {
   resize();
   if (order.length) state.select(order[0]);
   else showDetails(plan, -1);
+  if (gripper) {
+    // Back off until the best grasp's gripper fits too (its palm often
+    // reaches well beyond the object); the view stays centred on the object.
+    gripper.updateMatrixWorld(true);
+    const reach = new THREE.Box3().setFromObject(gripper).union(objectMesh.geometry.boundingBox || new THREE.Box3()
+      .setFromBufferAttribute(objectMesh.geometry.getAttribute('position')));
+    let farthest = 0;
+    for (const x of [reach.min.x, reach.max.x])
+      for (const y of [reach.min.y, reach.max.y])
+        for (const z of [reach.min.z, reach.max.z])
+          farthest = Math.max(farthest, sphere.center.distanceTo(new THREE.Vector3(x, y, z)));
+    const distance = Math.max(radius * 5.5, farthest * 3.0);
+    camera.position.copy(sphere.center).addScaledVector(viewDirection, distance);
+    camera.far = Math.max(camera.far, distance * 10);
+    camera.updateProjectionMatrix();
+    controls.update();
+  }
   document.getElementById('message').textContent =
     order.length ? 'drag to orbit, wheel to zoom; click a grasp in the list (or ↑/↓)' : 'the plan has no grasps: the object alone';
   controls.addEventListener('change', render);

@@ -35,7 +35,7 @@ def main():
         keys = set(found) | set(censored)
         objects = sorted({o for o, _ in keys})
         generators = sorted({g for _, g in keys}, key=pl.generator_sort_key)
-        fig, ax = pl.plt.subplots(figsize=(max(6, 1.2 * len(objects) * len(generators) / 2), 3.8))
+        fig, ax = pl.plt.subplots(figsize=(min(16, max(6, 0.45 * len(objects) * len(generators))), 4.0))
         width = 0.8 / len(generators)
         rng = np.random.default_rng(3)  # jitter only
         lines = ["object\tgenerator\truns\tfound\tmedian\tmean\tmin\tmax"]
@@ -65,7 +65,7 @@ def main():
             ax.scatter([], [], marker="^", facecolors="none", edgecolors="k", label="none found (at budget)")
         ax.set_yscale("log")
         ax.set_xticks(range(len(objects)))
-        ax.set_xticklabels(objects, rotation=20)
+        ax.set_xticklabels(objects, rotation=30, ha="right")
         ax.set_ylabel("candidates to the first force-closure grasp")
         ax.set_title("Candidates to the first force-closure grasp (one point per seed)")
         ax.legend(fontsize=8)

@@ -58,7 +58,7 @@ def histogram(by_gen, metrics, out):
 def violins(by_obj_gen, metrics, out):
     objects = sorted({o for o, _ in by_obj_gen})
     generators = sorted({g for _, g in by_obj_gen}, key=pl.generator_sort_key)
-    fig, ax = pl.plt.subplots(figsize=(max(6, 1.6 * len(objects) * len(generators) / 2), 3.8))
+    fig, ax = pl.plt.subplots(figsize=(min(16, max(6, 0.45 * len(objects) * len(generators))), 4.0))
     width = 0.8 / len(generators)
     for gi, gen in enumerate(generators):
         positions, data = [], []
@@ -83,7 +83,7 @@ def violins(by_obj_gen, metrics, out):
         ax.scatter([p for p, d in zip(positions, data) for _ in d], [v for d in data for v in d], s=3,
                    color=pl.generator_color(gen, gi), alpha=0.3, label=pl.generator_label(gen))
     ax.set_xticks(range(len(objects)))
-    ax.set_xticklabels(objects, rotation=20)
+    ax.set_xticklabels(objects, rotation=30, ha="right")
     ax.set_ylabel(metric_axis_label(metrics))
     ax.set_title("Quality of force-closure candidates per object and generator")
     ax.legend(fontsize=8, markerscale=4)

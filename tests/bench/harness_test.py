@@ -1,0 +1,329 @@
+"""End-to-end tests of inertigrasp-bench (bench/harness/) on bench/experiments/tiny.json.
+
+The tiny config: a box written for the tests (always present), the knight
+from the shared meshes (skipped when the folder is absent) and a missing
+file, x {inertia, surface-random} x {no refinement, cobyla} x seeds {0, 1},
+budget 40, comparing li-geometric and lp-margin on every candidate that
+reached the closure stage and epsilon-l1/fast and gws-volume on every
+force-closure grasp.
+
+    harness_test.py BENCH_BINARY TINY_JSON SHARED_MESHES_DIR
+"""
+import json
+import os
+import signal
+import sqlite3
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+
+BENCH, TINY, SHARED = sys.argv[1], sys.argv[2], sys.argv[3]
+KNIGHT_PRESENT = os.path.isfile(os.path.join(SHARED, "decimated-knight.off"))
+OK_OBJECTS = 2 if KNIGHT_PRESENT else 1
+CONFIGS_PER_OBJECT = 4  # 2 generators x 2 refine settings
+SEEDS = 2
+BUDGET = 40
+
+
+def run_bench(config, db, *extra, check=True):
+    env = dict(os.environ, SHARED_MESHES=SHARED)
+    proc = subprocess.run([BENCH, config, "--db", db, "--size", "tiny", *extra], env=env,
+                          capture_output=True, text=True, timeout=600)
+    if check and proc.returncode != 0:
+        raise AssertionError(f"inertigrasp-bench failed ({proc.returncode}):\n{proc.stderr}")
+    return proc
+
+
+def counts(db):
+    con = sqlite3.connect(db)
+    try:
+        return {t: con.execute(f"SELECT count(*) FROM {t}").fetchone()[0]
+                for t in ("experiments", "configurations", "runs", "candidates", "closure_decisions",
+                          "metric_values", "refinements")}
+    finally:
+        con.close()
+
+
+def content(db):
+    """Everything a rerun must reproduce, keyed independently of row ids and timings."""
+    con = sqlite3.connect(db)
+    try:
+        rows = con.execute(
+            "SELECT c.key, r.seed, k.idx, k.stage, k.reason, k.score FROM candidates k "
+            "JOIN runs r ON r.id = k.run_id JOIN configurations c ON c.id = r.configuration_id").fetchall()
+        decisions = con.execute(
+            "SELECT c.key, r.seed, d.idx, d.test, d.decision FROM closure_decisions d "
+            "JOIN runs r ON r.id = d.run_id JOIN configurations c ON c.id = r.configuration_id").fetchall()
+        values = con.execute(
+            "SELECT c.key, r.seed, m.idx, m.metric, m.value FROM metric_values m "
+            "JOIN runs r ON r.id = m.run_id JOIN configurations c ON c.id = r.configuration_id").fetchall()
+        return sorted(rows, key=repr), sorted(decisions, key=repr), sorted(values, key=repr)
+    finally:
+        con.close()
+
+
+class Reference:
+    """One uninterrupted tiny run, shared by the tests that compare against it."""
+    directory = tempfile.TemporaryDirectory()
+    db = os.path.join(directory.name, "reference.sqlite")
+    proc = None
+
+    @classmethod
+    def get(cls):
+        if cls.proc is None:
+            cls.proc = run_bench(TINY, cls.db)
+        return cls.db
+
+
+class TinyDatabase(unittest.TestCase):
+    def setUp(self):
+        self.db = Reference.get()
+        self.con = sqlite3.connect(self.db)
+        self.con.row_factory = sqlite3.Row
+
+    def tearDown(self):
+        self.con.close()
+
+    def q(self, sql, *args):
+        return self.con.execute(sql, args).fetchall()
+
+    def test_experiment_row_describes_the_machine_and_build(self):
+        (e,) = self.q("SELECT * FROM experiments")
+        self.assertEqual((e["name"], e["size"]), ("tiny", "tiny"))
+        for column in ("host", "cpu", "compiler", "build_type", "git_commit", "library_version", "started_at",
+                       "finished_at"):
+            self.assertTrue(e[column], column)
+        self.assertGreaterEqual(e["cores"], 1)
+        self.assertEqual(json.loads(e["config_json"])["experiment"], "tiny")
+
+    def test_configurations_ok_and_skipped(self):
+        rows = self.q("SELECT * FROM configurations")
+        self.assertEqual(len(rows), 3 * CONFIGS_PER_OBJECT)
+        by_object = {}
+        for r in rows:
+            by_object.setdefault(r["object_name"], []).append(r)
+            self.assertEqual(json.loads(r["params_json"]), json.loads(r["key"]))
+        for r in by_object["missing"]:
+            self.assertEqual(r["status"], "skipped")
+            self.assertIn("not found", r["skip_reason"])
+        for r in by_object["box"]:
+            self.assertEqual(r["status"], "ok")
+            self.assertEqual(r["facets"], 12)
+            self.assertGreater(r["preprocessing_seconds"], 0)
+        for r in by_object["knight"]:
+            if KNIGHT_PRESENT:
+                self.assertEqual(r["status"], "ok")
+                self.assertEqual(r["decimate_to"], 400)
+                self.assertTrue(396 <= r["facets"] <= 400, r["facets"])
+            else:
+                self.assertEqual(r["status"], "skipped")
+        self.assertEqual({r["generator"] for r in rows}, {"inertia", "surface-random"})
+        self.assertEqual({r["refine"] for r in rows}, {None, "cobyla"})
+
+    def test_runs_count_and_stage_totals(self):
+        runs = self.q("SELECT * FROM runs")
+        self.assertEqual(len(runs), OK_OBJECTS * CONFIGS_PER_OBJECT * SEEDS)
+        for r in runs:
+            self.assertEqual(r["status"], "ok", r["error"])
+            self.assertEqual(r["candidates"], BUDGET)
+            self.assertEqual(r["threads"], 1)
+            stages = dict(self.q("SELECT stage, count(*) FROM candidates WHERE run_id = ? GROUP BY stage", r["id"]))
+            self.assertEqual(sum(stages.values()), r["candidates"])
+            self.assertEqual(stages.get("generation", 0), r["generation_failures"])
+            self.assertEqual(stages.get("reachability", 0), r["rejected_reachability"])
+            self.assertEqual(stages.get("collision", 0), r["rejected_collision"])
+            self.assertEqual(stages.get("closure", 0), r["rejected_closure"])
+            self.assertEqual(stages.get("quality", 0), r["rejected_quality"])
+            self.assertEqual(stages.get("accepted", 0), r["force_closure_grasps"])
+            self.assertEqual(sum(json.loads(r["generation_failure_reasons"]).values()), r["generation_failures"])
+            self.assertGreater(r["total_seconds"], 0)
+            self.assertGreaterEqual(r["total_seconds"], r["planning_seconds"])
+            (first,) = self.q("SELECT min(idx) FROM candidates WHERE run_id = ? AND stage = 'accepted'", r["id"])[0]
+            self.assertEqual(first, r["first_force_closure_candidate"])
+
+    def test_scores_and_best_quality(self):
+        box = self.q("SELECT r.* FROM runs r JOIN configurations c ON c.id = r.configuration_id "
+                     "WHERE c.object_name = 'box' AND c.generator = 'inertia'")
+        self.assertTrue(all(r["force_closure_grasps"] > 0 for r in box))
+        for r in self.q("SELECT r.* FROM runs r JOIN configurations c ON c.id = r.configuration_id "
+                        "WHERE c.refine IS NULL"):
+            (best,) = self.q("SELECT max(score) FROM candidates WHERE run_id = ? AND stage = 'accepted'", r["id"])[0]
+            self.assertEqual(best, r["best_quality"])
+        self.assertEqual(self.q("SELECT count(*) FROM candidates WHERE stage = 'accepted' AND score IS NULL")[0][0], 0)
+        self.assertEqual(self.q("SELECT count(*) FROM candidates WHERE stage != 'accepted' AND score IS NOT NULL")[0][0], 0)
+        # Epsilon is positive on force-closure grasps, and 0.01-0.1 on a hand-sized box (rho = max radius).
+        low, high = self.q("SELECT min(score), max(score) FROM candidates WHERE stage = 'accepted'")[0]
+        self.assertGreater(low, 0)
+        self.assertLess(high, 1)
+
+    def test_inertia_seeds_are_identical_distinct_rows(self):
+        pairs = self.q("SELECT c.id AS cid FROM configurations c WHERE c.generator = 'inertia' AND c.status = 'ok'")
+        for p in pairs:
+            seeds = self.q("SELECT id FROM runs WHERE configuration_id = ? ORDER BY seed", p["cid"])
+            self.assertEqual(len(seeds), 2)
+            a, b = ([tuple(x) for x in self.q("SELECT idx, stage, score FROM candidates WHERE run_id = ? ORDER BY idx",
+                                              s["id"])] for s in seeds)
+            self.assertEqual(a, b)
+
+    def test_closure_decisions_cover_the_closure_stage(self):
+        for r in self.q("SELECT id FROM runs"):
+            reached = {row[0]: row[1] for row in self.q(
+                "SELECT idx, stage FROM candidates WHERE run_id = ? AND stage IN ('closure', 'quality', 'accepted')",
+                r["id"])}
+            decisions = self.q("SELECT idx, test, decision, seconds FROM closure_decisions WHERE run_id = ?", r["id"])
+            self.assertEqual(len(decisions), 2 * len(reached))
+            for d in decisions:
+                self.assertIn(d["idx"], reached)
+                self.assertGreater(d["seconds"], 0)
+                # The planner filtered with li-geometric: the harness's own li-geometric agrees.
+                if d["test"] == "li-geometric":
+                    if reached[d["idx"]] == "closure":
+                        self.assertIn(d["decision"], (0, None))
+                    else:
+                        self.assertEqual(d["decision"], 1)
+
+    def test_metric_values_on_every_force_closure_grasp(self):
+        for r in self.q("SELECT id, force_closure_grasps FROM runs"):
+            values = self.q("SELECT m.idx, m.metric, m.value, m.seconds, k.score, k.stage FROM metric_values m "
+                            "JOIN candidates k ON k.run_id = m.run_id AND k.idx = m.idx WHERE m.run_id = ?", r["id"])
+            self.assertEqual(len(values), 2 * r["force_closure_grasps"])
+            for v in values:
+                self.assertEqual(v["stage"], "accepted")
+                self.assertGreater(v["seconds"], 0)
+                if v["metric"] == "epsilon-l1/fast":  # the ranking metric, recomputed: the same number
+                    self.assertAlmostEqual(v["value"], v["score"], delta=1e-12)
+                else:
+                    self.assertGreater(v["value"], 0)
+
+    def test_refinements_never_lower_the_quality(self):
+        rows = self.q("SELECT f.*, c.refine FROM refinements f JOIN runs r ON r.id = f.run_id "
+                      "JOIN configurations c ON c.id = r.configuration_id")
+        runs_with_grasps = self.q("SELECT count(*) FROM runs r JOIN configurations c ON c.id = r.configuration_id "
+                                  "WHERE c.refine = 'cobyla' AND r.force_closure_grasps > 0")[0][0]
+        self.assertEqual(len(rows), runs_with_grasps)
+        for f in rows:
+            self.assertEqual((f["refine"], f["method"]), ("cobyla", "cobyla"))
+            self.assertGreaterEqual(f["quality_after"], f["quality_before"])
+            self.assertTrue(1 <= f["evaluations"] <= 8)
+
+
+class Resumption(unittest.TestCase):
+    def test_second_run_adds_nothing(self):
+        before = counts(Reference.get())
+        proc = run_bench(TINY, Reference.db)
+        self.assertEqual(counts(Reference.db), before)
+        self.assertIn("already in the database", proc.stderr)
+
+    def test_stopped_run_resumes_to_the_same_database(self):
+        with tempfile.TemporaryDirectory() as d:
+            db = os.path.join(d, "stopped.sqlite")
+            run_bench(TINY, db, "--max-runs", "3")
+            self.assertEqual(counts(db)["runs"], 3)
+            con = sqlite3.connect(db)
+            self.assertIsNone(con.execute("SELECT finished_at FROM experiments").fetchone()[0])
+            con.close()
+            run_bench(TINY, db)
+            self.assertEqual(counts(db), counts(Reference.get()))
+            self.assertEqual(content(db), content(Reference.db))
+
+    def test_killed_run_loses_only_the_unfinished_run(self):
+        with tempfile.TemporaryDirectory() as d:
+            db = os.path.join(d, "killed.sqlite")
+            env = dict(os.environ, SHARED_MESHES=SHARED)
+            proc = subprocess.Popen([BENCH, TINY, "--db", db, "--size", "tiny"], env=env,
+                                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            deadline = time.time() + 120
+            written = 0
+            while time.time() < deadline and proc.poll() is None:
+                try:
+                    con = sqlite3.connect(db, timeout=5)
+                    written = con.execute("SELECT count(*) FROM runs").fetchone()[0]
+                    con.close()
+                except sqlite3.OperationalError:
+                    written = 0  # schema not created yet
+                if written >= 1:
+                    break
+                time.sleep(0.005)
+            if proc.poll() is None:
+                proc.send_signal(signal.SIGKILL)
+            killed = proc.wait() == -signal.SIGKILL
+            con = sqlite3.connect(db)
+            if killed:  # (a machine fast enough to finish first still checks the resumption)
+                self.assertLess(con.execute("SELECT count(*) FROM runs").fetchone()[0],
+                                OK_OBJECTS * CONFIGS_PER_OBJECT * SEEDS)
+            # Every run written is complete: its candidate rows are all there.
+            for run_id, n in con.execute("SELECT id, candidates FROM runs").fetchall():
+                self.assertEqual(con.execute("SELECT count(*) FROM candidates WHERE run_id = ?", (run_id,))
+                                 .fetchone()[0], n)
+            self.assertGreaterEqual(con.execute("SELECT count(*) FROM runs").fetchone()[0], 1)
+            con.close()
+            run_bench(TINY, db)
+            self.assertEqual(counts(db), counts(Reference.get()))
+            self.assertEqual(content(db), content(Reference.db))
+
+
+class BadConfigs(unittest.TestCase):
+    def expect_error(self, config_text, *needles, extra=()):
+        with tempfile.TemporaryDirectory() as d:
+            config = os.path.join(d, "bad.json")
+            with open(config, "w") as f:
+                f.write(config_text if isinstance(config_text, str) else json.dumps(config_text))
+            db = os.path.join(d, "bad.sqlite")
+            proc = run_bench(config, db, *extra, check=False)
+            self.assertEqual(proc.returncode, 2, proc.stderr)
+            lines = proc.stderr.strip().splitlines()
+            self.assertEqual(len(lines), 1, proc.stderr)
+            self.assertTrue(lines[0].startswith("inertigrasp-bench: "), lines[0])
+            for needle in needles:
+                self.assertIn(needle, lines[0])
+            self.assertFalse(os.path.exists(db), "a bad config must not create the database")
+
+    def base(self, **changes):
+        config = {"experiment": "bad", "objects": [{"file": "x.off"}]}
+        config.update(changes)
+        return config
+
+    def test_unknown_top_level_key(self):
+        self.expect_error(self.base(generatorz=["inertia"]), "generatorz", "unknown key")
+
+    def test_unknown_object_key(self):
+        self.expect_error(self.base(objects=[{"file": "x.off", "decimate": 5}]), "objects[0].decimate", "unknown key")
+
+    def test_unknown_key_in_a_size(self):
+        self.expect_error(self.base(sizes={"tiny": {"seedz": [1]}}), "sizes.tiny.seedz")
+
+    def test_unknown_generator_id(self):
+        self.expect_error(self.base(generators=["inertia", "magic"]), "generators[1]", "magic", "surface-random")
+
+    def test_unknown_closure_and_metric(self):
+        self.expect_error(self.base(compare_closures=["hull-magic"]), "compare_closures[0]", "hull-magic")
+        self.expect_error(self.base(metrics=["epsilon-l7"]), "metrics[0]", "epsilon-l7")
+
+    def test_wrong_types_and_ranges(self):
+        self.expect_error(self.base(budgets=["many"]), "budgets[0]", "integer")
+        self.expect_error(self.base(objects=[{"file": "x.off", "longest_side": -1}]), "longest_side", "> 0")
+        self.expect_error(self.base(stop_after=[0]), "stop_after[0]")
+        self.expect_error(self.base(seeds=[1, 1]), "seeds", "repeated")
+        self.expect_error(self.base(obstacles=[{"kind": "wall"}]), "obstacles[0].kind", "palm-box")
+        self.expect_error(self.base(refine=[{"method": "newton"}]), "refine[0].method")
+
+    def test_missing_name_and_bad_json(self):
+        self.expect_error({"objects": [{"file": "x.off"}]}, "experiment")
+        self.expect_error('{"experiment": "bad", ', "not valid JSON")
+
+    def test_missing_config_file_and_bad_size(self):
+        with tempfile.TemporaryDirectory() as d:
+            proc = run_bench(os.path.join(d, "none.json"), os.path.join(d, "x.sqlite"), check=False)
+            self.assertEqual(proc.returncode, 2)
+            self.assertIn("none.json", proc.stderr)
+            self.assertEqual(len(proc.stderr.strip().splitlines()), 1)
+            proc = subprocess.run([BENCH, TINY, "--db", os.path.join(d, "x.sqlite"), "--size", "huge"],
+                                  capture_output=True, text=True, timeout=60)
+            self.assertEqual(proc.returncode, 2)
+            self.assertIn("size", proc.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main(argv=[sys.argv[0], "-v"])

@@ -149,6 +149,38 @@ void validate(const Ray& ray) {
     throw InputError("Ray: tmax = " + std::to_string(ray.tmax) + " must be >= tmin = " + std::to_string(ray.tmin));
 }
 
+namespace {
+
+// A triangle lies within the slab |n.(q - c)| <= s about its plane (unit
+// normal n through its centroid c; s is the rounding of its corners off that
+// plane, 0 in exact arithmetic) and within the ball of radius r about c.
+// So for a point p at height h = n.(p - c) and in-plane distance l from c,
+// dist(p, triangle)^2 >= max(0, |h| - s)^2 + max(0, l - r)^2. On a flat
+// patch this leaves only the triangles whose disc holds the foot of p (the
+// ball bound |p - c| - r leaves all within about sqrt(2 d r) of it).
+// A zero-area triangle has n = 0: the bound is the ball bound.
+struct TriangleBound {
+  Eigen::Vector3d center;
+  double radius;
+  Eigen::Vector3d normal;
+  double slab;  // 64 bytes: one cache line each
+};
+
+// Could the triangle hold a point within `reach` of p? The bound's rounding
+// (a few ulps of |p - c|) is covered by the margin, so no triangle that is
+// within reach is ever skipped.
+bool may_be_within(const TriangleBound& t, const Eigen::Vector3d& p, double reach) {
+  const Eigen::Vector3d d = p - t.center;
+  const double h = t.normal.dot(d);
+  const double l = (d - h * t.normal).norm();
+  const double height = std::max(0.0, std::abs(h) - t.slab);
+  const double lateral = std::max(0.0, l - t.radius);
+  const double limit = reach + 1e-12 * (reach + l + std::abs(h));
+  return height * height + lateral * lateral <= limit * limit;
+}
+
+}  // namespace
+
 struct RayScene::Impl {
   TriangleMesh mesh;
   RTCDevice device = nullptr;
@@ -165,6 +197,12 @@ struct RayScene::Impl {
   // no change for points near the surface (1 vs 128 vs 1024 samples;
   // bench/ray_scene_bench.cpp).
   std::vector<std::uint32_t> seed_faces;
+  // Per triangle a lower bound on the distance to it (TriangleBound), so
+  // the point-query callbacks skip in a few flops most of the triangles
+  // Embree's box culling hands them: a sphere tangent to a fine mesh
+  // overlaps the boxes of a hundred or more triangles about the tangent
+  // point, all but a few of them farther.
+  std::vector<TriangleBound> bounds;
 
   ~Impl() {
     if (scene != nullptr) rtcReleaseScene(scene);
@@ -173,16 +211,21 @@ struct RayScene::Impl {
   std::optional<RayHit> refine(const Ray& ray, std::uint32_t f) const;
   std::optional<RayHit> first_hit(const Ray& ray) const;
   std::optional<RayHit> first_hit_unit(const Ray& unit_ray) const;  // |direction| = 1, checked
-  std::optional<ClosestPoint> closest(const Eigen::Vector3d& p, double max_distance) const;
+  std::optional<ClosestPoint> closest(const Eigen::Vector3d& p, double max_distance,
+                                      std::optional<std::uint32_t> hint) const;
+  bool any_within(const Eigen::Vector3d& p, double max_distance) const;
 };
 
 namespace {
 
 struct ClosestQuery {
   const TriangleMesh* mesh;
+  const std::vector<TriangleBound>* bounds;
   Eigen::Vector3d p;
   double pad;
+  double max_distance;
   double best_d2 = kInf;
+  double best_d = kInf;
   std::uint32_t best_f = 0;
   Eigen::Vector3d best_point = Eigen::Vector3d::Zero();
 };
@@ -190,19 +233,44 @@ struct ClosestQuery {
 bool closest_point_callback(RTCPointQueryFunctionArguments* args) {
   auto& q = *static_cast<ClosestQuery*>(args->userPtr);
   const std::uint32_t f = args->primID;
+  if (!may_be_within((*q.bounds)[f], q.p, std::min(q.best_d, q.max_distance))) return false;
   const TriangleMesh& m = *q.mesh;
   const Eigen::Vector3d c = closest_on_triangle(q.p, m.corner(f, 0), m.corner(f, 1), m.corner(f, 2));
   const double d2 = (c - q.p).squaredNorm();
   if (!(d2 < q.best_d2)) return false;
   q.best_d2 = d2;
+  q.best_d = std::sqrt(d2);
   q.best_f = f;
   q.best_point = c;
-  const float radius = round_up(std::sqrt(d2) * (1.0 + 1e-6) + q.pad);
+  const float radius = round_up(q.best_d * (1.0 + 1e-6) + q.pad);
   if (radius < args->query->radius) {
     args->query->radius = radius;
     return true;
   }
   return false;
+}
+
+// Any triangle within max_distance of p: the first one found ends the search
+// (the query sphere shrinks to nothing).
+struct WithinQuery {
+  const TriangleMesh* mesh;
+  const std::vector<TriangleBound>* bounds;
+  Eigen::Vector3d p;
+  double max_distance;
+  bool found = false;
+};
+
+bool within_callback(RTCPointQueryFunctionArguments* args) {
+  auto& q = *static_cast<WithinQuery*>(args->userPtr);
+  const std::uint32_t f = args->primID;
+  if (q.found || !may_be_within((*q.bounds)[f], q.p, q.max_distance)) return false;
+  const TriangleMesh& m = *q.mesh;
+  const Eigen::Vector3d c = closest_on_triangle(q.p, m.corner(f, 0), m.corner(f, 1), m.corner(f, 2));
+  // The same comparison as closest(): the rounded distance against the bound.
+  if (!(std::sqrt((c - q.p).squaredNorm()) <= q.max_distance)) return false;
+  q.found = true;
+  args->query->radius = 0.0f;
+  return true;
 }
 
 }  // namespace
@@ -306,8 +374,9 @@ std::optional<RayHit> RayScene::Impl::first_hit_unit(const Ray& ray) const {
   return std::nullopt;
 }
 
-std::optional<ClosestPoint> RayScene::Impl::closest(const Eigen::Vector3d& p, double max_distance) const {
-  ClosestQuery q{&mesh, p, float_pad};
+std::optional<ClosestPoint> RayScene::Impl::closest(const Eigen::Vector3d& p, double max_distance,
+                                                    std::optional<std::uint32_t> hint) const {
+  ClosestQuery q{&mesh, &bounds, p, float_pad, max_distance};
   RTCPointQuery query;
   query.x = static_cast<float>(p.x());
   query.y = static_cast<float>(p.y());
@@ -318,20 +387,25 @@ std::optional<ClosestPoint> RayScene::Impl::closest(const Eigen::Vector3d& p, do
   q.pad = pad;
   query.radius = std::isinf(max_distance) ? std::numeric_limits<float>::infinity()
                                           : round_up(max_distance * (1.0 + 1e-6) + pad);
-  // Seed with the exact closest point of the sampled triangle whose corner
-  // is nearest: a true candidate, so the answer is unchanged, only found
-  // with a smaller sphere.
+  // Seed with the exact closest point of the hint, else of the sampled
+  // triangle whose corner is nearest: a true candidate, so the answer is
+  // unchanged, only found with a smaller sphere.
   std::uint32_t seed = seed_faces.front();
-  double seed_d2 = kInf;
-  for (std::uint32_t f : seed_faces) {
-    const double d2 = (mesh.corner(f, 0) - p).squaredNorm();
-    if (d2 < seed_d2) seed_d2 = d2, seed = f;
+  if (hint) {
+    seed = *hint;
+  } else {
+    double seed_d2 = kInf;
+    for (std::uint32_t f : seed_faces) {
+      const double d2 = (mesh.corner(f, 0) - p).squaredNorm();
+      if (d2 < seed_d2) seed_d2 = d2, seed = f;
+    }
   }
   const Eigen::Vector3d c = closest_on_triangle(p, mesh.corner(seed, 0), mesh.corner(seed, 1), mesh.corner(seed, 2));
   q.best_d2 = (c - p).squaredNorm();
+  q.best_d = std::sqrt(q.best_d2);
   q.best_f = seed;
   q.best_point = c;
-  query.radius = std::min(query.radius, round_up(std::sqrt(q.best_d2) * (1.0 + 1e-6) + pad));
+  query.radius = std::min(query.radius, round_up(q.best_d * (1.0 + 1e-6) + pad));
   RTCPointQueryContext context;
   rtcInitPointQueryContext(&context);
   rtcPointQuery(scene, &query, &context, closest_point_callback, &q);
@@ -339,6 +413,22 @@ std::optional<ClosestPoint> RayScene::Impl::closest(const Eigen::Vector3d& p, do
   const double d = std::sqrt(q.best_d2);
   if (d > max_distance) return std::nullopt;
   return ClosestPoint{q.best_point, q.best_f, d};
+}
+
+bool RayScene::Impl::any_within(const Eigen::Vector3d& p, double max_distance) const {
+  WithinQuery q{&mesh, &bounds, p, max_distance};
+  RTCPointQuery query;
+  query.x = static_cast<float>(p.x());
+  query.y = static_cast<float>(p.y());
+  query.z = static_cast<float>(p.z());
+  query.time = 0.0f;
+  const double pad = float_pad + 4.0 * std::numeric_limits<float>::epsilon() * p.cwiseAbs().maxCoeff();
+  query.radius = std::isinf(max_distance) ? std::numeric_limits<float>::infinity()
+                                          : round_up(max_distance * (1.0 + 1e-6) + pad);
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  rtcPointQuery(scene, &query, &context, within_callback, &q);
+  return q.found;
 }
 
 RayScene::RayScene(TriangleMesh mesh, BuildQuality quality) : impl_(std::make_unique<Impl>()) {
@@ -372,6 +462,21 @@ RayScene::RayScene(TriangleMesh mesh, BuildQuality quality) : impl_(std::make_un
   const std::size_t nseed = std::min<std::size_t>(m.triangles.size(), 128);
   for (std::size_t k = 0; k < nseed; ++k)
     s.seed_faces.push_back(static_cast<std::uint32_t>(k * m.triangles.size() / nseed));
+
+  s.bounds.resize(m.triangles.size());
+  for (std::size_t f = 0; f < m.triangles.size(); ++f) {
+    const Eigen::Vector3d a = m.corner(f, 0), b = m.corner(f, 1), c = m.corner(f, 2);
+    TriangleBound& t = s.bounds[f];
+    t.center = (a + b + c) / 3.0;
+    t.radius = std::max({(a - t.center).norm(), (b - t.center).norm(), (c - t.center).norm()}) * (1.0 + 1e-12);
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    const double area2 = n.norm();
+    t.normal = area2 > 0.0 ? Eigen::Vector3d(n / area2) : Eigen::Vector3d::Zero();
+    // How far rounding (or a sliver's inaccurate normal) puts the corners off
+    // the plane, doubled for the rounding of this very estimate.
+    t.slab = 2.0 * std::max({std::abs(t.normal.dot(a - t.center)), std::abs(t.normal.dot(b - t.center)),
+                             std::abs(t.normal.dot(c - t.center))});
+  }
 
   s.device = shared_device();
   s.scene = rtcNewScene(s.device);
@@ -428,7 +533,7 @@ void RayScene::first_hits(std::span<const Ray> rays, std::span<std::optional<Ray
 
 ClosestPoint RayScene::closest_point(const Eigen::Vector3d& p) const {
   check_point(p, "RayScene::closest_point");
-  std::optional<ClosestPoint> c = impl_->closest(p, kInf);
+  std::optional<ClosestPoint> c = impl_->closest(p, kInf, std::nullopt);
   // Every non-empty mesh has a closest point; a miss is an internal bug.
   if (!c) throw std::logic_error("RayScene::closest_point: Embree point query visited no triangle");
   return *c;
@@ -439,7 +544,26 @@ std::optional<ClosestPoint> RayScene::closest_point_within(const Eigen::Vector3d
   if (!(max_distance >= 0.0))
     throw InputError("RayScene::closest_point_within: max_distance = " + std::to_string(max_distance) +
                      " must be >= 0");
-  return impl_->closest(p, max_distance);
+  return impl_->closest(p, max_distance, std::nullopt);
+}
+
+std::optional<ClosestPoint> RayScene::closest_point_within(const Eigen::Vector3d& p, double max_distance,
+                                                           std::uint32_t hint) const {
+  check_point(p, "RayScene::closest_point_within");
+  if (!(max_distance >= 0.0))
+    throw InputError("RayScene::closest_point_within: max_distance = " + std::to_string(max_distance) +
+                     " must be >= 0");
+  if (hint >= impl_->mesh.triangles.size())
+    throw InputError("RayScene::closest_point_within: hint triangle " + std::to_string(hint) + " out of range [0, " +
+                     std::to_string(impl_->mesh.triangles.size()) + ")");
+  return impl_->closest(p, max_distance, hint);
+}
+
+bool RayScene::any_within(const Eigen::Vector3d& p, double max_distance) const {
+  check_point(p, "RayScene::any_within");
+  if (!(max_distance >= 0.0))
+    throw InputError("RayScene::any_within: max_distance = " + std::to_string(max_distance) + " must be >= 0");
+  return impl_->any_within(p, max_distance);
 }
 
 bool RayScene::contains(const Eigen::Vector3d& p) const {

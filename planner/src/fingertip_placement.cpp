@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 
@@ -72,12 +73,17 @@ Touch OffsetSurface::march(const Curve& curve, double speed, double length) cons
     Eigen::Vector3d x;
     geometry::ClosestPoint closest;
   };
-  // nullopt: farther than the rest of the path can reach.
+  // nullopt: farther than the rest of the path can reach. Each query is
+  // seeded with the previous probe's triangle (a nearby point's answer, so
+  // a tight first search sphere); the answer does not depend on the seed.
+  std::optional<std::uint32_t> hint;
   auto probe = [&](double u) -> std::optional<Probe> {
     const Eigen::Vector3d x = curve.point(u);
     const double reach = radius_ + speed * (length - u) + 2.0 * tolerance_;
-    const std::optional<geometry::ClosestPoint> closest = scene_->closest_point_within(x, reach);
+    const std::optional<geometry::ClosestPoint> closest =
+        hint ? scene_->closest_point_within(x, reach, *hint) : scene_->closest_point_within(x, reach);
     if (!closest) return std::nullopt;
+    hint = closest->triangle;
     const double slope =
         closest->distance > 0.0 ? ((x - closest->point) / closest->distance).dot(curve.tangent(u)) : 0.0;
     return Probe{closest->distance - radius_, slope, x, *closest};
@@ -370,7 +376,10 @@ class Placer {
       const geometry::RayHit& hit) const {
     const double Rf = gripper_.fingertip_radius;
     const Eigen::Vector3d center = hit.point + Rf * hit.normal;
-    const geometry::ClosestPoint closest = scene_.closest_point(center);
+    // Seeded with the hit triangle (about R_f away): the unbounded query's
+    // answer, found with a search sphere of radius R_f.
+    const geometry::ClosestPoint closest =
+        *scene_.closest_point_within(center, std::numeric_limits<double>::infinity(), hit.triangle);
     if (closest.distance >= Rf - offset_.tolerance()) return std::pair{center, closest};
     const Closing pushed = close_from_outside(offset_, hit.point, hit.normal, 2.0 * Rf);
     if (!pushed.failure.empty()) return std::nullopt;

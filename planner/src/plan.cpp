@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <mutex>
 #include <string_view>
 
 namespace inertigrasp::planner {
@@ -79,12 +80,73 @@ const char* to_string(CandidateStage stage) {
   return "unknown";
 }
 
+namespace {
+
+/// Per-object preprocessing that plan() needs and that depends only on the
+/// object, the gripper and a few options: rho, the quality ObjectContext
+/// (the object-wrench-space moment) and the GenerationSetup, O(F) each
+/// (about 9 ms on the 97k-triangle horse, more than its whole Table I
+/// workload). Planner keeps the one for the last options, so repeated plans
+/// do not redo it (the results are the same: it is a pure function of these
+/// inputs).
+struct Prepared {
+  Prepared(const geometry::GraspObject& object, const GripperDescription& gripper, const PlanOptions& options)
+      : cone(options.cone),
+        rho_policy(options.rho_policy),
+        rho(options.rho),
+        conventions(make_conventions(object, options)),
+        context(quality::make_object_context(object, conventions)),
+        setup(object, gripper, options.generation) {}
+
+  static wrench::WrenchConventions make_conventions(const geometry::GraspObject& object, const PlanOptions& options) {
+    const geometry::MassProperties& mass = object.mass();
+    wrench::WrenchConventions conventions;
+    conventions.cone = options.cone;
+    conventions.reference_point = mass.center_of_mass;
+    conventions.rho = options.rho ? wrench::given_torque_scale(*options.rho)
+                                  : wrench::torque_scale(options.rho_policy, object.mesh(), mass.center_of_mass,
+                                                         mass.inertia, mass.mass);
+    return conventions;
+  }
+
+  /// Built from the same inputs? Every field of GeneratorOptions counts (the
+  /// static_assert trips when one is added, so this list is updated too).
+  [[nodiscard]] bool matches(const PlanOptions& o) const {
+    static_assert(sizeof(GeneratorOptions) == 88, "a GeneratorOptions field was added: compare it here");
+    const GeneratorOptions& a = setup.options();
+    const GeneratorOptions& b = o.generation;
+    return cone.edges == o.cone.edges && cone.approximation == o.cone.approximation && rho_policy == o.rho_policy &&
+           rho == o.rho && a.seed == b.seed && a.mu == b.mu && a.tilt_step == b.tilt_step &&
+           a.tilt_steps == b.tilt_steps && a.roll_steps == b.roll_steps && a.offset_steps == b.offset_steps &&
+           a.offset_step == b.offset_step && a.both_z_signs == b.both_z_signs &&
+           a.interior_attempts == b.interior_attempts && a.approach_cone_half_angle == b.approach_cone_half_angle &&
+           a.touch_tolerance == b.touch_tolerance;
+  }
+
+  wrench::ConeOptions cone;
+  wrench::TorqueScalePolicy rho_policy;
+  std::optional<double> rho;
+  wrench::WrenchConventions conventions;
+  quality::ObjectContext context;
+  GenerationSetup setup;
+};
+
+}  // namespace
+
 struct Planner::Impl {
   std::shared_ptr<const geometry::GraspObject> object;
   GripperDescription gripper;
   Environment environment;
   std::unique_ptr<CollisionWorld> world;
   double setup_seconds = 0.0;
+  mutable std::mutex prepared_mutex;
+  mutable std::shared_ptr<const Prepared> prepared;  ///< for the last options (Prepared)
+
+  [[nodiscard]] std::shared_ptr<const Prepared> prepare(const PlanOptions& options) const {
+    const std::lock_guard<std::mutex> lock(prepared_mutex);
+    if (!prepared || !prepared->matches(options)) prepared = std::make_shared<const Prepared>(*object, gripper, options);
+    return prepared;
+  }
 };
 
 Planner::Planner(std::shared_ptr<const geometry::GraspObject> object, GripperDescription gripper,
@@ -155,18 +217,14 @@ PlanResult Planner::plan(const PlanOptions& options) const {
   }
   result.higher_is_better = metric->direction() == quality::Direction::HigherIsBetter;
 
-  const geometry::MassProperties& mass = object.mass();
-  result.conventions.cone = options.cone;
-  result.conventions.reference_point = mass.center_of_mass;
-  result.conventions.rho = options.rho ? wrench::given_torque_scale(*options.rho)
-                                       : wrench::torque_scale(options.rho_policy, object.mesh(),
-                                                              mass.center_of_mass, mass.inertia, mass.mass);
-  const quality::ObjectContext context = quality::make_object_context(object, result.conventions);
+  const std::shared_ptr<const Prepared> prepared = impl_->prepare(options);
+  result.conventions = prepared->conventions;
+  const quality::ObjectContext& context = prepared->context;
   const quality::QualityOptions quality_options{result.conventions, &context};
   closure::ClosureOptions closure_options;
   closure_options.conventions = result.conventions;
 
-  const GenerationSetup setup(object, gripper, options.generation);
+  const GenerationSetup& setup = prepared->setup;
   const std::optional<std::uint64_t> sequence = generator->size(object, gripper, options.generation);
   std::uint64_t budget = options.budget;
   if (budget == 0) budget = sequence.value_or(kDefaultRandomBudget);
@@ -260,8 +318,24 @@ PlanResult Planner::plan(const PlanOptions& options) const {
   tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
   std::vector<Outcome> outcomes;
   bool done = false;
+  // A stop_when_found run needs not evaluate a chunk much longer than the
+  // yield so far predicts it still needs (x 1.25): the doubling alone made
+  // the horse's Table I workload evaluate 240 candidates for 155.
+  const std::uint64_t smallest_chunk =
+      std::min<std::uint64_t>(kChunk, std::max(4, 2 * arena.max_concurrency()));
+  const auto next_chunk = [&](std::uint64_t current) {
+    std::uint64_t next = std::min(kChunk, 2 * current);
+    if (options.stop_when_found && options.max_grasps > 0 && !result.grasps.empty() &&
+        result.grasps.size() < options.max_grasps) {
+      const double per_grasp = static_cast<double>(stats.candidates) / static_cast<double>(result.grasps.size());
+      const double missing = static_cast<double>(options.max_grasps - result.grasps.size());
+      const auto predicted = static_cast<std::uint64_t>(std::ceil(1.25 * missing * per_grasp));
+      next = std::min(next, std::max(smallest_chunk, predicted));
+    }
+    return next;
+  };
   std::uint64_t chunk = kFirstChunk;
-  for (std::uint64_t begin = 0; begin < budget && !done; begin += chunk, chunk = std::min(kChunk, 2 * chunk)) {
+  for (std::uint64_t begin = 0; begin < budget && !done; begin += chunk, chunk = next_chunk(chunk)) {
     const std::uint64_t end = std::min(budget, begin + chunk);
     outcomes.assign(end - begin, Outcome{});
     arena.execute([&] {

@@ -104,6 +104,18 @@ class RayScene {
   [[nodiscard]] std::optional<ClosestPoint> closest_point_within(const Eigen::Vector3d& p,
                                                                  double max_distance) const;
 
+  /// closest_point_within seeded with `hint`, a triangle likely near p (the
+  /// answer for a nearby point, e.g. the previous step of a march): the same
+  /// distance, found with a smaller search sphere. Throws InputError for a
+  /// hint that is not a triangle index.
+  [[nodiscard]] std::optional<ClosestPoint> closest_point_within(const Eigen::Vector3d& p, double max_distance,
+                                                                 std::uint32_t hint) const;
+
+  /// True when some surface point lies within max_distance of p: the same
+  /// answer as closest_point_within(p, max_distance).has_value(), but the
+  /// search stops at the first triangle found within reach (collision tests).
+  [[nodiscard]] bool any_within(const Eigen::Vector3d& p, double max_distance) const;
+
   /// Inside test for a closed mesh by crossing parity along three fixed
   /// directions and a majority vote (a grazing or edge-on ray can miscount;
   /// the vote hides a single such ray). Meaningless for open meshes.

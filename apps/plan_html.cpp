@@ -8,11 +8,11 @@
 
 #include <array>
 #include <bit>
-#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <string_view>
+#include <utility>
 
 namespace inertigrasp::apps {
 namespace {

@@ -128,10 +128,17 @@ def main(argv=None):
                                  key=f"inertigrasp-batch-{o['index']}-{o['name']}", pure=False)
                    for o in objects]
         rows = []
+        index_of = {f.key: o["index"] for f, o in zip(futures, objects)}
+        name_of = {o["index"]: o["name"] for o in objects}
         for future in as_completed(futures):
-            row = future.result()
+            try:
+                row = future.result()
+            except Exception as e:  # e.g. KilledWorker: the task's worker died too often
+                row = {"index": index_of[future.key], "name": None, "status": "failed", "facets": None,
+                       "grasps": None, "best_quality": None, "seconds": 0.0,
+                       "error": f"dask: {type(e).__name__}: {e}"}
             if row["name"] is None:
-                row["name"] = next(o["name"] for o in objects if o["index"] == row["index"])
+                row["name"] = name_of[row["index"]]
             rows.append(row)
             print(progress_line(row, len(rows), len(objects)), file=sys.stderr, flush=True)
     finally:

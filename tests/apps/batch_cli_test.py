@@ -189,6 +189,11 @@ def broken_objects(folder):
     r = batch(manifest, out)
     check(r.returncode == 1 and "0 planned, 2 skipped (already done), 2 failed" in r.stdout,
           f"broken rerun: exit {r.returncode}\n{r.stdout}")
+    # A file under a final name that is not a grasp file is reported, not overwritten.
+    fx.write(os.path.join(out, "hex.h5"), "not HDF5\n")
+    r = batch(manifest, out)
+    check(r.returncode == 1 and "failed hex:" in r.stdout and "not a grasp file" in r.stdout,
+          f"foreign hex.h5: exit {r.returncode}\n{r.stdout}")
 
 
 def bad_inputs(manifest, folder):

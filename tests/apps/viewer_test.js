@@ -8,7 +8,10 @@
 //   bounding box is the box's), load nothing from the network, and `view`
 //   reads back the same object and obstacle as `plan --html` drew;
 // - the page renders (WebGL): the screenshot is not blank (many colours) and
-//   the object's blue fills part of the view's centre; the grasp list has one
+//   the object's blue fills part of the view's centre; every part is drawn
+//   (object, table, obstacle, inertial frame, palm, fingertips, links,
+//   contacts, cones) and each friction cone has its apex on the contact and
+//   m rim points at atan(mu) from the outward normal; the grasp list has one
 //   row per grasp, best quality first; clicking the second row selects it,
 //   highlights it, moves the gripper to its X_OG (window.inertigraspViewer)
 //   and changes the picture;
@@ -249,6 +252,29 @@ async function main() {
     check(JSON.stringify(rows) === JSON.stringify(sorted), `row order ${rows} (expected ${sorted})`);
     check(state.selected === rows[0], `first selected grasp ${state.selected} (expected ${rows[0]})`);
     const matrixBefore = await page.evaluate(() => window.inertigraspViewer.gripperMatrix());
+
+    // What is drawn: every part, and each friction cone against its closed
+    // form (apex at the contact, m = conventions.edges rim points at angle
+    // atan(mu) from the outward normal).
+    const names = await page.evaluate(() => window.inertigraspViewer.partNames());
+    const best = plan.grasps[rows[0]];
+    const expected = ['object', 'table', `obstacle 0 ${wall}`, 'inertial frame', 'gripper', 'palm',
+                      ...best.contacts.flatMap((_, k) => [`fingertip ${k}`, `link ${k}`, `contact ${k}`,
+                                                          `friction cone ${k}`])];
+    check(expected.every((n) => names.includes(n)), `drawn parts ${names} lack some of ${expected}`);
+    for (const [k, c] of best.contacts.entries()) {
+      const cone = await page.evaluate((i) => window.inertigraspViewer.cone(i), k);
+      check(cone && near(cone.apex, c.position, 1e-6), `cone ${k}: apex ${cone && cone.apex} is not the contact`);
+      if (!cone) continue;
+      check(cone.rim.length === plan.conventions.edges, `cone ${k}: ${cone.rim.length} edges`);
+      const n = Math.hypot(...c.normal);
+      for (const r of cone.rim) {
+        const d = r.map((x, i) => x - cone.apex[i]);
+        const cosine = -d.reduce((acc, x, i) => acc + x * c.normal[i], 0) / (Math.hypot(...d) * n);
+        check(Math.abs(Math.acos(Math.min(1, cosine)) - Math.atan(c.mu)) < 1e-4,
+              `cone ${k}: rim point at ${Math.acos(cosine)} rad from the outward normal, atan(mu) = ${Math.atan(c.mu)}`);
+      }
+    }
     check(near(matrixBefore, plan.grasps[rows[0]].X_OG.flat(), 1e-6), 'the gripper starts at the best X_OG');
 
     await page.click('#grasp-list tbody tr:nth-child(2)');

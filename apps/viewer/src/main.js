@@ -6,7 +6,9 @@
 //   ready (first frame drawn), error (message or null), graspCount,
 //   order (plan.grasps indices in list order), selected (plan.grasps index or
 //   -1), select(index), gripperMatrix() (X_OG of the drawn gripper, 16
-//   numbers row-major, null without grasps), frames (frames drawn).
+//   numbers row-major, null without grasps), frames (frames drawn),
+//   partNames() (names of every named scene node) and cone(k) (apex and rim
+//   points, object frame, of contact k's drawn friction cone).
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 
@@ -15,7 +17,7 @@ import { COLORS, contactsGroup, disposeGroup, gripperGroup, inertiaFrame, matrix
   from './scene_objects.js';
 
 const state = { ready: false, error: null, graspCount: 0, order: [], selected: -1, frames: 0,
-                select: () => {}, gripperMatrix: () => null };
+                select: () => {}, gripperMatrix: () => null, partNames: () => [], cone: () => null };
 window.inertigraspViewer = state;
 
 function fail(message) {
@@ -187,6 +189,18 @@ function main() {
     // Matrix4.elements is column-major; report row-major like X_OG.
     const e = gripper.matrix.elements;
     return [0, 1, 2, 3].flatMap((r) => [e[r], e[r + 4], e[r + 8], e[r + 12]]);
+  };
+
+  state.partNames = () => {
+    const names = [];
+    scene.traverse((node) => {
+      if (node.name) names.push(node.name);
+    });
+    return names;
+  };
+  state.cone = (k) => {
+    const cone = contacts && contacts.getObjectByName(`friction cone ${k}`);
+    return cone ? cone.userData : null;
   };
 
   resize();

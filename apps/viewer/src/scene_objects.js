@@ -126,6 +126,7 @@ export function contactsGroup(contacts, edges, coneHeight, markerRadius) {
     coneGeometry.computeVertexNormals();
     const cone = new THREE.Mesh(coneGeometry, coneMaterial);
     cone.name = `friction cone ${i}`;
+    cone.userData = { apex: p.toArray(), rim: rim.map((r) => r.toArray()) };  // read by tests
     group.add(cone);
     const edgeGeometry = new THREE.BufferGeometry();
     edgeGeometry.setAttribute('position', new THREE.Float32BufferAttribute(lines, 3));

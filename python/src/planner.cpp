@@ -235,8 +235,10 @@ void bind_planner(py::module_& m) {
       .field("collision", &PlanOptions::collision, "CollisionOptions.")
       .field("refine", &PlanOptions::refine, "RefineOptions.")
       .field("threads", &PlanOptions::threads, "0: all hardware threads (results do not depend on it).")
-      .field("record_candidates", &PlanOptions::record_candidates, "Keep a per-candidate log (C++ only so far).")
-      .field("record_candidate_grasps", &PlanOptions::record_candidate_grasps, "")
+      .field("record_candidates", &PlanOptions::record_candidates,
+             "Keep a per-candidate log (PlanResult.candidate_log).")
+      .field("record_candidate_grasps", &PlanOptions::record_candidate_grasps,
+             "With record_candidates: also keep the grasps that reached the closure stage.")
       .done();
 
   RecordClass<GraspOrigin>(m, "GraspOrigin", "How a generator produced a grasp (enough to regenerate it).")
@@ -301,6 +303,18 @@ void bind_planner(py::module_& m) {
       .field("planning_seconds", &PlanStats::planning_seconds, "")
       .done();
 
+  RecordClass<CandidateRecord>(m, "CandidateRecord",
+                               "What happened to one candidate (PlanOptions.record_candidates=True).")
+      .field("index", &CandidateRecord::index, "k in the generator's sequence.")
+      .property(
+          "stage", [](const CandidateRecord& c) { return std::string(to_string(c.stage)); },
+          "'generation', 'reachability', 'collision', 'closure', 'quality' or 'accepted'.")
+      .field("reason", &CandidateRecord::reason, "Why it stopped (empty when accepted).")
+      .field("score", &CandidateRecord::score, "The ranking metric's value when accepted, else None.")
+      .field("origin", &CandidateRecord::origin, "GraspOrigin when a grasp was generated, else None.")
+      .field("grasp", &CandidateRecord::grasp, "Grasp with record_candidate_grasps, else None.")
+      .done();
+
   py::class_<PlanResult, std::shared_ptr<PlanResult>>(
       m, "PlanResult",
       "Grasps best first, with numpy views: poses (N x 4 x 4), scores, candidates (read-only, no copy), and "
@@ -313,6 +327,9 @@ void bind_planner(py::module_& m) {
       .def_readonly("closure_test", &PlanResult::closure, "The force-closure test id used.")
       .def_readonly("metric", &PlanResult::metric, "The ranking metric id.")
       .def_readonly("higher_is_better", &PlanResult::higher_is_better, "The ranking metric's direction.")
+      .def_readonly("candidate_log", &PlanResult::candidates,
+                    "List of CandidateRecord, one per evaluated candidate in index order, when planned with "
+                    "record_candidates=True (C++ PlanResult::candidates); empty otherwise.")
       .def_property_readonly(
           "poses",
           [](const py::object& self) -> py::array {

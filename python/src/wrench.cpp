@@ -121,12 +121,15 @@ void bind_wrench(py::module_& m) {
   m.def(
       "grasp_matrix",
       [](const py::object& positions, const py::object& normals, const py::object& mu,
-         const Eigen::Vector3d& reference_point, double rho, ContactModel model, double torsional_mu) {
+         const py::object& reference_point, double rho, ContactModel model, double torsional_mu) {
         const std::vector<Contact> contacts = contacts_from_arrays(positions, normals, mu, model, torsional_mu);
-        return Eigen::MatrixXd(grasp_matrix(contacts, reference_point, rho));
+        // A None default: a numpy default argument would need numpy at import time.
+        const Eigen::Vector3d x_ref =
+            reference_point.is_none() ? Eigen::Vector3d::Zero().eval() : reference_point.cast<Eigen::Vector3d>();
+        return Eigen::MatrixXd(grasp_matrix(contacts, x_ref, rho));
       },
       py::arg("positions"), py::arg("normals"), py::arg("mu") = 0.5,
-      py::arg("reference_point") = Eigen::Vector3d::Zero().eval(), py::arg("rho") = 1.0,
+      py::arg("reference_point") = py::none(), py::arg("rho") = 1.0,
       py::arg("model") = ContactModel::HardFinger, py::arg("torsional_mu") = 0.0,
       "The 6 x (sum of contact dimensions) grasp matrix G about reference_point (ALGORITHMS.md 7).");
   m.def("wrench_rank", &wrench_rank, py::arg("wrenches"), py::arg("relative_tolerance") = 1e-9,

@@ -55,7 +55,10 @@ def test_options_objects_and_keywords_are_the_same():
     with pytest.raises(TypeError, match="unknown option 'colour'"):
         ig.GraspObjectOptions(colour=1)
     with pytest.raises(ig.InputError, match="accepted: never, when-not-closed, always"):
+        ig.WrapPolicy("sometimes")
+    with pytest.raises(TypeError):  # pybind11's implicit conversion reports a type mismatch
         options.repair.wrap = "sometimes"
+    assert str(ig.MassMethod.signed_tetrahedra) == "signed-tetrahedra"
 
 
 def test_scaling_and_repair_report(tmp_path):

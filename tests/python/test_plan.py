@@ -4,6 +4,7 @@ options, thread-count invariance, the GIL released while planning, the
 progress callback and cancellation, error mapping, zero-copy result views,
 environments, and a shared real mesh."""
 import gc
+import io
 import json
 import os
 import signal
@@ -114,7 +115,7 @@ def test_progress_callback_reports_every_chunk(box_off):
     assert calls, "progress never called"
     assert [d for d, _ in calls] == sorted(d for d, _ in calls)
     assert calls[-1][0] == result.stats.candidates == calls[-1][1]
-    with ig.TqdmProgress(disable=True) as bar:  # the documented tqdm wrapper
+    with ig.TqdmProgress(file=io.StringIO()) as bar:  # the documented tqdm wrapper
         ig.plan(box_object(box_off), progress=bar)
         assert bar.bar.n == bar.bar.total > 0
 
@@ -228,3 +229,14 @@ def test_plan_on_a_shared_mesh(shared_mesh):
     assert np.all(obj.distance_to_feature_edge(points) >= 0)
     lo, hi = obj.bounds.min, obj.bounds.max
     assert np.all(points >= lo - 1e-9) and np.all(points <= hi + 1e-9)
+
+
+def test_candidate_log_has_one_record_per_candidate(box_off):
+    result = ig.plan(box_object(box_off), budget=64, record_candidates=True, record_candidate_grasps=True)
+    log = result.candidate_log
+    assert [c.index for c in log] == list(range(result.stats.candidates))
+    accepted = [c for c in log if c.stage == "accepted"]
+    assert len(accepted) == result.stats.force_closure_grasps == len(result)
+    assert sorted(c.score for c in accepted) == sorted(result.scores)
+    assert all(c.grasp is not None for c in accepted)
+    assert ig.plan(box_object(box_off), budget=16).candidate_log == []

@@ -20,3 +20,12 @@ endforeach()
 # Same seed, same plan: threads, runs, concurrent callers (run under TSan by
 # the sanitizer build).
 inertigrasp_add_test(NAME determinism_test SOURCES determinism_test.cpp LIBS inertigrasp::planner)
+
+# Every public entry point refuses bad values with an InputError saying what
+# is accepted; a table per module.
+inertigrasp_add_test(NAME input_validation_test SOURCES input_validation_test.cpp LIBS inertigrasp::planner)
+
+# Every bad option of inspect, evaluate and plan: exit 2, one line naming it.
+add_test(NAME cli_validation_test
+         COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_validation_test.py $<TARGET_FILE:inertigrasp>)
+set_tests_properties(cli_validation_test PROPERTIES TIMEOUT 600)

@@ -38,6 +38,11 @@ TorqueScale torque_scale(TorqueScalePolicy policy, const geometry::TriangleMesh&
                          const Eigen::Vector3d& center_of_mass, const Eigen::Matrix3d& inertia_about_cm,
                          double mass) {
   if (mesh.empty()) throw InputError("torque scale: the mesh has no triangles");
+  // Non-finite inputs would only surface as "rho is not positive"; name them.
+  if (!center_of_mass.allFinite())
+    throw InputError("torque scale: the centre of mass is not finite (accepted: three finite coordinates)");
+  if (policy == TorqueScalePolicy::Gyration && (!inertia_about_cm.allFinite() || !std::isfinite(mass)))
+    throw InputError("torque scale 'gyration': the inertia and the mass must be finite");
   double rho = 0.0;
   switch (policy) {
     case TorqueScalePolicy::MaxRadius:

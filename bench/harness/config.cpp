@@ -32,7 +32,8 @@ struct Where {
 
 const std::set<std::string> kAxisKeys = {"objects",  "grippers",   "generators", "closures",          "metrics",
                                          "budgets",  "stop_after", "obstacles",  "refine",            "seeds",
-                                         "generator_options", "compare_closures", "compare_metrics", "description"};
+                                         "generator_options", "compare_closures", "compare_metrics", "compare_limits",
+                                         "description"};
 
 void refuse_unknown_keys(const json& object, const std::set<std::string>& known, const Where& where) {
   for (const auto& [key, value] : object.items()) {
@@ -258,6 +259,8 @@ json Configuration::parameters() const {
   j["generator_options"] = generator_options;
   j["compare_closures"] = compare_closures;
   j["compare_metrics"] = compare_metrics;
+  // Only when set, so that keys of configurations without limits stay as before.
+  if (!compare_limits.empty()) j["compare_limits"] = compare_limits;
   return j;
 }
 
@@ -371,6 +374,20 @@ Experiment parse_experiment(const std::string& text, const std::string& source,
           ? parse_ids(effective["compare_metrics"], root / "compare_metrics", metric_ids, true)
           : std::vector<std::string>{};
 
+  std::map<std::string, std::uint64_t> compare_limits;
+  if (effective.contains("compare_limits")) {
+    const json& limits = effective["compare_limits"];
+    const Where where = root / "compare_limits";
+    if (!limits.is_object()) where.fail("expected an object {\"<test or metric id>\": N}, got " + limits.dump());
+    for (const auto& [id, n] : limits.items()) {
+      const bool listed = std::find(compare_closures.begin(), compare_closures.end(), id) != compare_closures.end() ||
+                          std::find(compare_metrics.begin(), compare_metrics.end(), id) != compare_metrics.end();
+      if (!listed) (where / id).fail("not in compare_closures or compare_metrics");
+      compare_limits[id] = as_count(n, where / id);
+      if (compare_limits[id] == 0) (where / id).fail("expected >= 1");
+    }
+  }
+
   std::set<std::string> keys;
   for (const ObjectSpec& object : objects)
     for (const std::string& gripper : grippers)
@@ -394,6 +411,7 @@ Experiment parse_experiment(const std::string& text, const std::string& source,
                     c.generator_options = generator_options;
                     c.compare_closures = compare_closures;
                     c.compare_metrics = compare_metrics;
+                    c.compare_limits = compare_limits;
                     if (!keys.insert(c.parameters().dump()).second)
                       root.fail("two identical configurations (a value repeated in a list?): " + c.parameters().dump());
                     experiment.configurations.push_back(std::move(c));

@@ -24,6 +24,7 @@
 //     "generator_options": { "tilt_steps": 2, ... },  one set, not an axis
 //     "compare_closures": ["li-geometric", "lp-margin"] | ["all"],
 //     "compare_metrics":  ["epsilon-l1/fast", ...] | ["all"],
+//     "compare_limits":   {"hull-exact": 4},     per id: evaluate on the first N only
 //     "sizes": { "tiny": { <any key above but experiment/sizes> }, "paper": {...}, "full": {...} } }
 //
 // Every axis accepts one value or a list. Paths: ${SHARED_MESHES} and
@@ -39,7 +40,10 @@
 //   table     the support plane z = (lowest point of the object) + `height`.
 // compare_closures: every listed test is evaluated on each candidate that
 // reached the planner's closure stage; compare_metrics: every listed metric
-// on each force-closure grasp; both timed per evaluation.
+// on each force-closure grasp; both timed per evaluation. compare_limits
+// caps an expensive one (hull-exact takes about a second per grasp) at the
+// first N eligible candidates of each run, in index order, so that the
+// others still see every candidate and the agreement on those N is complete.
 //
 // Errors: a key not listed above, a value of the wrong type or range, an
 // unknown id: InputError "<config>: <key path>: <problem>". A missing mesh
@@ -51,6 +55,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -91,6 +96,7 @@ struct Configuration {
   std::optional<RefineSpec> refine;
   nlohmann::json generator_options = nlohmann::json::object();
   std::vector<std::string> compare_closures, compare_metrics;
+  std::map<std::string, std::uint64_t> compare_limits;  ///< id -> at most this many candidates per run
   /// Canonical JSON of every field above (sorted keys): the configuration's
   /// identity in the database.
   [[nodiscard]] nlohmann::json parameters() const;

@@ -16,9 +16,11 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <sstream>
+#include <string_view>
 
 namespace inertigrasp::bench {
 namespace {
@@ -73,7 +75,10 @@ planner::PlanOptions plan_options(const Configuration& c, std::uint64_t seed, in
 /// A one-line description of the configuration for progress messages.
 std::string describe(const Configuration& c) {
   std::ostringstream s;
-  s << c.object.name << " " << c.gripper << " " << c.generator << " " << c.closure << " " << c.metric
+  s << c.object.name;
+  if (c.object.decimate_to) s << "/" << *c.object.decimate_to;
+  if (c.object.subdivide > 0) s << "x4^" << c.object.subdivide;
+  s << " " << c.gripper << " " << c.generator << " " << c.closure << " " << c.metric
     << " budget=" << c.budget;
   if (c.stop_after) s << " stop=" << *c.stop_after;
   if (c.obstacle) s << " obstacle=" << c.obstacle->name;
@@ -146,6 +151,16 @@ void record_comparisons(const Configuration& c, const geometry::GraspObject& obj
   for (const std::string& id : c.compare_closures) tests.push_back(closure::find_force_closure_test(id));
   std::vector<const quality::QualityMetric*> metrics;
   for (const std::string& id : c.compare_metrics) metrics.push_back(quality::find_quality_metric(id));
+  auto limit_of = [&](std::string_view id) {
+    const auto it = c.compare_limits.find(std::string(id));
+    return it == c.compare_limits.end() ? std::numeric_limits<std::uint64_t>::max() : it->second;
+  };
+  // Ordinal of each reached candidate among the accepted ones (for the
+  // metrics' limits), fixed before the parallel loop so that the limited
+  // evaluations are the first ones in index order for any thread count.
+  std::vector<std::uint64_t> accepted_ordinal(reached.size(), 0);
+  for (std::uint64_t i = 0, n = 0; i < reached.size(); ++i)
+    if (reached[i]->stage == planner::CandidateStage::Accepted) accepted_ordinal[i] = n++;
 
   closure::ClosureOptions closure_options;
   closure_options.conventions = result.conventions;
@@ -160,6 +175,7 @@ void record_comparisons(const Configuration& c, const geometry::GraspObject& obj
       const planner::CandidateRecord& r = *reached[i];
       const auto idx = static_cast<std::int64_t>(r.index);
       for (const closure::ForceClosureTest* test : tests) {
+        if (i >= limit_of(test->id())) continue;
         const auto start = Clock::now();
         const closure::ClosureResult closed = test->test(r.grasp->contacts, closure_options);
         const double seconds = seconds_of(Clock::now() - start);
@@ -169,6 +185,7 @@ void record_comparisons(const Configuration& c, const geometry::GraspObject& obj
       }
       if (r.stage != planner::CandidateStage::Accepted) return;
       for (const quality::QualityMetric* metric : metrics) {
+        if (accepted_ordinal[i] >= limit_of(metric->id())) continue;
         const auto start = Clock::now();
         const quality::QualityResult q = metric->evaluate(r.grasp->contacts, quality_options);
         const double seconds = seconds_of(Clock::now() - start);

@@ -5,7 +5,7 @@ from the shared meshes (skipped when the folder is absent) and a missing
 file, x {inertia, surface-random} x {no refinement, cobyla} x seeds {0, 1},
 budget 40, comparing li-geometric and lp-margin on every candidate that
 reached the closure stage and epsilon-l1/fast and gws-volume on every
-force-closure grasp.
+force-closure grasp (gws-volume on the first three only, compare_limits).
 
     harness_test.py BENCH_BINARY TINY_JSON SHARED_MESHES_DIR
 """
@@ -188,7 +188,11 @@ class TinyDatabase(unittest.TestCase):
         for r in self.q("SELECT id, force_closure_grasps FROM runs"):
             values = self.q("SELECT m.idx, m.metric, m.value, m.seconds, k.score, k.stage FROM metric_values m "
                             "JOIN candidates k ON k.run_id = m.run_id AND k.idx = m.idx WHERE m.run_id = ?", r["id"])
-            self.assertEqual(len(values), 2 * r["force_closure_grasps"])
+            # compare_limits caps gws-volume at the first 3 force-closure grasps of each run.
+            self.assertEqual(len(values), r["force_closure_grasps"] + min(3, r["force_closure_grasps"]))
+            first_three = [row[0] for row in self.q(
+                "SELECT idx FROM candidates WHERE run_id = ? AND stage = 'accepted' ORDER BY idx LIMIT 3", r["id"])]
+            self.assertEqual(sorted(v["idx"] for v in values if v["metric"] == "gws-volume"), first_three)
             for v in values:
                 self.assertEqual(v["stage"], "accepted")
                 self.assertGreater(v["seconds"], 0)
@@ -296,6 +300,10 @@ class BadConfigs(unittest.TestCase):
 
     def test_unknown_generator_id(self):
         self.expect_error(self.base(generators=["inertia", "magic"]), "generators[1]", "magic", "surface-random")
+
+    def test_limit_of_an_id_not_compared(self):
+        self.expect_error(self.base(compare_closures=["lp-margin"], compare_limits={"hull-exact": 3}),
+                          "compare_limits.hull-exact")
 
     def test_unknown_closure_and_metric(self):
         self.expect_error(self.base(compare_closures=["hull-magic"]), "compare_closures[0]", "hull-magic")

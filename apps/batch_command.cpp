@@ -1,7 +1,8 @@
 // `inertigrasp batch MANIFEST --out DIR`: plans every object of a manifest
 // (batch_manifest.hpp) or of one shard of it, one HDF5 file per object
 // (hdf5_grasp_file.hpp), K objects at a time, each planned with one thread
-// by default so that the files do not depend on K. Progress goes to
+// by default so that the files do not depend on K, and each in its own
+// child process (batch_isolation.hpp; --in-process to not). Progress goes to
 // stderr, one line per object; a summary table to stdout at the end. Exit
 // status 0 when every object is planned or skipped, 1 when any failed,
 // 2 for bad options or manifest.

@@ -169,6 +169,9 @@ ObjectOutcome run_object_job(const ManifestEntry& entry, const BatchPlanSettings
   std::error_code ec;
   if (std::filesystem::exists(final_file, ec)) {
     outcome.status = ObjectOutcome::Status::Skipped;
+    // The file is authoritative: an error file beside it is stale (a process
+    // killed between the rename and its report).
+    std::filesystem::remove(error_file, ec);
     try {
       const Hdf5GraspFileSummary done = read_grasp_file_summary(final_file);
       outcome.facets = done.facets;

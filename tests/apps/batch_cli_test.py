@@ -12,6 +12,8 @@
 - an interrupted run (the process group killed after the first file)
   leaves only complete files, and the resumed run skips them and ends
   identical;
+- a planning child killed by SIGABRT (as by a crashing reader): that
+  object fails, the others complete, a rerun plans it;
 - a manifest with a truncated OFF and a missing file: both reported
   (error files, summary, exit status 1), the others complete; a rerun
   skips the good ones and retries the failed ones;
@@ -165,6 +167,46 @@ def interrupted_run(manifest, out, reference):
     compare_folders(reference, out, "interrupted + resumed")
 
 
+def children_of(pid):
+    kids = []
+    for entry in os.listdir("/proc"):
+        if entry.isdigit():
+            try:
+                with open(f"/proc/{entry}/stat") as f:
+                    fields = f.read().rsplit(")", 1)[1].split()
+            except OSError:
+                continue
+            if int(fields[1]) == pid:
+                kids.append(int(entry))
+    return kids
+
+
+def crashed_child(manifest, out, reference):
+    """SIGABRT to the planning child of one object (what a crashing mesh
+    reader does): that object fails, the batch goes on, a rerun completes it."""
+    proc = subprocess.Popen([TOOL, "batch", manifest, "--out", out, *fx.PLAN_OPTIONS],
+                            stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+    # Once the first file is complete, the next new child (--jobs 1: one at a
+    # time) has just started its object: kill that one.
+    deadline, victim, seen = time.monotonic() + 60, None, None
+    while victim is None and time.monotonic() < deadline and proc.poll() is None:
+        kids = set(children_of(proc.pid))
+        if seen is None and os.path.isdir(out) and h5_files(out):
+            seen = kids
+        elif seen is not None and kids - seen:
+            victim = min(kids - seen)
+            os.kill(victim, signal.SIGABRT)
+        time.sleep(0.002)
+    stdout, _ = proc.communicate(timeout=300)
+    check(victim is not None, "crash: found no planning child to kill")
+    check(proc.returncode == 1 and stdout.count("crashed (signal 6") == 1, f"crash: exit {proc.returncode}\n{stdout}")
+    check(len(h5_files(out)) == 9, f"crash: {len(h5_files(out))} files (expected the 9 others)")
+    r = batch(manifest, out)
+    check(r.returncode == 0 and "1 planned, 9 skipped" in r.stdout, f"crash rerun: {r.returncode}\n{r.stdout}")
+    compare_folders(reference, out, "crashed child + rerun")
+    check(not [f for f in os.listdir(out) if f.endswith(".error.txt")], "crash rerun: error files left")
+
+
 def broken_objects(folder):
     manifest = os.path.join(folder, "broken.jsonl")
     fx.write(os.path.join(folder, "meshes", "truncated.off"), "OFF\n3 1 0\n0 0 0\n")
@@ -262,6 +304,7 @@ def main():
             check_against_plan(folder, one, rows[k], names[k])
 
         interrupted_run(manifest, os.path.join(folder, "out_interrupted"), one)
+        crashed_child(manifest, os.path.join(folder, "out_crash"), one)
         broken_objects(folder)
         bad_inputs(manifest, folder)
     if failures:

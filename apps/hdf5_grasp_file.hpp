@@ -21,7 +21,8 @@
 //   /grasps/fingertip_centers N x k x 3 float64
 //   /grasps/friction        N x k float64, mu per contact
 //   /grasps/candidate       N uint64, index in the generator's sequence
-//   /object/file            string, the file as written in the manifest (no absolute path)
+//   /object/file            string, the file as written in the manifest (relative to it,
+//                           unless the manifest gave an absolute path)
 //   /object/name            string
 //   /object/scale           float64, file units to metres (longest_side included)
 //   /object/mass, density, volume  float64 (kg, kg/m^3, m^3)
@@ -32,8 +33,9 @@
 //   /object/wrapped         uint64 scalar, 1 when repair alpha-wrapped the mesh
 //   /stats                  attributes: candidates, force_closure_grasps, rejected_*
 //
-// No time stamps, host names or absolute paths: the same inputs give the same
-// bytes on any run (hdf5_file.hpp).
+// Strings (datasets and attributes) are fixed-length UTF-8 (h5py reads them as
+// bytes). No time stamps, host names or absolute paths: the same inputs give
+// the same bytes on any run (hdf5_file.hpp).
 #pragma once
 
 #include "hdf5_file.hpp"

@@ -50,23 +50,36 @@ def main():
                     agreement[i, j] = sum(x == y for x, y in both) / len(both)
                     counts[i, j] = len(both)
         fig, ax = pl.plt.subplots(figsize=(1.1 * n + 2.5, 1.0 * n + 1.5))
-        image = ax.imshow(agreement, vmin=min(0.5, np.nanmin(agreement)), vmax=1.0, cmap="viridis")
+        # The colour scale is for agreement only; the diagonal (fraction
+        # decided) is drawn in grey so it does not read as agreement.
+        off_diagonal = agreement.copy()
+        np.fill_diagonal(off_diagonal, np.nan)
+        finite = off_diagonal[np.isfinite(off_diagonal)]
+        low = min(0.9, float(finite.min())) if finite.size else 0.9
+        image = ax.imshow(np.ma.masked_invalid(off_diagonal), vmin=low, vmax=1.0, cmap="viridis")
+        ax.imshow(np.ma.masked_where(~np.eye(n, dtype=bool), np.ones((n, n))), cmap="Greys", vmin=0, vmax=4)
         for i in range(n):
             for j in range(n):
-                if np.isfinite(agreement[i, j]):
+                if not np.isfinite(agreement[i, j]):
+                    ax.text(j, i, "never both\ndecided", ha="center", va="center", fontsize=6, color="0.4")
+                elif i == j:
+                    ax.text(j, i, f"decided\n{agreement[i, j]:.3f}\n(n={counts[i, j]})", ha="center", va="center",
+                            fontsize=6.5, color="black")
+                else:
+                    shade = (agreement[i, j] - low) / (1.0 - low) if low < 1.0 else 1.0
                     ax.text(j, i, f"{agreement[i, j]:.3f}\n(n={counts[i, j]})", ha="center", va="center",
-                            fontsize=7, color="white" if agreement[i, j] < 0.85 else "black")
+                            fontsize=7, color="white" if shade < 0.6 else "black")
         ax.set_xticks(range(n))
         ax.set_yticks(range(n))
         ax.set_xticklabels(tests, rotation=35, ha="right")
         ax.set_yticklabels(tests)
         ax.set_title(f"Force-closure tests: agreement on {len(decisions)} candidates\n"
-                     "(diagonal: fraction decided)", fontsize=9)
+                     "(diagonal, grey: fraction of candidates the test decided)", fontsize=9)
         fig.colorbar(image, ax=ax, fraction=0.046)
         pl.save(fig, args.out, "closure_agreement")
 
         table = [r"\begin{tabular}{lrrrrr}", r"\toprule",
-                 r"test & evaluations & force closure & undecided & median $\mu$s & decisions/s \\", r"\midrule"]
+                 r"test & evaluations & force closure & not decided & median $\mu$s & decisions/s \\", r"\midrule"]
         for t in tests:
             values = [d[t] for d in decisions.values() if t in d]
             decided = [v for v in values if v is not None]

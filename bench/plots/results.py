@@ -270,6 +270,48 @@ def closure(conn, res):
         res.put("ClosureMinAgreementPair", f"\\texttt{{{pl.latex_escape(worst[1])}}} and "
                                            f"\\texttt{{{pl.latex_escape(worst[2])}}}")
         res.put("ClosureMinAgreementDisagreements", worst[3])
+    # Groups of tests that agree on every candidate both decided (connected
+    # components of the perfect-agreement graph), worded from the data.
+    def agree_all(a, b):
+        both = [(d[a], d[b]) for d in decisions.values() if d.get(a) is not None and d.get(b) is not None]
+        return bool(both) and all(x == y for x, y in both)
+    groups = []
+    for t in tests:
+        for g in groups:
+            if all(agree_all(t, u) for u in g):
+                g.append(t)
+                break
+        else:
+            groups.append([t])
+    tt = lambda names: ", ".join(f"\\texttt{{{pl.latex_escape(n)}}}" for n in names)  # noqa: E731
+    multi = [g for g in groups if len(g) > 1]
+    if multi:
+        res.put("ClosureGroups", "; ".join("\\{" + tt(g) + "\\}" for g in multi))
+        res.put("ClosureGroupCount", len(multi))
+    if "lp-exact" in tests and "lp-margin" in tests:
+        object_of = {(r["id"]): r["object_name"] for r in conn.execute(
+            "SELECT r.id, c.object_name FROM runs r JOIN configurations c ON c.id = r.configuration_id"
+            " WHERE c.experiment_id = ?", (exp_id,))}
+        differ = [(key, d) for key, d in decisions.items()
+                  if d.get("lp-exact") is not None and d.get("lp-margin") is not None and d["lp-exact"] != d["lp-margin"]]
+        res.put("ClosureExactFloatDisagreements", len(differ))
+        res.put("ClosureExactSaysFC", sum(1 for _, d in differ if d["lp-exact"] == 1))
+        per_object = defaultdict(int)
+        for (run_id, _), _ in differ:
+            per_object[object_of.get(run_id, "?")] += 1
+        res.put("ClosureExactFloatObjects", ", ".join(f"{pl.latex_escape(o)} ({n})" for o, n in
+                                                      sorted(per_object.items(), key=lambda kv: -kv[1])) or "none")
+    if "li-geometric" in tests:
+        for ref in ("lp-exact", "lp-margin"):
+            both = [(d["li-geometric"], d[ref]) for d in decisions.values()
+                    if d.get("li-geometric") is not None and d.get(ref) is not None]
+            if both:
+                differ = sum(x != y for x, y in both)
+                key = "Exact" if ref == "lp-exact" else "Float"
+                res.put(f"ClosureLiVs{key}", (f"agrees with \\texttt{{{ref}}} on all {len(both)} candidates both decided"
+                                            if differ == 0 else
+                                            f"disagrees with \\texttt{{{ref}}} on {differ} of the {len(both)} candidates "
+                                            "both decided"))
     rates = {t: count[t] / seconds[t] for t in tests if seconds[t] > 0}
     if rates:
         fastest = max(rates, key=rates.get)

@@ -10,7 +10,6 @@
 #include <inertigrasp/geometry/grasp_object.hpp>
 #include <inertigrasp/quality/object_context.hpp>
 #include <inertigrasp/quality/quality_metric.hpp>
-#include <inertigrasp/wrench/contact.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -87,11 +86,6 @@ ContactsInput read_contacts(const EvaluateArgs& args) {
     input.contacts.push_back(contact);
   }
   if (j.contains("center_of_mass")) input.center_of_mass = read_vector(j["center_of_mass"], "center_of_mass", file);
-  // The metrics and tests would report such contacts as degenerate input; in
-  // a file they are a mistake in the file, so say so and stop.
-  if (const auto problem = wrench::contacts_problem(input.contacts))
-    throw InputError(file + ": " + *problem +
-                     " (accepted: finite positions, finite non-zero normals, finite mu >= 0, torsional_mu >= 0)");
   if (input.center_of_mass && !input.center_of_mass->allFinite())
     throw InputError(file + ": center_of_mass is not finite (accepted: three finite numbers)");
   return input;

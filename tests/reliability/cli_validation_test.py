@@ -199,18 +199,31 @@ with tempfile.TemporaryDirectory() as tmp:
     c = good_contacts["contacts"]
     contact_cases = {
         "NaN position": (None, '{"contacts": [{"position": [NaN, 0, 0], "normal": [1, 0, 0]}]}'),
-        "zero normal": ({"contacts": [dict(c[0], normal=[0, 0, 0])] + c[1:]}, None),
-        "negative mu": ({"contacts": [dict(c[0], mu=-0.5)] + c[1:]}, None),
         "unknown model": ({"contacts": [dict(c[0], model="sticky")] + c[1:]}, None),
         "position of two numbers": ({"contacts": [dict(c[0], position=[1, 2])] + c[1:]}, None),
         "no contacts key": ({"points": []}, None),
         "not JSON": (None, "{contacts: oops"),
-        "negative torsional mu": ({"contacts": [dict(c[0], model="soft", torsional_mu=-1)] + c[1:]}, None),
         "NaN centre of mass": (None, json.dumps(good_contacts)[:-1] + ', "center_of_mass": [0, NaN, 0]}'),
     }
     for i, (name, (data, raw)) in enumerate(contact_cases.items()):
         path = contacts_file(f"bad_contacts_{i}.json", data, raw)
         expect_refused(f"evaluate contacts: {name}", ["evaluate", path], [os.path.basename(path)])
+
+    # Unusable contact VALUES (zero normal, negative mu) are not bad options:
+    # evaluate scores grasps from any planner and reports them per metric and
+    # test as degenerate input (README; tests/apps/evaluate_cli_test.py).
+    for name, contact in [("zero normal", dict(c[0], normal=[0, 0, 0])), ("negative mu", dict(c[0], mu=-0.5)),
+                          ("negative torsional mu", dict(c[0], model="soft", torsional_mu=-1))]:
+        path = contacts_file("degenerate.json", {"contacts": [contact] + c[1:]})
+        r = run("evaluate", path, "--closure", "lp-margin", "--metric", "epsilon-l1/fast")
+        try:
+            j = json.loads(r.stdout) if r.returncode == 0 else None
+        except json.JSONDecodeError:
+            j = None
+        if j is None or j["closure"]["lp-margin"]["status"] != "degenerate-input" or \
+                j["metrics"]["epsilon-l1/fast"]["value"] is not None:
+            failures.append(f"evaluate {name}: expected exit 0 with degenerate-input statuses, got exit "
+                            f"{r.returncode}: {r.stdout[:300]!r} {r.stderr[:300]!r}")
 
 if failures:
     print("\n".join(failures))

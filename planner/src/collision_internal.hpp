@@ -30,8 +30,18 @@ struct FclMesh;
 // most `excess` (relative) out of a capsule, and an adaptive subdivision of
 // a box down to cells whose half-diagonal is `excess` times the box's
 // smallest half-extent: a cell near the surface that small counts as a hit.
-[[nodiscard]] bool embree_intersects(const geometry::RayScene& scene, const Sphere& sphere);
-[[nodiscard]] bool embree_intersects(const geometry::RayScene& scene, const Capsule& capsule, double excess);
-[[nodiscard]] bool embree_intersects(const geometry::RayScene& scene, const OrientedBox& box, double excess);
+// `bounds` is the mesh's bounding box: a part (or cover sphere) that cannot
+// reach it is free without a BVH query, which gives the same answers (no
+// triangle lies outside the box) for a fraction of the cost, since most
+// parts of a rejected or accepted grasp are well clear of the object.
+[[nodiscard]] bool embree_intersects(const geometry::RayScene& scene, const geometry::Box3& bounds,
+                                     const Sphere& sphere);
+[[nodiscard]] bool embree_intersects(const geometry::RayScene& scene, const geometry::Box3& bounds,
+                                     const Capsule& capsule, double excess);
+[[nodiscard]] bool embree_intersects(const geometry::RayScene& scene, const geometry::Box3& bounds,
+                                     const OrientedBox& box, double excess);
+
+/// Squared distance from p to the axis-aligned box (0 inside).
+[[nodiscard]] double squared_distance(const geometry::Box3& bounds, const Eigen::Vector3d& p);
 
 }  // namespace inertigrasp::planner::detail

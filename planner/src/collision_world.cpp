@@ -74,18 +74,25 @@ struct Target {
   const detail::FclMesh* fcl;
   const geometry::RayScene* rays;
   bool closed;
+  const geometry::Box3* bounds;  ///< the mesh's bounding box
 };
 
 bool intersects(const Target& t, const Sphere& s, CollisionBackend backend, double) {
-  return backend == CollisionBackend::Fcl ? detail::fcl_intersects(*t.fcl, s) : detail::embree_intersects(*t.rays, s);
+  return backend == CollisionBackend::Fcl ? detail::fcl_intersects(*t.fcl, s)
+                                          : detail::embree_intersects(*t.rays, *t.bounds, s);
 }
 bool intersects(const Target& t, const Capsule& c, CollisionBackend backend, double excess) {
-  return backend == CollisionBackend::EmbreeSpheres ? detail::embree_intersects(*t.rays, c, excess)
+  return backend == CollisionBackend::EmbreeSpheres ? detail::embree_intersects(*t.rays, *t.bounds, c, excess)
                                                     : detail::fcl_intersects(*t.fcl, c);
 }
 bool intersects(const Target& t, const OrientedBox& b, CollisionBackend backend, double excess) {
-  return backend == CollisionBackend::EmbreeSpheres ? detail::embree_intersects(*t.rays, b, excess)
+  return backend == CollisionBackend::EmbreeSpheres ? detail::embree_intersects(*t.rays, *t.bounds, b, excess)
                                                     : detail::fcl_intersects(*t.fcl, b);
+}
+
+// Inside a closed mesh? Never outside its bounding box (no parity rays then).
+bool contains(const Target& t, const Eigen::Vector3d& p) {
+  return detail::squared_distance(*t.bounds, p) == 0.0 && t.rays->contains(p);
 }
 
 void check_options(const GripperBody& body, const CollisionOptions& options) {
@@ -134,14 +141,16 @@ struct CollisionWorld::Impl {
   std::vector<std::shared_ptr<const detail::FclMesh>> obstacle_fcl;
   std::vector<std::unique_ptr<geometry::RayScene>> obstacle_rays;
   std::vector<bool> obstacle_closed;
+  geometry::Box3 object_bounds;
+  std::vector<geometry::Box3> obstacle_bounds;
 
   [[nodiscard]] Target object_target(CollisionBackend backend) const {
     if (backend != CollisionBackend::EmbreeSpheres)
       std::call_once(object_fcl_once, [this] { object_fcl = detail::make_fcl_mesh(object->mesh()); });
-    return {object_fcl.get(), &object->rays(), true};
+    return {object_fcl.get(), &object->rays(), true, &object_bounds};
   }
   [[nodiscard]] Target obstacle_target(std::size_t i) const {
-    return {obstacle_fcl[i].get(), obstacle_rays[i].get(), obstacle_closed[i]};
+    return {obstacle_fcl[i].get(), obstacle_rays[i].get(), obstacle_closed[i], &obstacle_bounds[i]};
   }
 };
 
@@ -150,10 +159,12 @@ CollisionWorld::CollisionWorld(std::shared_ptr<const geometry::GraspObject> obje
   if (!object) throw InputError("CollisionWorld: the object is null");
   validate(environment);
   impl_->object = std::move(object);
+  impl_->object_bounds = geometry::bounding_box(impl_->object->mesh());
   for (const auto& obstacle : environment.obstacles) {
     geometry::TriangleMesh mesh = mesh_in_object_frame(obstacle);
     impl_->obstacle_fcl.push_back(detail::make_fcl_mesh(mesh));
     impl_->obstacle_closed.push_back(is_closed(mesh));
+    impl_->obstacle_bounds.push_back(geometry::bounding_box(mesh));
     impl_->obstacle_rays.push_back(std::make_unique<geometry::RayScene>(std::move(mesh)));
   }
   impl_->environment = std::move(environment);
@@ -201,13 +212,19 @@ CollisionResult CollisionWorld::check(const GripperBody& body, const CollisionOp
   const std::vector<bool> joined = options.detect_enclosed ? links_joined_to_palm(body) : std::vector<bool>{};
 
   // Against one mesh; `shrink` is subtracted from the fingertip radii.
+  // The links first: they are what rejects most grasps and cheap to test
+  // (each cover sphere clear of the mesh's bounding box costs no query);
+  // then the fingertips (a generator's fingertip touches the surface and
+  // rarely collides, but its tangent sphere is a costly query), then the
+  // palm (its subdivision is the costliest). In first-hit mode the order
+  // decides only which part is reported.
   const auto against = [&](const Target& target, CollisionTarget kind, int obstacle, double shrink) {
+    for (std::size_t i = 0; i < body.links.size(); ++i)
+      if (intersects(target, body.links[i], backend, excess) && add(link(i), kind, obstacle)) return true;
     for (std::size_t i = 0; i < body.fingertips.size(); ++i) {
       const Sphere s{body.fingertips[i].center, body.fingertips[i].radius - shrink};
       if (intersects(target, s, backend, excess) && add(tip(i), kind, obstacle)) return true;
     }
-    for (std::size_t i = 0; i < body.links.size(); ++i)
-      if (intersects(target, body.links[i], backend, excess) && add(link(i), kind, obstacle)) return true;
     if (intersects(target, body.palm, backend, excess) && add(palm, kind, obstacle)) return true;
     if (options.detect_enclosed && target.closed) {
       // A connected piece of the body that crosses no triangle is wholly
@@ -217,9 +234,8 @@ CollisionResult CollisionWorld::check(const GripperBody& body, const CollisionOp
       // so the common case (every link joined) tests only the palm centre.
       const Eigen::Vector3d palm_center = body.palm.X_OB.translation();
       for (std::size_t i = 0; i < body.fingertips.size(); ++i)
-        if (!joined[i] && target.rays->contains(body.fingertips[i].center) && add(tip(i), kind, obstacle))
-          return true;
-      if (target.rays->contains(palm_center) && add(palm, kind, obstacle)) return true;
+        if (!joined[i] && contains(target, body.fingertips[i].center) && add(tip(i), kind, obstacle)) return true;
+      if (contains(target, palm_center) && add(palm, kind, obstacle)) return true;
     }
     return false;
   };

@@ -352,6 +352,28 @@ def metrics(conn, res):
                 x, y = np.array(both).T
                 if np.ptp(x) > 0 and np.ptp(y) > 0:
                     pairs.append((stats.spearmanr(x, y).statistic, a, b))
+    # Implementations of one metric (epsilon-l1/fast, /qhull, /exact) agree by
+    # construction: the strongest and weakest pairs are taken between families.
+    family = lambda m: m.split("/")[0]  # noqa: E731
+    impl_pairs = [p for p in pairs if family(p[1]) == family(p[2])]
+    if impl_pairs:
+        res.put("MetricImplMinRho", min(p[0] for p in impl_pairs), 4)
+    pairs = [p for p in pairs if family(p[1]) != family(p[2])]
+    # Clusters of metric families that rank alike (rho_s >= 0.9).
+    fams = sorted({family(m) for m in names})
+    linked = {f: {f} for f in fams}
+    for r, a, b in pairs:
+        if r >= 0.9:
+            merged = linked[family(a)] | linked[family(b)]
+            for f in merged:
+                linked[f] = merged
+    clusters = sorted({tuple(sorted(c)) for c in linked.values() if len(c) > 1})
+    res.put("MetricClusters", "; ".join("\\{" + ", ".join(f"\\texttt{{{pl.latex_escape(f)}}}" for f in c) + "\\}"
+                                        for c in clusters) if clusters else "none")
+    res.put("MetricClusterCount", len(clusters))
+    for r, a, b in pairs:
+        if {family(a), family(b)} == {"epsilon-l1", "cm-distance"} and (a == "epsilon-l1/fast" or b == "epsilon-l1/fast"):
+            res.put("MetricEpsCmRho", r, 2)
     if pairs:
         hi, lo = max(pairs), min(pairs)
         tt = lambda s: f"\\texttt{{{pl.latex_escape(s)}}}"  # noqa: E731

@@ -138,11 +138,25 @@ class RecordClass {
   std::vector<std::string> fields_;
 };
 
+/// `value` as a T, or TypeError "<what>: <Type> expected, got <its type>"
+/// (pybind11's own cast error would surface as RuntimeError).
+template <class T>
+void check_argument_type(const py::handle& value, const char* what) {
+  if (!py::isinstance<T>(value))
+    throw py::type_error(std::string(what) + ": " + py::str(py::type::of<T>().attr("__name__")).cast<std::string>() +
+                         " expected, got " + py::str(py::type::of(value).attr("__name__")).cast<std::string>());
+}
+template <class T>
+T cast_argument(const py::handle& value, const char* what) {
+  check_argument_type<T>(value, what);
+  return value.cast<T>();
+}
+
 /// `options` (an instance of T, or None for the defaults), copied, with
 /// keyword arguments applied on top as apply_options does.
 template <class T>
 T options_from(const py::object& options, const py::dict& kwargs, const char* what) {
-  T value = options.is_none() ? T{} : options.cast<T>();
+  T value = options.is_none() ? T{} : cast_argument<T>(options, "options");
   if (!kwargs.empty()) {
     py::object view = py::cast(&value, py::return_value_policy::reference);
     apply_options(view, kwargs, what);

@@ -31,6 +31,7 @@ py::object plain_value(const py::handle& value) {
     for (const auto& item : value) items.append(plain_value(item));
     return items;
   }
+  if (py::isinstance<py::array>(value)) return value.attr("tolist")();
   // Enums (pybind11's have __members__) as their library names.
   if (py::hasattr(py::type::of(value), "__members__") && !py::isinstance<py::int_>(value)) return py::str(value);
   return py::reinterpret_borrow<py::object>(value);

@@ -22,6 +22,8 @@ wrench::WrenchConventions conventions_from(const py::object& object, int edges, 
   c.cone.edges = edges;
   if (!approximation.is_none()) c.cone.approximation = approximation.cast<ConeApproximation>();
   validate(c.cone);
+  if (!object.is_none() && !py::isinstance<geometry::GraspObject>(object))
+    check_argument_type<geometry::GraspObject>(object, "object");
   const geometry::GraspObject* grasp_object = object.is_none() ? nullptr : &object.cast<const geometry::GraspObject&>();
   if (grasp_object) c.reference_point = grasp_object->mass().center_of_mass;
   if (!reference_point.is_none()) c.reference_point = reference_point.cast<Eigen::Vector3d>();

@@ -116,3 +116,24 @@ def test_principal_frame_of_a_diagonal_tensor():
     np.testing.assert_allclose(frame.moments, [1.0, 2.0, 3.0])
     assert frame.distinct_moments == 3
     np.testing.assert_allclose(np.abs(frame.axes), [[0, 0, 1], [1, 0, 0], [0, 1, 0]], atol=1e-12)
+
+
+def test_same_object_as_the_cli_inspect_command(cli, shared_mesh):
+    import json
+    import subprocess
+
+    path = shared_mesh("bunny_decimated.off")
+    out = subprocess.run([cli, "inspect", str(path), "--json", "--density", "1000"], capture_output=True, text=True,
+                         timeout=300, check=True)
+    expected = json.loads(out.stdout)
+    obj = ig.GraspObject.load(str(path), mass={"density": 1000.0})
+    m = obj.mass
+    assert (obj.mesh.num_vertices, obj.mesh.num_triangles) == (expected["vertices"], expected["triangles"])
+    assert m.volume == expected["volume"] and m.mass == expected["mass"]
+    np.testing.assert_array_equal(m.center_of_mass, expected["center_of_mass"])
+    np.testing.assert_array_equal(m.inertia, expected["inertia"])
+    np.testing.assert_array_equal(m.principal.moments, expected["principal_moments"])
+    np.testing.assert_array_equal(m.principal.axes, expected["principal_axes"])
+    report = obj.repair_report.to_dict()
+    for key, value in expected["repair"].items():
+        assert report[key] == value, key

@@ -240,3 +240,41 @@ def test_candidate_log_has_one_record_per_candidate(box_off):
     assert sorted(c.score for c in accepted) == sorted(result.scores)
     assert all(c.grasp is not None for c in accepted)
     assert ig.plan(box_object(box_off), budget=16).candidate_log == []
+
+
+def test_one_planner_serves_two_python_threads_at_once(box_off):
+    planner = ig.Planner(box_object(box_off), "three-finger")
+    results = [None, None]
+
+    def run(i):
+        results[i] = planner.plan(generator="borst-random", budget=400, generation={"seed": 5}, threads=1)
+
+    threads = [threading.Thread(target=run, args=(i,)) for i in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert len(results[0]) > 0
+    np.testing.assert_array_equal(results[0].poses, results[1].poses)
+    np.testing.assert_array_equal(results[0].contacts, results[1].contacts)
+    check_arrays(results[0], 3)
+
+
+def test_obstacle_from_a_file_matches_the_cli(cli, box_off, tmp_path):
+    from conftest import write_off
+
+    v, f = box_arrays(size=(0.01, 0.3, 0.3), center=(0, 0, 0))
+    wall_file = write_off(tmp_path / "wall.off", v, f)
+    x = BOX_CENTER[0] + 0.06
+    X_OB = np.eye(4)
+    X_OB[:3, 3] = [x, BOX_CENTER[1], BOX_CENTER[2]]
+    wall = ig.Obstacle.from_file(str(wall_file), X_OB=X_OB)
+    np.testing.assert_array_equal(wall.X_OB, X_OB)
+    result = ig.plan(box_object(box_off), environment=ig.Environment(obstacles=[wall]), max_grasps=10)
+    out = tmp_path / "plan.json"
+    subprocess.run([cli, "plan", str(box_off), "--obstacle", str(wall_file), "--obstacle-pose",
+                    f"{x!r},{BOX_CENTER[1]!r},{BOX_CENTER[2]!r}", "--json", str(out), "--quiet"],
+                   check=True, timeout=300)
+    expected = json.loads(out.read_text())
+    assert result.stats.rejected_collision == expected["stats"]["rejected"]["collision"]
+    assert [int(c) for c in result.candidates] == [g["candidate"] for g in expected["grasps"]]

@@ -25,8 +25,10 @@ if(INERTIGRASP_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "INERTIGRASP_FUZZ needs clang (libFuzzer): configure with CXX=clang++-14 CC=clang-14")
   endif()
-  if(INERTIGRASP_SANITIZE)
-    message(FATAL_ERROR "INERTIGRASP_FUZZ already builds with ASan+UBSan: leave INERTIGRASP_SANITIZE empty")
+  # The fuzz build is an ASan+UBSan build too (so scripts/test --sanitize
+  # address can run the whole suite in it: INERTIGRASP_BUILD_DIR=build-fuzz).
+  if(INERTIGRASP_SANITIZE AND NOT INERTIGRASP_SANITIZE STREQUAL "address")
+    message(FATAL_ERROR "INERTIGRASP_FUZZ builds with ASan+UBSan: INERTIGRASP_SANITIZE='${INERTIGRASP_SANITIZE}' cannot be added")
   endif()
   # fuzzer-no-link: coverage instrumentation in every object; only the fuzz
   # executables link libFuzzer itself (tests/fuzz/CMakeLists.txt).

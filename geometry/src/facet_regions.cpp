@@ -91,7 +91,8 @@ FacetRegions find_facet_regions(const TriangleMesh& mesh, const MeshEdges& edges
     if (a == b) continue;
     const std::size_t n = edges.face_count(e);
     const std::uint32_t* ef = edges.faces.data() + edges.face_start[e];
-    auto add = [&](std::uint32_t r0, std::uint32_t r1) {
+    // a and b captured by copy: clang 14 cannot capture structured bindings.
+    auto add = [&, a = a, b = b](std::uint32_t r0, std::uint32_t r1) {
       out.borders.push_back(RegionBorder{{a, b}, {mesh.vertices[a], mesh.vertices[b]}, {r0, r1}});
     };
     if (n == 2) {

@@ -66,7 +66,7 @@ double OffsetSurface::excess(const Eigen::Vector3d& x) const { return scene_->cl
 // A tangent approach converges too (Newton halves the distance to the
 // tangent point per step); a path ending with f > 0 is NoTouch.
 template <class Curve>
-Touch OffsetSurface::march(const Curve& curve, double speed, double length) const {
+Touch OffsetSurface::march(const Curve& curve, double speed, double length, std::optional<std::uint32_t> hint) const {
   struct Probe {
     double f;
     double slope;  // df/du, from grad dist = (x - p) / |x - p|
@@ -76,7 +76,6 @@ Touch OffsetSurface::march(const Curve& curve, double speed, double length) cons
   // nullopt: farther than the rest of the path can reach. Each query is
   // seeded with the previous probe's triangle (a nearby point's answer, so
   // a tight first search sphere); the answer does not depend on the seed.
-  std::optional<std::uint32_t> hint;
   auto probe = [&](double u) -> std::optional<Probe> {
     const Eigen::Vector3d x = curve.point(u);
     const double reach = radius_ + speed * (length - u) + 2.0 * tolerance_;
@@ -139,7 +138,8 @@ Touch OffsetSurface::march(const Curve& curve, double speed, double length) cons
   return Touch{TouchStatus::NotConverged, u, at->x, at->closest};
 }
 
-Touch OffsetSurface::first_touch_on_segment(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const {
+Touch OffsetSurface::first_touch_on_segment(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+                                            std::optional<std::uint32_t> hint) const {
   const double length = (to - from).norm();
   if (!std::isfinite(length)) throw InputError("first_touch_on_segment: non-finite end point");
   if (length == 0.0) {
@@ -150,15 +150,18 @@ Touch OffsetSurface::first_touch_on_segment(const Eigen::Vector3d& from, const E
     else if (f < 0.0) touch.status = TouchStatus::StartsInside;
     return touch;
   }
-  return march(Segment{from, (to - from) / length}, 1.0, length);
+  if (hint && *hint >= scene_->mesh().triangles.size()) hint.reset();
+  return march(Segment{from, (to - from) / length}, 1.0, length, hint);
 }
 
 Touch OffsetSurface::first_touch_on_arc(const Eigen::Vector3d& center, const Eigen::Vector3d& u,
-                                        const Eigen::Vector3d& v, double radius, double max_angle) const {
+                                        const Eigen::Vector3d& v, double radius, double max_angle,
+                                        std::optional<std::uint32_t> hint) const {
   if (!center.allFinite() || !u.allFinite() || !v.allFinite() || !std::isfinite(radius) || radius <= 0.0 ||
       !std::isfinite(max_angle) || max_angle < 0.0)
     throw InputError("first_touch_on_arc: needs a finite centre and axes, radius > 0 and max_angle >= 0");
-  return march(Arc{center, u, v, radius}, radius, max_angle);
+  if (hint && *hint >= scene_->mesh().triangles.size()) hint.reset();
+  return march(Arc{center, u, v, radius}, radius, max_angle, hint);
 }
 
 std::vector<Eigen::Vector3d> offset_facet_circle_points(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
@@ -238,11 +241,55 @@ struct Closing {
   std::string_view failure;
 };
 
+// The object's principal box (GenerationSetup::axis_extent about the CM)
+// grown by R_f and a rounding margin: every point within R_f of the
+// surface lies inside it.
+struct ReachBox {
+  Eigen::Vector3d center;
+  Eigen::Matrix3d axes;  // columns
+  Eigen::Vector3d lo, hi;
+
+  ReachBox(const GenerationSetup& setup, double fingertip_radius) {
+    const geometry::MassProperties& mass = setup.object().mass();
+    center = mass.center_of_mass;
+    axes = mass.principal.axes;
+    const double margin = fingertip_radius + 1e-9 * setup.scale();
+    for (int k = 0; k < 3; ++k) {
+      const auto [a, b] = setup.axis_extent(k);
+      lo[k] = a - margin;
+      hi[k] = b + margin;
+    }
+  }
+
+  // The first s in [0, length] where from + s dir (dir unit) is in the box,
+  // or nullopt when the segment misses it (slab method).
+  [[nodiscard]] std::optional<double> entry(const Eigen::Vector3d& from, const Eigen::Vector3d& dir,
+                                            double length) const {
+    double enter = 0.0, leave = length;
+    for (int k = 0; k < 3; ++k) {
+      const double q = (from - center).dot(axes.col(k)), speed = dir.dot(axes.col(k));
+      if (speed == 0.0) {
+        if (q < lo[k] || q > hi[k]) return std::nullopt;
+        continue;
+      }
+      double s0 = (lo[k] - q) / speed, s1 = (hi[k] - q) / speed;
+      if (s0 > s1) std::swap(s0, s1);
+      enter = std::max(enter, s0);
+      leave = std::min(leave, s1);
+    }
+    if (!(enter <= leave)) return std::nullopt;
+    return enter;
+  }
+};
+
 // A fingertip closing from outside: it starts at `towards + travel * dir`
 // and moves to `towards`, stopping at its first touch. The start must be
 // outside the object: the first surface met walking back must be an entry.
+// With `reach`, the march starts where the path enters it (it cannot touch
+// before: far probes are the costliest queries), the parameter still
+// counted from the start.
 Closing close_from_outside(const OffsetSurface& offset, const Eigen::Vector3d& towards, const Eigen::Vector3d& dir,
-                           double travel) {
+                           double travel, const ReachBox* reach = nullptr) {
   const Eigen::Vector3d start = towards + travel * dir;
   // Up to R_f past the target: a target on the surface itself (P1 when a
   // first fingertip is pushed out) must still be seen, rounding or not.
@@ -252,7 +299,14 @@ Closing close_from_outside(const OffsetSurface& offset, const Eigen::Vector3d& t
   // object) or both inside (the object is wider than the reach).
   if (!hit) return {{}, offset.scene().contains(start) ? failure::opening_too_large : failure::closing_ray_missed};
   if (hit->normal.dot(-dir) > 0.0) return {{}, failure::opening_too_large};  // the start is inside
-  Closing closing{offset.first_touch_on_segment(start, towards), {}};
+  double skipped = 0.0;
+  if (reach) {
+    const std::optional<double> entry = reach->entry(start, -dir, travel);
+    if (!entry) return {{}, failure::closing_ray_missed};  // never within R_f of the object: no touch
+    skipped = *entry;
+  }
+  Closing closing{offset.first_touch_on_segment(start - skipped * dir, towards, hit->triangle), {}};
+  closing.touch.parameter += skipped;
   switch (closing.touch.status) {
     case TouchStatus::Touch: break;
     case TouchStatus::StartsInside: closing.failure = failure::opening_too_large; break;
@@ -293,6 +347,7 @@ class Placer {
         gripper_(setup.gripper()),
         scene_(setup.object().rays()),
         offset_(scene_, gripper_.fingertip_radius, setup.options().touch_tolerance),
+        reach_(setup, gripper_.fingertip_radius),
         origin_(origin) {}
 
   Candidate two_finger_three_contact(const PlacementFrame& frame) const {
@@ -306,7 +361,7 @@ class Placer {
     const auto& [p1c, c1] = *first;
     // Step 3: the second fingertip swings about P1' in the plane through P1'
     // normal to Z, from beyond P1 (psi = 0) over the +Y side (eq. 4).
-    const Touch second = offset_.first_touch_on_arc(p1c, X, Y, R, std::numbers::pi);
+    const Touch second = offset_.first_touch_on_arc(p1c, X, Y, R, std::numbers::pi, c1.triangle);
     if (second.status != TouchStatus::Touch) return fail(arc_failure(second.status));
     Eigen::Vector3d p2c = second.center;
     geometry::ClosestPoint c2 = second.closest;
@@ -316,7 +371,7 @@ class Placer {
     const Eigen::Vector3d Xg = Yg.cross(Z).normalized();
     // Step 5: the thumb closes along X_G towards mid(P1', P2').
     const Eigen::Vector3d mid = 0.5 * (p1c + p2c);
-    const Closing thumb = close_from_outside(offset_, mid, Xg, gripper_.max_opening);
+    const Closing thumb = close_from_outside(offset_, mid, Xg, gripper_.max_opening, &reach_);
     if (!thumb.failure.empty()) return fail(thumb.failure);
     const double opening = gripper_.max_opening - thumb.touch.parameter;
     if (opening < gripper_.min_opening) return fail(failure::opening_too_small);
@@ -333,7 +388,7 @@ class Placer {
     if (!first) return fail(failure::penetrates);
     const auto& [p1c, c1] = *first;
     const Eigen::Vector3d Xg = -X;
-    const Closing jaw = close_from_outside(offset_, p1c, Xg, gripper_.max_opening);
+    const Closing jaw = close_from_outside(offset_, p1c, Xg, gripper_.max_opening, &reach_);
     if (!jaw.failure.empty()) return fail(jaw.failure);
     const double opening = gripper_.max_opening - jaw.touch.parameter;
     if (opening < gripper_.min_opening) return fail(failure::opening_too_small);
@@ -347,7 +402,7 @@ class Placer {
     for (int i = 0; i < 3; ++i) {
       const double angle = 2.0 * std::numbers::pi * i / 3.0;
       const Eigen::Vector3d dir = std::cos(angle) * X + std::sin(angle) * Y;
-      const Closing finger = close_from_outside(offset_, frame.origin, dir, reach);
+      const Closing finger = close_from_outside(offset_, frame.origin, dir, reach, &reach_);
       if (!finger.failure.empty()) return fail(finger.failure);
       tips.emplace_back(finger.touch.center, finger.touch.closest);
     }
@@ -434,6 +489,7 @@ class Placer {
   const GripperDescription& gripper_;
   const geometry::RayScene& scene_;
   OffsetSurface offset_;
+  ReachBox reach_;
   const GraspOrigin& origin_;
 };
 

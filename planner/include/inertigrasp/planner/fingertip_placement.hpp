@@ -68,6 +68,7 @@
 
 #include <Eigen/Core>
 
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -103,16 +104,21 @@ class OffsetSurface {
   [[nodiscard]] double excess(const Eigen::Vector3d& x) const;
 
   /// Moves a centre from `from` to `to` and returns its first touch.
-  [[nodiscard]] Touch first_touch_on_segment(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const;
+  /// `hint`: a triangle likely near the path's start (seeds the first
+  /// closest-point query; the answer does not depend on it).
+  [[nodiscard]] Touch first_touch_on_segment(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+                                             std::optional<std::uint32_t> hint = std::nullopt) const;
 
   /// Moves a centre along c(psi) = center + radius (cos psi u + sin psi v),
   /// psi from 0 to max_angle (u, v orthonormal), and returns its first touch.
+  /// `hint` as for first_touch_on_segment.
   [[nodiscard]] Touch first_touch_on_arc(const Eigen::Vector3d& center, const Eigen::Vector3d& u,
-                                         const Eigen::Vector3d& v, double radius, double max_angle) const;
+                                         const Eigen::Vector3d& v, double radius, double max_angle,
+                                         std::optional<std::uint32_t> hint = std::nullopt) const;
 
  private:
   template <class Curve>
-  Touch march(const Curve& curve, double speed, double length) const;
+  Touch march(const Curve& curve, double speed, double length, std::optional<std::uint32_t> hint) const;
 
   const geometry::RayScene* scene_;
   double radius_;

@@ -202,6 +202,15 @@ def generators(conn, res):
     wins_best = sum(1 for obj, d in per_object.items() if "inertia" in d and len(d) > 1
                     and all(d["inertia"][1] > d[g][1] for g in others if g in d))
     compared = sum(1 for d in per_object.values() if "inertia" in d and len(d) > 1)
+    none_found = sorted(obj for obj, d in per_object.items() if "inertia" in d and math.isinf(d["inertia"][0]))
+    res.put("GenInertiaNoneObjects", ", ".join(pl.latex_escape(o) for o in none_found) if none_found else "none")
+    res.put("GenInertiaNoneCount", len(none_found))
+    rescued = [o for o in none_found if all(not math.isinf(per_object[o][g][0]) for g in others if g in per_object[o])]
+    res.put("GenInertiaNoneRescued", f"the random generators found one on {len(rescued)} of them" if none_found else "")
+    immediate = sorted({r["object_name"] for r in runs
+                        if r["generator"] == "inertia" and r["first_force_closure_candidate"] == 0})
+    res.put("GenInertiaImmediateObjects", ", ".join(pl.latex_escape(o) for o in immediate) if immediate else "none")
+    res.put("GenInertiaImmediateCount", len(immediate))
     res.put("GenInertiaFewestFirstObjects", wins_first)
     res.put("GenInertiaBestQualityObjects", wins_best)
     res.put("GenComparedObjects", compared)
@@ -217,12 +226,11 @@ def generators(conn, res):
                     f"{pl.fmt(summary[g]['first']) if summary[g]['first'] is not None else 'none found'} ({name(g)})"
                     for g in others) + "."]
     if i["first"] is not None and first_others and all(i["first"] < f for f in first_others):
-        sentence.append("On this measure the paper's claim holds: inertia-guided candidates reach force closure "
-                        "sooner")
+        sentence.append("On this measure inertia guidance helps: it reaches force closure sooner")
     elif i["first"] is not None and first_others and all(i["first"] <= f for f in first_others):
         sentence.append("On this measure the inertia generator is at least as fast as the baselines")
     else:
-        sentence.append("On this measure the paper's claim is not confirmed")
+        sentence.append("On this measure inertia guidance gives no consistent advantage")
     sentence[-1] += f" (fewest candidates on {wins_first} of {compared} objects)."
     best_others = {g: summary[g]["best"] for g in others}
     top_other = max(best_others, key=best_others.get)
@@ -236,6 +244,36 @@ def generators(conn, res):
     sentence.append(f"After the full budget the inertia generator's mean best quality, {pl.fmt(i['best'])}, is "
                     f"{verdict} the best baseline's ({name(top_other)}, {pl.fmt(best_others[top_other])}); it gives "
                     f"the highest best quality on {wins_best} of {compared} objects.")
+    # Per object, at a small and at the full budget: is the inertia
+    # generator's mean best quality above (below) the 95% bootstrap interval
+    # of every baseline's mean over seeds?
+    budget_full = max(r["budget"] for r in runs)
+    for b, key in ((10, "Ten"), (budget_full, "Full")):
+        above = below = compared_b = 0
+        for obj in objects:
+            curves = defaultdict(list)
+            for r in runs:
+                if r["object_name"] == obj:
+                    curves[r["generator"]].append(
+                        budget_curves.curve([b], scores.get(r["id"], []), r["candidates"], False)[0])
+            if "inertia" not in curves or not any(g in curves for g in others):
+                continue
+            compared_b += 1
+            q = float(np.mean(curves["inertia"]))
+            cis = [pl.bootstrap_mean_ci(curves[g]) for g in others if g in curves]
+            above += all(q > hi for _, _, hi in cis)
+            below += all(q < lo for _, lo, _ in cis)
+        res.put(f"GenInertiaAbove{key}", above)
+        res.put(f"GenInertiaBelow{key}", below)
+    ten_others = {g: summary[g]["at10"] for g in others}
+    top_ten = max(ten_others, key=ten_others.get)
+    ratio_ten = i["at10"] / ten_others[top_ten] if ten_others[top_ten] > 0 else math.inf
+    sentence.append(f"With only 10 candidates, its mean best quality is {pl.fmt(i['at10'])} against "
+                    + ", ".join(f"{pl.fmt(ten_others[g])} ({name(g)})" for g in others)
+                    + (f", {pl.fmt(ratio_ten, 2)} times the best baseline's" if ratio_ten > 1 else
+                       f", below the best baseline's")
+                    + "; this is the paper's claim that few candidates suffice for a good grasp, and on it "
+                    + ("the inertia generator leads." if ratio_ten > 1.05 else "the inertia generator does not lead."))
     res.put("GenFinding", " ".join(sentence))
 
 

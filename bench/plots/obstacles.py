@@ -43,7 +43,7 @@ def main():
         if len(labels) < 2:
             print("obstacles: only one obstacle setting in the experiment; nothing to compare against",
                   file=sys.stderr)
-        panels = [("force_closure_grasps", "force-closure grasps per run", True),
+        panels = [("force_closure_grasps", "force-closure grasps per run", False),
                   ("best_quality", "best quality", False),
                   ("first", "candidates to the first FC grasp", True)]
         fig, axes = pl.plt.subplots(len(generators), len(panels), figsize=(4.3 * len(panels), 3.1 * len(generators)),

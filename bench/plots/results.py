@@ -448,7 +448,14 @@ def scaling(conn, res):
     t = [float(np.mean(by_f[f])) for f in facets]
     res.put("ScalingMinMicrosPerCandidate", 1e6 * t[0])
     res.put("ScalingMaxMicrosPerCandidate", 1e6 * t[-1])
-    res.put("ScalingCandidateSlope", scaling_mod.slope(facets, t), 2)
+    slope_c = scaling_mod.slope(facets, t)
+    res.put("ScalingCandidateSlope", slope_c, 2)
+    if slope_c is not None:
+        res.put("ScalingCandidateVerdict", "nearly independent of the facet count" if slope_c < 0.15 else
+                "sublinear in the facet count, but not constant" if slope_c < 0.85 else "about linear in the facet count"
+                if slope_c < 1.15 else "superlinear in the facet count")
+    res.put("ScalingCandidateRatio", t[-1] / t[0] if t[0] > 0 else None, 2)
+    res.put("ScalingFacetRatio", facets[-1] / facets[0], 2)
     if pre:
         f = sorted(pre)
         res.put("ScalingPreprocSlope", scaling_mod.slope(f, [pre[x] for x in f]), 2)

@@ -2,6 +2,7 @@
 #include "plan_output.hpp"
 
 #include <inertigrasp/planner/gripper_body.hpp>
+#include <inertigrasp/wrench/friction_cone.hpp>
 
 #include <Eigen/Geometry>
 
@@ -38,14 +39,29 @@ nlohmann::json environment_json(const planner::Environment& env) {
           {"table_height", env.table_height ? nlohmann::json(*env.table_height) : nlohmann::json()}};
 }
 
-nlohmann::json grasp_json(const planner::PlannedGrasp& planned, const planner::GripperDescription& gripper) {
+/// The linearised friction cone's edge forces (friction_cone.hpp: unit
+/// normal component, pointing into the object, first edge along
+/// normalize(z x n)) as the planner's metrics used them, so that viewers draw
+/// those and not a cone of their own phase; [] for a contact the wrench code
+/// refuses (never the case for a ranked grasp).
+nlohmann::json cone_edges_json(const wrench::Contact& contact, const wrench::ConeOptions& cone) {
+  nlohmann::json edges = nlohmann::json::array();
+  if (wrench::contact_problem(contact)) return edges;
+  const Eigen::Matrix3Xd f = wrench::friction_cone_edges(contact, cone);
+  for (Eigen::Index j = 0; j < f.cols(); ++j) edges.push_back(to_json(Eigen::Vector3d(f.col(j))));
+  return edges;
+}
+
+nlohmann::json grasp_json(const planner::PlannedGrasp& planned, const planner::GripperDescription& gripper,
+                          const wrench::ConeOptions& cone) {
   const planner::Grasp& g = planned.grasp;
   nlohmann::json contacts = nlohmann::json::array();
   for (std::size_t i = 0; i < g.contacts.size(); ++i)
     contacts.push_back({{"position", to_json(g.contacts[i].position)},
                         {"normal", to_json(g.contacts[i].normal)},
                         {"fingertip_center", to_json(g.fingertip_centers[i])},
-                        {"mu", g.contacts[i].mu}});
+                        {"mu", g.contacts[i].mu},
+                        {"cone_edges", cone_edges_json(g.contacts[i], cone)}});
   const Eigen::Quaterniond q(g.X_OG.linear());
   nlohmann::json refinement;  // null unless refined
   if (const auto& r = planned.refinement)
@@ -88,7 +104,7 @@ nlohmann::json plan_to_json(const planner::Planner& planner, const planner::Plan
   const geometry::GraspObject& object = planner.object();
   const auto& s = result.stats;
   nlohmann::json grasps = nlohmann::json::array();
-  for (const auto& g : result.grasps) grasps.push_back(grasp_json(g, planner.gripper()));
+  for (const auto& g : result.grasps) grasps.push_back(grasp_json(g, planner.gripper(), result.conventions.cone));
   nlohmann::json failures = nlohmann::json::object();
   for (const auto& [reason, count] : s.generation_failure_reasons) failures[reason] = count;
   return {

@@ -68,6 +68,47 @@ function apply(X, p) {
 
 const near = (a, b, tol) => a.length === b.length && a.every((x, i) => Math.abs(x - b[i]) <= tol);
 
+/// The wrench module's pinned friction cone edges, written again from
+/// ALGORITHMS.md section 4 (independent of the viewer's friction_cone.js):
+/// f_j = n + mu (cos th_j t1 + sin th_j t2), th_j = 2 pi j / m, n the unit
+/// inward normal, t1 = normalize(z x n) (x x n when n is parallel to z),
+/// t2 = n x t1; inscribed.
+function expectedConeEdges(normal, mu, m) {
+  const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+  const unit = (a) => a.map((x) => x / Math.hypot(...a));
+  const n = unit(normal);
+  let t1 = cross([0, 0, 1], n);
+  if (Math.hypot(...t1) < 1e-9) t1 = cross([1, 0, 0], n);
+  t1 = unit(t1);
+  const t2 = cross(n, t1);
+  return Array.from({ length: m }, (_, j) =>
+    n.map((x, k) => x + mu * (Math.cos((2 * Math.PI * j) / m) * t1[k] + Math.sin((2 * Math.PI * j) / m) * t2[k])));
+}
+
+/// Checks the cone the page drew for contact k of grasp g: apex on the
+/// contact, the edge forces the expected ones, and rim point j on the line
+/// through the contact along -f_j (outside the object), at atan(mu) from the
+/// outward normal.
+async function checkDrawnCone(page, what, k, c, expectedEdges, source) {
+  const cone = await page.evaluate((i) => window.inertigraspViewer.cone(i), k);
+  check(cone && near(cone.apex, c.position, 1e-6), `${what} cone ${k}: apex ${cone && cone.apex} is not the contact`);
+  if (!cone) return;
+  check(cone.source === source, `${what} cone ${k}: edges from ${cone.source} (expected ${source})`);
+  check(cone.rim.length === expectedEdges.length && cone.edges.length === expectedEdges.length &&
+        cone.edges.every((f, j) => near(f, expectedEdges[j], 1e-9)),
+        `${what} cone ${k}: drew edges ${JSON.stringify(cone.edges)}, expected ${JSON.stringify(expectedEdges)}`);
+  const n = Math.hypot(...c.normal);
+  for (const [j, r] of cone.rim.entries()) {
+    const d = r.map((x, i) => x - cone.apex[i]);
+    const f = expectedEdges[j] || [0, 0, 0];
+    const along = -d.reduce((acc, x, i) => acc + x * f[i], 0) / (Math.hypot(...d) * Math.hypot(...f));
+    check(along > 1 - 1e-9, `${what} cone ${k}: rim point ${j} is not along -f_${j} (cosine ${along})`);
+    const cosine = -d.reduce((acc, x, i) => acc + x * c.normal[i], 0) / (Math.hypot(...d) * n);
+    check(Math.abs(Math.acos(Math.min(1, cosine)) - Math.atan(c.mu)) < 1e-4,
+          `${what} cone ${k}: rim point at ${Math.acos(cosine)} rad from the outward normal, atan(mu) = ${Math.atan(c.mu)}`);
+  }
+}
+
 /// The scene JSON a page inlines, with its mesh buffers decoded.
 function pageScene(html) {
   const m = html.match(/<script type="application\/json" id="inertigrasp-scene">([\s\S]*?)<\/script>/);
@@ -91,10 +132,27 @@ function boundingSize(positions) {
   return hi.map((h, k) => h - lo[k]);
 }
 
+/// The 8 corners of the axis-aligned bounding box of x,y,z positions.
+function boxCornersOf(positions) {
+  const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < positions.length; ++i) {
+    lo[i % 3] = Math.min(lo[i % 3], positions[i]);
+    hi[i % 3] = Math.max(hi[i % 3], positions[i]);
+  }
+  return Array.from({ length: 8 }, (_, i) => [i & 1 ? hi[0] : lo[0], i & 2 ? hi[1] : lo[1], i & 4 ? hi[2] : lo[2]]);
+}
+
+/// The height of the object's bounding box in the view, as a fraction of the
+/// view's height (NDC spans 2).
+async function objectViewHeight(page, positions) {
+  const q = await page.evaluate((p) => window.inertigraspViewer.project(p), boxCornersOf(positions));
+  return (Math.max(...q.map((v) => v[1])) - Math.min(...q.map((v) => v[1]))) / 2;
+}
+
 /// Pixel statistics of a decoded screenshot inside a rectangle.
 function regionStats(png, x0, y0, x1, y1) {
   const colours = new Set();
-  let blue = 0, total = 0;
+  let blue = 0, brown = 0, total = 0;
   [x0, y0, x1, y1] = [x0, y0, x1, y1].map(Math.round);
   for (let y = Math.max(0, y0); y < Math.min(png.height, y1); ++y)
     for (let x = Math.max(0, x0); x < Math.min(png.width, x1); ++x) {
@@ -103,9 +161,13 @@ function regionStats(png, x0, y0, x1, y1) {
       colours.add((r << 16) | (g << 8) | b);
       // The object's colour 0x3d7fd6 under any lighting: blue well above red.
       if (b > r + 60 && b > g + 20) ++blue;
+      // The obstacles' 0xa0784f under any lighting: b/r about 0.5 and g/r
+      // about 0.75 (the cones' yellow has b/r < 0.1, the table and the
+      // gripper are greys, the contacts red with g ~ b).
+      if (r > 40 && g / r > 0.6 && g / r < 0.88 && b / r > 0.3 && b / r < 0.65) ++brown;
       ++total;
     }
-  return { colours: colours.size, blueFraction: blue / Math.max(total, 1) };
+  return { colours: colours.size, blueFraction: blue / Math.max(total, 1), brownPixels: brown };
 }
 
 function differingPixels(a, b) {
@@ -168,7 +230,15 @@ async function main() {
             `${g.contacts[k].fingertip_center}`);
     check(near(body.links[0].a, body.fingertips[0].center, 1e-12), `grasp ${i}: link 0 rises from fingertip 0`);
     check(body.palm.half_extents.every((h) => h > 0), `grasp ${i}: palm half extents > 0`);
+    // The cone edges the planner used, against the pinned convention.
+    for (const [k, c] of g.contacts.entries()) {
+      const expected = expectedConeEdges(c.normal, c.mu, plan.conventions.edges);
+      check(Array.isArray(c.cone_edges) && c.cone_edges.length === expected.length &&
+            c.cone_edges.every((f, j) => near(f, expected[j], 1e-12)),
+            `grasp ${i} contact ${k}: cone_edges ${JSON.stringify(c.cone_edges)}, expected ${JSON.stringify(expected)}`);
+    }
   }
+  check(plan.conventions.cone === 'inscribed', `conventions.cone ${plan.conventions.cone}`);
 
   // `view` of the JSON writes the same scene.
   const viewHtml = path.join(tmp, 'view.html');
@@ -262,19 +332,21 @@ async function main() {
                       ...best.contacts.flatMap((_, k) => [`fingertip ${k}`, `link ${k}`, `contact ${k}`,
                                                           `friction cone ${k}`])];
     check(expected.every((n) => names.includes(n)), `drawn parts ${names} lack some of ${expected}`);
-    for (const [k, c] of best.contacts.entries()) {
-      const cone = await page.evaluate((i) => window.inertigraspViewer.cone(i), k);
-      check(cone && near(cone.apex, c.position, 1e-6), `cone ${k}: apex ${cone && cone.apex} is not the contact`);
-      if (!cone) continue;
-      check(cone.rim.length === plan.conventions.edges, `cone ${k}: ${cone.rim.length} edges`);
-      const n = Math.hypot(...c.normal);
-      for (const r of cone.rim) {
-        const d = r.map((x, i) => x - cone.apex[i]);
-        const cosine = -d.reduce((acc, x, i) => acc + x * c.normal[i], 0) / (Math.hypot(...d) * n);
-        check(Math.abs(Math.acos(Math.min(1, cosine)) - Math.atan(c.mu)) < 1e-4,
-              `cone ${k}: rim point at ${Math.acos(cosine)} rad from the outward normal, atan(mu) = ${Math.atan(c.mu)}`);
-      }
-    }
+    for (const [k, c] of best.contacts.entries()) await checkDrawnCone(page, 'best grasp', k, c, c.cone_edges, 'plan');
+
+    // The first view frames the object, the gripper and the obstacle: their
+    // points project inside the view, and the obstacle's colour is seen.
+    const scene0 = scenes.view || scenes.plan;
+    const framedPoints = [...boxCornersOf(scene0.objectPositions), ...best.gripper_body.fingertips.map((t) =>
+      apply(best.X_OG, t.center)), apply(best.X_OG, apply(best.gripper_body.palm.X_GB, [0, 0, 0]))];
+    const ndc = await page.evaluate((p) => window.inertigraspViewer.project(p), framedPoints);
+    check(ndc.length === framedPoints.length && ndc.every((q) => Math.abs(q[0]) <= 1 && Math.abs(q[1]) <= 1 && q[2] < 1),
+          `object or gripper points outside the first view: ${JSON.stringify(ndc)}`);
+    console.log(`view: ${whole.brownPixels} obstacle-coloured pixels`);
+    check(whole.brownPixels > 2000, `the obstacle's colour covers only ${whole.brownPixels} pixels of the first view`);
+    const objectHeight = await objectViewHeight(page, scene0.objectPositions);
+    console.log(`view: the object spans ${objectHeight.toFixed(3)} of the view's height`);
+    check(objectHeight > 0.15, `the object spans only ${objectHeight} of the view's height`);
     check(near(matrixBefore, plan.grasps[rows[0]].X_OG.flat(), 1e-6), 'the gripper starts at the best X_OG');
 
     await page.click('#grasp-list tbody tr:nth-child(2)');
@@ -301,7 +373,89 @@ async function main() {
       check(third.selected === rows[2] && near(third.matrix, plan.grasps[rows[2]].X_OG.flat(), 1e-6),
             `ArrowDown selects the third row (got grasp ${third.selected}, expected ${rows[2]})`);
     }
+
+    // "Show all grasps": a ghost gripper at every other grasp's X_OG, the
+    // selected one still drawn at its own; off again removes them.
+    const ghostState = () => page.evaluate(() => ({
+      on: window.inertigraspViewer.ghosts,
+      checked: document.getElementById('show-all').checked,
+      selected: window.inertigraspViewer.selected,
+      matrix: window.inertigraspViewer.gripperMatrix(),
+      ghosts: window.inertigraspViewer.ghostMatrices(),
+      names: window.inertigraspViewer.partNames().filter((n) => n.startsWith('ghost')),
+    }));
+    const checkGhosts = (what, s, on) => {
+      check(s.on === on && s.checked === on, `${what}: ghosts ${s.on}, checkbox ${s.checked} (expected ${on})`);
+      const want = on ? plan.grasps.map((_, i) => i).filter((i) => i !== s.selected) : [];
+      const got = Object.keys(s.ghosts).map(Number).sort((a, b) => a - b);
+      check(JSON.stringify(got) === JSON.stringify(want), `${what}: ghosts of grasps ${got} (expected ${want})`);
+      for (const i of got)
+        check(near(s.ghosts[i], plan.grasps[i].X_OG.flat(), 1e-6), `${what}: ghost ${i} is not at its X_OG`);
+      check(want.every((i) => s.names.includes(`ghost ${i}`)) && (on || s.names.length === 0),
+            `${what}: ghost parts drawn ${s.names}`);
+      check(near(s.matrix, plan.grasps[s.selected].X_OG.flat(), 1e-6), `${what}: the selected gripper left its X_OG`);
+    };
+    const noGhosts = await ghostState();
+    checkGhosts('before the toggle', noGhosts, false);
+    const plain = decodePng(await page.screenshot());
+    await page.click('#show-all');
+    const ghostsOn = await ghostState();
+    checkGhosts('all grasps shown', ghostsOn, true);
+    const ghostShot = decodePng(await page.screenshot({ path: path.join(outputDir, 'viewer_ghosts.png') }));
+    const ghostChange = differingPixels(plain, ghostShot);
+    console.log(`showing all grasps changed ${ghostChange} pixels`);
+    check(ghostChange > 500, `showing all grasps changed only ${ghostChange} pixels`);
+    await page.click('#grasp-list tbody tr:nth-child(1)');
+    const reselected = await ghostState();
+    check(reselected.selected === rows[0], `with ghosts on, the click selected ${reselected.selected}`);
+    checkGhosts('all grasps shown, first row selected', reselected, true);
+    await page.click('#show-all');
+    checkGhosts('toggled off', await ghostState(), false);
     await page.close();
+
+    // A plan JSON without cone_edges (hand-written, or an older tool): the
+    // page draws the pinned convention itself; one normal along -z takes
+    // its fallback first edge t1 = normalize(x x n) = +y: f_0 = n + mu y.
+    const bare = JSON.parse(JSON.stringify(plan));
+    for (const g of bare.grasps) for (const c of g.contacts) delete c.cone_edges;
+    const bareBest = bare.grasps[rows[0]];
+    bareBest.contacts[0].normal = [0, 0, -1];
+    const bareHtml = path.join(tmp, 'bare.html');
+    const bareRun = run('view', write('bare.json', JSON.stringify(bare)), '--html', bareHtml);
+    check(bareRun.code === 0, `view of a plan without cone_edges: exit ${bareRun.code} ${bareRun.stderr}`);
+    if (bareRun.code === 0) {
+      const opened = await openPage(context, bareHtml);
+      for (const [k, c] of bareBest.contacts.entries()) {
+        const expected = expectedConeEdges(c.normal, c.mu, plan.conventions.edges);
+        if (k === 0)
+          check(near(expected[0], [0, c.mu, -1], 1e-12), `the test's own convention: f_0 ${expected[0]} for n = -z`);
+        await checkDrawnCone(opened.page, 'without cone_edges', k, c, expected, 'convention');
+      }
+      await opened.page.close();
+    }
+
+    // A huge obstacle (a 20 x 20 m slab under the table) must not shrink the
+    // object to a dot: it is clipped from the framing.
+    const slab = write('slab.off', boxOff(20, 20, 0.1));
+    const huge = JSON.parse(JSON.stringify(plan));
+    huge.environment.obstacles = [{ file: slab, X_OB: [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, -0.2], [0, 0, 0, 1]] }];
+    const hugeHtml = path.join(tmp, 'huge.html');
+    const hugeRun = run('view', write('huge.json', JSON.stringify(huge)), '--html', hugeHtml);
+    check(hugeRun.code === 0, `view with a huge obstacle: exit ${hugeRun.code} ${hugeRun.stderr}`);
+    if (hugeRun.code === 0 && scenes.view) {
+      const opened = await openPage(context, hugeHtml);
+      const shot = decodePng(await opened.page.screenshot({ path: path.join(outputDir, 'viewer_huge_obstacle.png') }));
+      const c = regionStats(shot, canvas.x + canvas.w / 3, canvas.y + canvas.h / 3,
+                            canvas.x + (2 * canvas.w) / 3, canvas.y + (2 * canvas.h) / 3);
+      const height = await objectViewHeight(opened.page, scenes.view.objectPositions);
+      console.log(`huge obstacle: object blue in ${c.blueFraction.toFixed(3)} of the centre, ` +
+                  `object spans ${height.toFixed(3)} of the view's height, ${c.brownPixels} obstacle pixels there`);
+      check(c.blueFraction > 0.1 && height > 0.15,
+            `huge obstacle: the object's blue covers ${c.blueFraction} of the centre, the object ${height} of the height`);
+      check(regionStats(shot, canvas.x, canvas.y, canvas.x + canvas.w, canvas.y + canvas.h).brownPixels > 2000,
+            'huge obstacle: its colour is not seen');
+      await opened.page.close();
+    }
 
     // A plan without grasps: the object alone, read from a file whose name
     // would end or confuse the inlined <script> if the JSON were not escaped.

@@ -8,16 +8,24 @@
 //   -1), select(index), gripperMatrix() (X_OG of the drawn gripper, 16
 //   numbers row-major, null without grasps), frames (frames drawn),
 //   partNames() (names of every named scene node) and cone(k) (apex and rim
-//   points, object frame, of contact k's drawn friction cone).
+//   points, object frame, of contact k's drawn friction cone, and the edge
+//   forces it drew with their source: 'plan' = contacts[].cone_edges),
+//   ghosts (the "show all grasps" option is on), setGhosts(on),
+//   ghostMatrices() ({plan.grasps index: X_OG row-major} of the ghost
+//   grippers drawn) and project(points) (object-frame points to the
+//   camera's normalised device coordinates, inside the view when x and y
+//   are in [-1, 1]).
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 
 import { graspsByQuality, readScene } from './scene_data.js';
+import { boundedCorners, clipBox, framingDistance } from './camera_framing.js';
 import { COLORS, contactsGroup, disposeGroup, gripperGroup, inertiaFrame, matrixFromRows, tablePlane, triangleMesh }
   from './scene_objects.js';
 
 const state = { ready: false, error: null, graspCount: 0, order: [], selected: -1, frames: 0,
-                select: () => {}, gripperMatrix: () => null, partNames: () => [], cone: () => null };
+                select: () => {}, gripperMatrix: () => null, partNames: () => [], cone: () => null,
+                ghosts: false, setGhosts: () => {}, ghostMatrices: () => ({}), project: () => [] };
 window.inertigraspViewer = state;
 
 function fail(message) {
@@ -109,21 +117,25 @@ function main() {
   scene.add(objectMesh);
   const sphere = objectMesh.geometry.boundingSphere;
   const radius = Math.max(sphere.radius, 1e-6);
+  objectMesh.geometry.computeBoundingBox();
+  const objectBox = objectMesh.geometry.boundingBox.clone();
+  const obstacleBoxes = [];
   for (const [i, o] of obstacles.entries()) {
     const mesh = triangleMesh(o.positions, o.indices, COLORS.obstacle, `obstacle ${i} ${o.name}`);
     mesh.matrixAutoUpdate = false;
     mesh.matrix.copy(matrixFromRows(o.X_OB));
+    mesh.updateMatrixWorld(true);
+    obstacleBoxes.push(new THREE.Box3().setFromObject(mesh));
     scene.add(mesh);
   }
   if (plan.object.center_of_mass && plan.object.principal_axes)
     scene.add(inertiaFrame(plan.object.center_of_mass, plan.object.principal_axes, radius * 0.7, radius * 0.02));
   const tableHeight = plan.environment ? plan.environment.table_height : null;
-  if (typeof tableHeight === 'number')
-    scene.add(tablePlane(tableHeight, sphere.center.x, sphere.center.y, 8 * radius));
 
   // Camera: z_O up (the table's normal), looking at the object's bounding
-  // sphere from the front-right, far enough for the gripper around it.
-  const camera = new THREE.PerspectiveCamera(35, 1, radius * 0.01, radius * 200);
+  // sphere from the front-right; placed once the best gripper is drawn.
+  const FOV = 35;
+  const camera = new THREE.PerspectiveCamera(FOV, 1, radius * 0.01, radius * 200);
   camera.up.set(0, 0, 1);
   const viewDirection = new THREE.Vector3(1.0, -1.4, 0.9).normalize();
   camera.position.copy(sphere.center).addScaledVector(viewDirection, radius * 5.5);
@@ -133,7 +145,8 @@ function main() {
 
   const coneHeight = radius * 0.35;
   const markerRadius = radius * 0.035;
-  let gripper = null, contacts = null;
+  let gripper = null, contacts = null, ghosts = null;
+  const ghostToggle = document.getElementById('show-all');
 
   const resize = () => {
     const w = Math.max(container.clientWidth, 1), h = Math.max(container.clientHeight, 1);
@@ -176,14 +189,53 @@ function main() {
       }
     gripper = gripperGroup(g.gripper_body);
     gripper.matrix.copy(matrixFromRows(g.X_OG));
-    contacts = contactsGroup(g.contacts, plan.conventions.edges, coneHeight, markerRadius);
+    contacts = contactsGroup(g.contacts, plan.conventions, coneHeight, markerRadius);
     scene.add(gripper, contacts);
     if (state.selected >= 0 && rows[state.selected]) rows[state.selected].classList.remove('selected');
     rows[index].classList.add('selected');
     state.selected = index;
     showDetails(plan, index);
+    drawGhosts();
     render();
   };
+
+  // "Show all grasps": every other grasp's gripper as a faint ghost, the
+  // selected one drawn as usual.
+  function drawGhosts() {
+    if (ghosts) {
+      scene.remove(ghosts);
+      disposeGroup(ghosts);
+      ghosts = null;
+    }
+    if (!state.ghosts) return;
+    ghosts = new THREE.Group();
+    ghosts.name = 'ghost grippers';
+    for (const [i, g] of plan.grasps.entries()) {
+      if (i === state.selected || !g.gripper_body) continue;
+      const ghost = gripperGroup(g.gripper_body, true);
+      ghost.name = `ghost ${i}`;
+      ghost.matrix.copy(matrixFromRows(g.X_OG));
+      ghosts.add(ghost);
+    }
+    scene.add(ghosts);
+  }
+  state.setGhosts = (on) => {
+    state.ghosts = Boolean(on);
+    if (ghostToggle) ghostToggle.checked = state.ghosts;
+    drawGhosts();
+    render();
+  };
+  if (ghostToggle) ghostToggle.addEventListener('change', () => state.setGhosts(ghostToggle.checked));
+  state.ghostMatrices = () => {
+    const out = {};
+    if (ghosts)
+      for (const ghost of ghosts.children) {
+        const e = ghost.matrix.elements;
+        out[Number(ghost.name.split(' ')[1])] = [0, 1, 2, 3].flatMap((r) => [e[r], e[r + 4], e[r + 8], e[r + 12]]);
+      }
+    return out;
+  };
+  state.project = (points) => points.map((p) => new THREE.Vector3(p[0], p[1], p[2]).project(camera).toArray());
   state.gripperMatrix = () => {
     if (!gripper) return null;
     // Matrix4.elements is column-major; report row-major like X_OG.
@@ -206,28 +258,62 @@ function main() {
   resize();
   if (order.length) state.select(order[0]);
   else showDetails(plan, -1);
+  // What the first picture frames: the object, the best grasp's gripper,
+  // the obstacles and the table under them, each clipped to a ball of
+  // radius REACH about the object so that a far or huge obstacle cannot
+  // shrink the object to a dot (it keeps at least a quarter of the view).
+  const REACH = 4 * radius;
+  const framed = objectBox.clone();
+  const boxes = [objectBox];
   if (gripper) {
-    // Back off until the best grasp's gripper fits too (its palm often
-    // reaches well beyond the object); the view stays centred on the object.
     gripper.updateMatrixWorld(true);
-    const reach = new THREE.Box3().setFromObject(gripper).union(objectMesh.geometry.boundingBox || new THREE.Box3()
-      .setFromBufferAttribute(objectMesh.geometry.getAttribute('position')));
-    let farthest = 0;
-    for (const x of [reach.min.x, reach.max.x])
-      for (const y of [reach.min.y, reach.max.y])
-        for (const z of [reach.min.z, reach.max.z])
-          farthest = Math.max(farthest, sphere.center.distanceTo(new THREE.Vector3(x, y, z)));
-    const distance = Math.max(radius * 5.5, farthest * 3.0);
-    camera.position.copy(sphere.center).addScaledVector(viewDirection, distance);
-    camera.far = Math.max(camera.far, distance * 10);
-    camera.updateProjectionMatrix();
-    controls.update();
+    boxes.push(clipBox(new THREE.Box3().setFromObject(gripper), sphere.center, REACH));
   }
+  for (const box of obstacleBoxes) boxes.push(clipBox(box, sphere.center, REACH));
+  for (const box of boxes) framed.union(box);
+  if (typeof tableHeight === 'number') {
+    // The table is unbounded: draw it under the framed things, a little wider.
+    const margin = 0.5 * radius;
+    const under = clipBox(new THREE.Box3(new THREE.Vector3(framed.min.x - margin, framed.min.y - margin, tableHeight),
+                                         new THREE.Vector3(framed.max.x + margin, framed.max.y + margin, tableHeight)),
+                          sphere.center, REACH + margin);
+    if (!under.isEmpty()) {
+      scene.add(tablePlane(tableHeight, under.min.x, under.max.x, under.min.y, under.max.y));
+      boxes.push(under);
+    }
+  }
+  // The view turns about a point at most 0.75 radius from the object's
+  // centre towards the framed box's, so the object stays near the middle;
+  // of the four mirror images of the default direction (from the front
+  // right, front left, back right, back left, all from above) the one that
+  // frames everything from closest wins (it tends to put far obstacles
+  // behind the object rather than in front of it).
+  const target = framed.getCenter(new THREE.Vector3()).sub(sphere.center).clampLength(0, 0.75 * radius)
+    .add(sphere.center);
+  const corners = boxes.flatMap((box) => boundedCorners(box, sphere.center, REACH));
+  state.framing = [];
+  let best = null;
+  for (const [sx, sy] of [[1, 1], [-1, 1], [1, -1], [-1, -1]]) {
+    const direction = new THREE.Vector3(sx * viewDirection.x, sy * viewDirection.y, viewDirection.z);
+    const distance = framingDistance({ target, direction, up: camera.up, fovDegrees: FOV, aspect: camera.aspect,
+                                       points: corners, margin: 0.08, minDistance: 2.5 * radius });
+    if (!best || distance < 0.98 * best.distance) best = { direction, distance };
+    state.framing.push({ direction: direction.toArray(), distance });
+  }
+  camera.position.copy(target).addScaledVector(best.direction, best.distance);
+  camera.far = Math.max(camera.far, best.distance * 10);
+  camera.updateProjectionMatrix();
+  controls.target.copy(target);
+  controls.update();
   document.getElementById('message').textContent =
-    order.length ? 'drag to orbit, wheel to zoom; click a grasp in the list (or ↑/↓)' : 'the plan has no grasps: the object alone';
+    order.length ? 'drag to orbit, wheel to zoom; click a grasp in the list (or ↑/↓); g: all grasps' : 'the plan has no grasps: the object alone';
   controls.addEventListener('change', render);
   // Up/down arrows step through the list.
   window.addEventListener('keydown', (event) => {
+    if (event.key === 'g' && !event.ctrlKey && !event.metaKey && !event.altKey) {
+      state.setGhosts(!state.ghosts);
+      return;
+    }
     if (event.key !== 'ArrowDown' && event.key !== 'ArrowUp') return;
     const rank = order.indexOf(state.selected);
     const next = rank + (event.key === 'ArrowDown' ? 1 : -1);

@@ -2,14 +2,17 @@
 // the gripper's collision body at a grasp (planner/gripper_body.hpp:
 // fingertip spheres, link capsules, the palm box, given in the gripper frame
 // G and placed by X_OG) and, per contact, a marker and its linearised
-// friction cone (half-angle atan(mu), m edges: the plan's conventions).
+// friction cone (the planner's edges, contacts[].cone_edges).
 import * as THREE from 'three';
+
+import { pinnedConeEdges } from './friction_cone.js';
 
 export const COLORS = {
   object: 0x3d7fd6,     // blue: the test looks for it in the picture's centre
   obstacle: 0xa0784f,
   table: 0xc8c8c0,
   gripper: 0x8c9299,
+  ghost: 0x7f8fa6,
   contact: 0xd62828,
   cone: 0xf2b705,
   background: 0xf4f4f2,
@@ -36,13 +39,14 @@ export function triangleMesh(positions, indices, color, name) {
   return mesh;
 }
 
-/// The table z_O = height as a square of side `size` around (cx, cy).
-export function tablePlane(height, cx, cy, size) {
-  const geometry = new THREE.PlaneGeometry(size, size);
+/// The table z_O = height as the rectangle [x0, x1] x [y0, y1] (the planner's
+/// table is unbounded; the viewer draws the part under the framed scene).
+export function tablePlane(height, x0, x1, y0, y1) {
+  const geometry = new THREE.PlaneGeometry(x1 - x0, y1 - y0);
   const material = new THREE.MeshStandardMaterial({ color: COLORS.table, roughness: 1.0, transparent: true,
                                                    opacity: 0.6, side: THREE.DoubleSide });
   const plane = new THREE.Mesh(geometry, material);
-  plane.position.set(cx, cy, height);
+  plane.position.set((x0 + x1) / 2, (y0 + y1) / 2, height);
   plane.name = 'table';
   return plane;
 }
@@ -52,17 +56,19 @@ function vec(a) {
 }
 
 /// The gripper body of one grasp, as a group in G; the caller sets its
-/// matrix to X_OG.
-export function gripperGroup(bodyG) {
+/// matrix to X_OG. A ghost (`ghost` true) is faint and its parts are unnamed: the "show all
+/// grasps" option draws one per unselected grasp.
+export function gripperGroup(bodyG, ghost = false) {
   const group = new THREE.Group();
   group.name = 'gripper';
   group.matrixAutoUpdate = false;
-  const material = new THREE.MeshStandardMaterial({ color: COLORS.gripper, roughness: 0.5, metalness: 0.2,
-                                                   transparent: true, opacity: 0.55, depthWrite: false });
+  const material = new THREE.MeshStandardMaterial({ color: ghost ? COLORS.ghost : COLORS.gripper, roughness: 0.5,
+                                                   metalness: 0.2, transparent: true, opacity: ghost ? 0.16 : 0.55,
+                                                   depthWrite: false });
   for (const [i, tip] of bodyG.fingertips.entries()) {
     const sphere = new THREE.Mesh(new THREE.SphereGeometry(tip.radius, 32, 16), material);
     sphere.position.copy(vec(tip.center));
-    sphere.name = `fingertip ${i}`;
+    if (!ghost) sphere.name = `fingertip ${i}`;
     group.add(sphere);
   }
   for (const [i, link] of bodyG.links.entries()) {
@@ -73,30 +79,34 @@ export function gripperGroup(bodyG) {
     capsule.position.copy(a.clone().add(b).multiplyScalar(0.5));
     if (length > 0)
       capsule.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), b.clone().sub(a).normalize());
-    capsule.name = `link ${i}`;
+    if (!ghost) capsule.name = `link ${i}`;
     group.add(capsule);
   }
   const h = bodyG.palm.half_extents;
   const palm = new THREE.Mesh(new THREE.BoxGeometry(2 * h[0], 2 * h[1], 2 * h[2]), material);
   palm.matrixAutoUpdate = false;
   palm.matrix.copy(matrixFromRows(bodyG.palm.X_GB));
-  palm.name = 'palm';
+  if (!ghost) palm.name = 'palm';
   group.add(palm);
   return group;
 }
 
-/// Contact markers and friction cones of one grasp, in O. The cone is drawn
-/// outside the object, apex at the contact, axis along the outward normal:
-/// the lines through the contact along which the finger may push (force
-/// directions inside the cone about the inward normal). Its m edges are at an
-/// arbitrary phase about the normal.
-export function contactsGroup(contacts, edges, coneHeight, markerRadius) {
+/// Contact markers and friction cones of one grasp, in O. Each cone is the
+/// planner's own linearisation (contacts[].cone_edges: the wrench module's
+/// edge forces f_j, unit normal component, pointing into the object; the
+/// pinned convention recomputed by friction_cone.js when a plan lacks them),
+/// drawn outside the object: apex at the contact, rim point j = p - h f_j /
+/// (f_j . n), h = coneHeight along the outward normal, so edge j is the line
+/// along which f_j pushes. A frictionless contact (one edge, the normal) is a
+/// line. The first edge (along t1 = normalize(z x n)) is drawn darker.
+export function contactsGroup(contacts, conventions, coneHeight, markerRadius) {
   const group = new THREE.Group();
   group.name = 'contacts';
   const markerMaterial = new THREE.MeshStandardMaterial({ color: COLORS.contact, roughness: 0.4 });
   const coneMaterial = new THREE.MeshStandardMaterial({ color: COLORS.cone, roughness: 0.6, transparent: true,
                                                        opacity: 0.45, side: THREE.DoubleSide, depthWrite: false });
   const edgeMaterial = new THREE.LineBasicMaterial({ color: 0x8a6500 });
+  const firstEdgeMaterial = new THREE.LineBasicMaterial({ color: 0x3a2a00 });
   for (const [i, c] of contacts.entries()) {
     const p = vec(c.position);
     const marker = new THREE.Mesh(new THREE.SphereGeometry(markerRadius, 16, 8), markerMaterial);
@@ -104,33 +114,33 @@ export function contactsGroup(contacts, edges, coneHeight, markerRadius) {
     marker.name = `contact ${i}`;
     group.add(marker);
 
-    const outward = vec(c.normal).normalize().negate();
-    const helper = Math.abs(outward.x) < 0.9 ? new THREE.Vector3(1, 0, 0) : new THREE.Vector3(0, 1, 0);
-    const u = helper.clone().cross(outward).normalize();
-    const v = outward.clone().cross(u);
-    const radius = coneHeight * c.mu;
-    const rim = [];
-    for (let k = 0; k < edges; ++k) {
-      const phi = (2 * Math.PI * k) / edges;
-      rim.push(p.clone().addScaledVector(outward, coneHeight).addScaledVector(u, radius * Math.cos(phi))
-                .addScaledVector(v, radius * Math.sin(phi)));
+    const fromPlan = Array.isArray(c.cone_edges) && c.cone_edges.length > 0;
+    const forces = fromPlan ? c.cone_edges : pinnedConeEdges(c.normal, c.mu, conventions.edges, conventions.cone);
+    const inward = vec(c.normal).normalize();
+    const rim = forces.map((f) => {
+      const force = vec(f);
+      return p.clone().addScaledVector(force, -coneHeight / force.dot(inward));
+    });
+    const m = rim.length;
+    if (m >= 3) {
+      const faces = [];
+      for (let k = 0; k < m; ++k) {
+        const a = rim[k], b = rim[(k + 1) % m];
+        faces.push(p.x, p.y, p.z, a.x, a.y, a.z, b.x, b.y, b.z);
+      }
+      const coneGeometry = new THREE.BufferGeometry();
+      coneGeometry.setAttribute('position', new THREE.Float32BufferAttribute(faces, 3));
+      coneGeometry.computeVertexNormals();
+      group.add(new THREE.Mesh(coneGeometry, coneMaterial));
     }
-    const faces = [], lines = [];
-    for (let k = 0; k < edges; ++k) {
-      const a = rim[k], b = rim[(k + 1) % edges];
-      faces.push(p.x, p.y, p.z, a.x, a.y, a.z, b.x, b.y, b.z);
-      lines.push(p.x, p.y, p.z, a.x, a.y, a.z);
-    }
-    const coneGeometry = new THREE.BufferGeometry();
-    coneGeometry.setAttribute('position', new THREE.Float32BufferAttribute(faces, 3));
-    coneGeometry.computeVertexNormals();
-    const cone = new THREE.Mesh(coneGeometry, coneMaterial);
-    cone.name = `friction cone ${i}`;
-    cone.userData = { apex: p.toArray(), rim: rim.map((r) => r.toArray()) };  // read by tests
-    group.add(cone);
-    const edgeGeometry = new THREE.BufferGeometry();
-    edgeGeometry.setAttribute('position', new THREE.Float32BufferAttribute(lines, 3));
-    group.add(new THREE.LineSegments(edgeGeometry, edgeMaterial));
+    const lines = new THREE.Group();
+    for (const [k, r] of rim.entries())
+      lines.add(new THREE.Line(new THREE.BufferGeometry().setFromPoints([p, r]), k === 0 ? firstEdgeMaterial : edgeMaterial));
+    lines.name = `friction cone ${i}`;
+    // Read by tests: the apex, the rim points and the edge forces drawn.
+    lines.userData = { apex: p.toArray(), rim: rim.map((r) => r.toArray()), edges: forces,
+                       source: fromPlan ? 'plan' : 'convention' };
+    group.add(lines);
   }
   return group;
 }

@@ -275,6 +275,24 @@ def generators(conn, res):
                     + "; this is the paper's claim that few candidates suffice for a good grasp, and on it "
                     + ("the inertia generator leads." if ratio_ten > 1.05 else "the inertia generator does not lead."))
     res.put("GenFinding", " ".join(sentence))
+    early = ratio_ten > 1.05
+    sooner = i["first"] is not None and first_others and all(i["first"] < f for f in first_others)
+    parts = []
+    if early:
+        parts.append("the data support the paper's claim in the form it states it: few candidates suffice for a "
+                     "good grasp, and the inertia-guided ones are better early")
+    else:
+        parts.append("the data do not show the inertia-guided candidates to be better early, which is the form in "
+                     "which the paper states its claim")
+    if sooner:
+        parts.append("they also reach the first force-closure grasp sooner")
+    else:
+        parts.append("they do not reliably reach the first force-closure grasp sooner")
+    if none_found:
+        parts.append(f"and the fixed sequence failed within the budget on {len(none_found)} object(s)"
+                     + (" where random sampling succeeded" if rescued else ""))
+    text = "; ".join(parts[:2]) + ((", " + parts[2]) if len(parts) > 2 else "") + "."
+    res.put("GenVerdict", text[0].upper() + text[1:])
 
 
 def closure(conn, res):
@@ -360,6 +378,9 @@ def closure(conn, res):
         res.put("ClosureSlowestRate", rates[slowest])
         if "li-geometric" in rates:
             res.put("ClosureLiRate", rates["li-geometric"])
+            rank = sorted(rates, key=rates.get, reverse=True).index("li-geometric") + 1
+            ordinal = {1: "fastest", 2: "second fastest", 3: "third fastest"}.get(rank, f"number {rank} by speed")
+            res.put("ClosureLiRank", f"the {ordinal} of the {len(rates)} tests")
 
 
 def metrics(conn, res):
@@ -412,6 +433,7 @@ def metrics(conn, res):
     for r, a, b in pairs:
         if {family(a), family(b)} == {"epsilon-l1", "cm-distance"} and (a == "epsilon-l1/fast" or b == "epsilon-l1/fast"):
             res.put("MetricEpsCmRho", r, 2)
+            res.put("MetricEpsCmStrength", "weak" if abs(r) < 0.4 else "moderate" if abs(r) < 0.7 else "strong")
     if pairs:
         hi, lo = max(pairs), min(pairs)
         tt = lambda s: f"\\texttt{{{pl.latex_escape(s)}}}"  # noqa: E731

@@ -383,6 +383,7 @@ async function main() {
       matrix: window.inertigraspViewer.gripperMatrix(),
       ghosts: window.inertigraspViewer.ghostMatrices(),
       names: window.inertigraspViewer.partNames().filter((n) => n.startsWith('ghost')),
+      opacities: window.inertigraspViewer.opacities(),
     }));
     const checkGhosts = (what, s, on) => {
       check(s.on === on && s.checked === on, `${what}: ghosts ${s.on}, checkbox ${s.checked} (expected ${on})`);
@@ -394,6 +395,9 @@ async function main() {
       check(want.every((i) => s.names.includes(`ghost ${i}`)) && (on || s.names.length === 0),
             `${what}: ghost parts drawn ${s.names}`);
       check(near(s.matrix, plan.grasps[s.selected].X_OG.flat(), 1e-6), `${what}: the selected gripper left its X_OG`);
+      const o = s.opacities;
+      check(o.ghosts.length === want.length && o.ghosts.every((g) => g < 0.25) && (!on || o.selected >= 0.85),
+            `${what}: opacities ${JSON.stringify(o)} (ghosts faint, the selected one solid)`);
     };
     const noGhosts = await ghostState();
     checkGhosts('before the toggle', noGhosts, false);
@@ -411,6 +415,10 @@ async function main() {
     checkGhosts('all grasps shown, first row selected', reselected, true);
     await page.click('#show-all');
     checkGhosts('toggled off', await ghostState(), false);
+    await page.keyboard.press('g');
+    checkGhosts('key g', await ghostState(), true);
+    await page.keyboard.press('g');
+    checkGhosts('key g again', await ghostState(), false);
     await page.close();
 
     // A plan JSON without cone_edges (hand-written, or an older tool): the

@@ -12,7 +12,8 @@
 //   forces it drew with their source: 'plan' = contacts[].cone_edges),
 //   ghosts (the "show all grasps" option is on), setGhosts(on),
 //   ghostMatrices() ({plan.grasps index: X_OG row-major} of the ghost
-//   grippers drawn) and project(points) (object-frame points to the
+//   grippers drawn), opacities() ({selected, ghosts: [...]} of the gripper
+//   materials) and project(points) (object-frame points to the
 //   camera's normalised device coordinates, inside the view when x and y
 //   are in [-1, 1]).
 import * as THREE from 'three';
@@ -20,12 +21,13 @@ import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 
 import { graspsByQuality, readScene } from './scene_data.js';
 import { boundedCorners, clipBox, framingDistance } from './camera_framing.js';
-import { COLORS, contactsGroup, disposeGroup, gripperGroup, inertiaFrame, matrixFromRows, tablePlane, triangleMesh }
+import { COLORS, GRIPPER_OPACITY, SOLID_OPACITY, contactsGroup, disposeGroup, gripperGroup, inertiaFrame, matrixFromRows,
+         setGroupOpacity, tablePlane, triangleMesh }
   from './scene_objects.js';
 
 const state = { ready: false, error: null, graspCount: 0, order: [], selected: -1, frames: 0,
                 select: () => {}, gripperMatrix: () => null, partNames: () => [], cone: () => null,
-                ghosts: false, setGhosts: () => {}, ghostMatrices: () => ({}), project: () => [] };
+                ghosts: false, setGhosts: () => {}, ghostMatrices: () => ({}), opacities: () => ({}), project: () => [] };
 window.inertigraspViewer = state;
 
 function fail(message) {
@@ -200,13 +202,14 @@ function main() {
   };
 
   // "Show all grasps": every other grasp's gripper as a faint ghost, the
-  // selected one drawn as usual.
+  // selected one then nearly opaque so that it stands out among them.
   function drawGhosts() {
     if (ghosts) {
       scene.remove(ghosts);
       disposeGroup(ghosts);
       ghosts = null;
     }
+    if (gripper) setGroupOpacity(gripper, state.ghosts ? SOLID_OPACITY : GRIPPER_OPACITY);
     if (!state.ghosts) return;
     ghosts = new THREE.Group();
     ghosts.name = 'ghost grippers';
@@ -226,6 +229,16 @@ function main() {
     render();
   };
   if (ghostToggle) ghostToggle.addEventListener('change', () => state.setGhosts(ghostToggle.checked));
+  state.opacities = () => {
+    const of = (group) => {
+      let o = null;
+      if (group) group.traverse((node) => {
+        if (o === null && node.material) o = node.material.opacity;
+      });
+      return o;
+    };
+    return { selected: of(gripper), ghosts: ghosts ? ghosts.children.map(of) : [] };
+  };
   state.ghostMatrices = () => {
     const out = {};
     if (ghosts)

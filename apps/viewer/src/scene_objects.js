@@ -18,6 +18,18 @@ export const COLORS = {
   background: 0xf4f4f2,
 };
 
+/// Gripper opacity: alone (see-through, for the contacts inside), selected
+/// among ghosts, ghost.
+export const GRIPPER_OPACITY = 0.55;
+export const SOLID_OPACITY = 0.9;
+export const GHOST_OPACITY = 0.14;
+
+export function setGroupOpacity(group, opacity) {
+  group.traverse((node) => {
+    if (node.material) node.material.opacity = opacity;
+  });
+}
+
 /// Row-major nested 4x4 list (the plan JSON's X_OG, X_OB) to a Matrix4.
 export function matrixFromRows(rows) {
   const m = new THREE.Matrix4();
@@ -63,7 +75,7 @@ export function gripperGroup(bodyG, ghost = false) {
   group.name = 'gripper';
   group.matrixAutoUpdate = false;
   const material = new THREE.MeshStandardMaterial({ color: ghost ? COLORS.ghost : COLORS.gripper, roughness: 0.5,
-                                                   metalness: 0.2, transparent: true, opacity: ghost ? 0.16 : 0.55,
+                                                   metalness: 0.2, transparent: true, opacity: ghost ? GHOST_OPACITY : GRIPPER_OPACITY,
                                                    depthWrite: false });
   for (const [i, tip] of bodyG.fingertips.entries()) {
     const sphere = new THREE.Mesh(new THREE.SphereGeometry(tip.radius, 32, 16), material);

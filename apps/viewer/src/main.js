@@ -13,7 +13,8 @@
 //   ghosts (the "show all grasps" option is on), setGhosts(on),
 //   ghostMatrices() ({plan.grasps index: X_OG row-major} of the ghost
 //   grippers drawn), opacities() ({selected, ghosts: [...]} of the gripper
-//   materials) and project(points) (object-frame points to the
+//   materials), framing (the first view's candidate directions and the
+//   distance each needs) and project(points) (object-frame points to the
 //   camera's normalised device coordinates, inside the view when x and y
 //   are in [-1, 1]).
 import * as THREE from 'three';

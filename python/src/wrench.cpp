@@ -69,7 +69,7 @@ void bind_wrench(py::module_& m) {
       .field("approximation", &ConeOptions::approximation, "ConeApproximation or 'inscribed' / 'circumscribed'.")
       .done();
   RecordClass<TorqueScale>(m, "TorqueScale", "A torque scale rho with the policy that chose it.")
-      .field("policy", &TorqueScale::policy, "")
+      .field("policy", &TorqueScale::policy, "TorqueScalePolicy that chose it (given: a length).")
       .field("value", &TorqueScale::value, "rho, a length.")
       .done();
   RecordClass<WrenchConventions>(m, "WrenchConventions", "Cone, rho and torque reference point a result used.")

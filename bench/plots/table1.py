@@ -116,7 +116,7 @@ def main():
         tsv = ["paper_object\tsource\tobject_name\tfacets\ttotal_seconds\tfc_grasps\tbest_quality\tcandidates\t"
                "first_fc\tstatus"]
         for p in paper:
-            tex.append(f"{pl.latex_escape(p['object'])} & paper (500 MHz SunBlade) & {p['facets']} & "
+            tex.append(f"{pl.latex_escape(p['object'])} & paper & {p['facets']} & "
                        f"{p['seconds']:g} & {p['grasps']} & {p['quality']:g} & -- \\\\")
             tsv.append(f"{p['object']}\tpaper\t\t{p['facets']}\t{p['seconds']}\t{p['grasps']}\t{p['quality']}\t\t\t")
             mine = [o for o in ours if matches(p["object"], o["configuration"])]
@@ -126,7 +126,9 @@ def main():
                                                  o["configuration"]["stop_after"] or 0)):
                 c = o["configuration"]
                 used.add(c["id"])
-                label = f"{describe(c)} ({pl.latex_escape(c['object_name'])})"
+                label = describe(c)
+                if c["object_name"].lower() != p["object"].lower():  # name our stand-in when it differs
+                    label += f" ({pl.latex_escape(c['object_name'])})"
                 if o["status"] != "ok" or not o["runs"]:
                     reason = o["reason"] or "no finished run"
                     tex.append(f" & {label} & \\multicolumn{{5}}{{l}}{{skipped: {pl.latex_escape(reason)[:60]}}} \\\\")

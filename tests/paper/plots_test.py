@@ -79,18 +79,38 @@ def check_image(out, name, context):
     check(len(np.unique(flat.round(2), axis=0)) > 8, f"{context}: {name}.png has almost no distinct colours")
 
 
-def check_table1(out, context, expect_ours):
+def check_table1(out, context, expect_ours, expect_extra=()):
+    """table1.tex has every paper row verbatim, a measured row under each
+    paper object in expect_ours, and a row of its own for each object in
+    expect_extra (objects the paper did not have)."""
     path = os.path.join(out, "table1.tex")
     if not os.path.isfile(path):
         check(False, f"{context}: table1.tex was not written")
         return
     text = open(path, encoding="utf-8").read()
     for obj in PAPER_OBJECTS:
-        check(f"{obj} & paper" in text, f"{context}: table1.tex lacks the paper's {obj} row")
-    check("7.41 & 17 & 0.66" in text, f"{context}: the paper's horse row (7.41 s, 17 grasps, 0.66) is not verbatim")
-    ours = [l for l in text.splitlines() if "& ours," in l and "multicolumn" not in l]
+        check(f"{obj} & paper & " in text, f"{context}: table1.tex lacks the paper's {obj} row")
+    check("Horse & paper & 600 & 7.41 & 17 & 0.66" in text,
+          f"{context}: the paper's horse row (600 facets, 7.41 s, 17 grasps, 0.66) is not verbatim")
+    blocks = {}
+    current = None
+    for line in text.splitlines():
+        if " & paper & " in line:
+            current = line.split(" & ")[0].lower()
+            blocks[current] = []
+        elif line.startswith(r"\midrule") or line.startswith(r"\bottomrule"):
+            current = None
+        elif current is not None:
+            blocks[current].append(line)
     for obj in expect_ours:
-        check(any(f"({obj})" in l for l in ours), f"{context}: table1.tex has no measured row for {obj}")
+        measured = [l for l in blocks.get(obj.lower(), []) if "& ours" in l and "multicolumn" not in l]
+        check(bool(measured), f"{context}: table1.tex has no measured row under the paper's {obj}")
+        for l in measured:
+            cells = [c.strip() for c in l.rstrip("\\ ").split("&")]
+            check(all(c not in ("", "--") for c in cells[2:6]), f"{context}: incomplete Table I row: {l}")
+    for obj in expect_extra:
+        check(any(l.startswith(f"{obj} & ours") for l in text.splitlines()),
+              f"{context}: table1.tex lacks the row of {obj} (not a paper object)")
 
 
 def synthetic(repo):
@@ -188,7 +208,8 @@ def tiny(repo, bench_exe):
             check(feeds[script], f"tiny: the tiny config records no data for {script}")
         run_script(repo, "table1", db, out, "--experiment", name)
         paper_named = [o for o in objects if o.lower() in {p.lower() for p in PAPER_OBJECTS}]
-        check_table1(out, "tiny", expect_ours=paper_named)
+        check_table1(out, "tiny", expect_ours=paper_named,
+                     expect_extra=[o for o in objects if o not in paper_named])
 
 
 def main():

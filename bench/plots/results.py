@@ -59,7 +59,12 @@ def meta(conn, res, out_dir):
     res.put("Cores", first["cores"])
     res.put("Compiler", pl.latex_escape(first["compiler"] or "unknown"))
     res.put("BuildType", pl.latex_escape(first["build_type"] or "unknown"))
-    res.put("Commit", pl.latex_escape((first["git_commit"] or "unknown")[:12]))
+    def short(commit, n=12):
+        commit = commit or "unknown"
+        return commit[:n] + ("+dirty" if commit.endswith("+dirty") else "")
+    commits = sorted({short(e["git_commit"]) for e in experiments})
+    res.put("Commit", pl.latex_escape(commits[0] if len(commits) == 1 else
+                                      f"{len(commits)} commits ({', '.join(commits)})"))
     res.put("LibraryVersion", pl.latex_escape(first["library_version"] or "unknown"))
     res.put("Size", pl.latex_escape(",".join(sorted({e["size"] for e in experiments}))))
     res.put("Experiments", len(experiments))
@@ -77,7 +82,7 @@ def meta(conn, res, out_dir):
             " ON c.id = r.configuration_id WHERE c.experiment_id = ? AND r.status = 'ok'", (e["id"],)).fetchone()
         total_runs += runs
         tex.append(f"{pl.latex_escape(e['name'])} & {pl.latex_escape(e['size'])} & {n_ok} & {len(skipped)} & "
-                   f"{runs} & {candidates} & \\texttt{{{pl.latex_escape((e['git_commit'] or '')[:8])}}} \\\\")
+                   f"{runs} & {candidates} & \\texttt{{{pl.latex_escape(short(e['git_commit'], 8))}}} \\\\")
         for s in skipped:
             skipped_rows.append(f"{pl.latex_escape(e['name'])} & {pl.latex_escape(s['object_name'])} & "
                                 f"{pl.latex_escape((s['skip_reason'] or 'no reason recorded')[:90])} \\\\")

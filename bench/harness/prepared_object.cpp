@@ -25,9 +25,16 @@ PreparedObject prepare_object(const ObjectSpec& spec) {
       geometry::TriangleMesh mesh = object->mesh();
       if (spec.decimate_to) mesh = geometry::simplify_edge_collapse(mesh, *spec.decimate_to);
       if (spec.subdivide > 0) mesh = geometry::subdivide_loop(mesh, spec.subdivide);
-      // Already scaled and repaired: analyse the new surface as it is.
+      // Already scaled and repaired: analyse the new surface as it is. Edge
+      // collapse keeps it closed, manifold and outward but may fold a few
+      // faces through each other; with the self-intersection check on,
+      // repair would alpha-wrap it again and undo the decimation (the couch
+      // came back with 6200 triangles for a target of 1000: measured), so
+      // the closed, outward result is trusted as it is.
       geometry::GraspObjectOptions again;
       again.import.scale = 1.0;
+      again.repair.check_self_intersections = false;
+      again.repair.wrap = geometry::WrapPolicy::Never;
       object = geometry::GraspObject::from_mesh(mesh, again, spec.name);
     }
     if (!object->has_mass_properties()) {

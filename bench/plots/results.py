@@ -314,6 +314,10 @@ def closure(conn, res):
         seconds[r["test"]] += r["seconds"]
         count[r["test"]] += 1
     tests = sorted(count)
+    most = max(count.values())
+    limited = [t for t in tests if count[t] < most]
+    res.put("ClosureLimited", ", ".join(f"\\texttt{{{pl.latex_escape(t)}}} ({count[t]} candidates)" for t in limited)
+            if limited else "none")
     res.put("ClosureCandidates", len(decisions))
     res.put("ClosureTests", len(tests))
     worst = None
@@ -404,6 +408,10 @@ def metrics(conn, res):
         values[(r["run_id"], r["idx"])][r["metric"]] = v
         seconds[r["metric"]].append(r["seconds"])
     names = sorted(seconds)
+    most = max(len(v) for v in seconds.values())
+    limited = [m for m in names if len(seconds[m]) < most]
+    res.put("MetricLimited", ", ".join(f"\\texttt{{{pl.latex_escape(m)}}} ({len(seconds[m])} grasps)" for m in limited)
+            if limited else "none")
     res.put("MetricGrasps", len(values))
     res.put("MetricCount", len(names))
     pairs = []

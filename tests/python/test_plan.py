@@ -278,3 +278,22 @@ def test_obstacle_from_a_file_matches_the_cli(cli, box_off, tmp_path):
     expected = json.loads(out.read_text())
     assert result.stats.rejected_collision == expected["stats"]["rejected"]["collision"]
     assert [int(c) for c in result.candidates] == [g["candidate"] for g in expected["grasps"]]
+
+
+def test_refinement_options_reach_the_planner_like_the_cli(cli, box_off, tmp_path):
+    out = tmp_path / "plan.json"
+    subprocess.run([cli, "plan", str(box_off), "--grasps", "3", "--refine", "--refine-method", "bobyqa",
+                    "--refine-evaluations", "20", "--refine-grasps", "2", "--json", str(out), "--quiet"],
+                   check=True, timeout=300)
+    expected = json.loads(out.read_text())
+    result = ig.plan(box_object(box_off), max_grasps=3,
+                     refine={"enabled": True, "method": "bobyqa", "max_evaluations": 20, "grasps": 2})
+    refined = [g.refinement for g in result.grasps if g.refinement is not None]
+    assert len(refined) == 2 and all(r.method == ig.RefineMethod.bobyqa for r in refined)
+    assert all(r.quality_after >= r.quality_before for r in refined)
+    assert result.stats.refine_evaluations == expected["stats"]["refine_evaluations"]
+    for i, g in enumerate(expected["grasps"]):
+        assert result.scores[i] == g["score"]
+        np.testing.assert_array_equal(result.poses[i], np.array(g["X_OG"]))
+        if g["refinement"] is not None:
+            assert result.grasps[i].refinement.evaluations == g["refinement"]["evaluations"]

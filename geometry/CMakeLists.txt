@@ -11,6 +11,7 @@ add_library(inertigrasp_geometry
   src/principal_frame.cpp
   # import
   src/import_assimp.cpp
+  src/import_header_check.cpp
   # repair
   src/repair_mesh.cpp
   src/repair_soup.cpp

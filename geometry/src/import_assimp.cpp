@@ -2,6 +2,8 @@
 #include <inertigrasp/geometry/error.hpp>
 #include <inertigrasp/geometry/import.hpp>
 
+#include "import_header_check.hpp"
+
 #include <assimp/DefaultLogger.hpp>
 #include <assimp/Importer.hpp>
 #include <assimp/LogStream.hpp>
@@ -151,6 +153,8 @@ ImportedMesh import_mesh_detailed(const std::filesystem::path& path, const Impor
   if (!std::filesystem::exists(path, ec)) fail(path, "does not exist");
   if (!std::filesystem::is_regular_file(path, ec)) fail(path, "is not a regular file");
   if (std::filesystem::file_size(path, ec) == 0) fail(path, "is empty (0 bytes)");
+  if (const auto problem = import_detail::implausible_header_counts(path, std::filesystem::file_size(path, ec)))
+    fail(path, *problem);
   if (starts_with_inventor_header(path))
     fail(path, "is Open Inventor (.iv), which assimp 5.2 cannot read; convert it to OBJ, OFF, PLY or STL first");
 

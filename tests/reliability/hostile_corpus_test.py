@@ -35,7 +35,7 @@ import hostile_files  # noqa: E402
 
 SKIP = 77                 # CTest SKIP_RETURN_CODE
 WALL_SECONDS = 90         # per file: a hang is a failure, not a stuck suite
-ADDRESS_SPACE = 3 << 30   # per file: 3 GiB (the 97k-triangle horse needs < 1 GiB)
+ADDRESS_SPACE = 2 << 30   # per file: 2 GiB (the 97k-triangle horse runs in 1 GiB)
 CGAL_ARCHIVE = "/usr/share/doc/libcgal-dev/data.tar.gz"
 MESH_SUFFIXES = (".off", ".ply", ".stl", ".obj")
 
@@ -183,6 +183,8 @@ def run_one(tool, path, expectation):
     if len(lines) != 1 or not lines[0].startswith("inertigrasp: "):
         problems.append(f"exit 2 but stderr is not one 'inertigrasp: ' line: {r.stderr[-400:]!r}")
         return "failed", "bad message", problems
+    if "bad_alloc" in lines[0] or "memory" in lines[0].lower():
+        problems.append(f"ran out of memory under the {ADDRESS_SPACE >> 30} GiB limit (runaway allocation): {lines[0]!r}")
     if name not in lines[0]:
         problems.append(f"the message does not name the file: {lines[0]!r}")
     if expectation is not None:

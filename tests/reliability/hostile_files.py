@@ -184,7 +184,13 @@ def write_all(folder):
     put("huge_vertex_count.off", "OFF\n2000000000 12 0\n0 0 0\n1 0 0\n0 1 0\n",
         Expectation("refuse", why="header claims 2e9 vertices"))
     put("huge_face_count.off", off_text(cube_v, cube_f, header="8 2000000000 0"),
-        Expectation("either", why="header claims 2e9 faces"))
+        Expectation("refuse", why="header claims 2e9 faces"))
+    # Claims small enough to be allocated: assimp reserved 5.9 GB for this
+    # 60-byte file before import checked the header against the file size.
+    put("claims_5e8_vertices.off", "OFF\n500000000 12 0\n0 0 0\n1 0 0\n0 1 0\n",
+        Expectation("refuse", why="header claims 5e8 vertices"))
+    put("claims_3e8_vertices.ply", ply_ascii(cube_v, cube_f, claimed_vertices=300000000),
+        Expectation("refuse", why="header claims 3e8 vertices"))
     put("huge_vertex_count.ply", ply_ascii(cube_v, cube_f, claimed_vertices=4000000000),
         Expectation("refuse", why="header claims 4e9 vertices"))
     put("huge_triangle_count.stl", stl_binary(cube_v, cube_f, claimed=0xFFFFFFFF),

@@ -117,6 +117,8 @@ TEST(InputValidation, Geometry) {
   ply += std::string("\x03\x00\x00\x00\x00\x01\x00\x00\x00\x02\x00\x00\x00\x03", 14);
   const auto truncated_ply = write_file("truncated.ply", ply);
   const auto empty = write_file("empty.off", "");
+  // 60 bytes claiming 5e8 vertices: assimp reserved 5.9 GB before reading.
+  const auto claims = write_file("claims.off", "OFF\n500000000 12 0\n0 0 0\n1 0 0\n0 1 0\n");
 
   expect_all_refused({
       {"import: missing file", [] { (void)geometry::import_mesh("/nonexistent/x.off"); }, {"x.off", "does not exist"}},
@@ -124,6 +126,8 @@ TEST(InputValidation, Geometry) {
       {"import: truncated OFF (assimp abort)", [&] { (void)geometry::import_mesh(truncated_off); }, {"truncated.off"}},
       {"import: truncated binary PLY (assimp segfault)", [&] { (void)geometry::import_mesh(truncated_ply); },
        {"truncated.ply"}},
+      {"import: header claims 5e8 vertices", [&] { (void)geometry::import_mesh(claims); },
+       {"claims.off", "500000000 vertices", "truncated"}},
       {"import: NaN scale",
        [] {
          geometry::ImportOptions o;
@@ -217,6 +221,7 @@ TEST(InputValidation, Geometry) {
   std::filesystem::remove(truncated_off);
   std::filesystem::remove(truncated_ply);
   std::filesystem::remove(empty);
+  std::filesystem::remove(claims);
 }
 
 // ---------------------------------------------------------------- wrench

@@ -1,0 +1,145 @@
+// See import_header_check.hpp. Lower bounds per element: an ASCII OFF vertex
+// takes at least 6 bytes ("0 0 0\n"), a face at least 2 ("0\n"); an ASCII
+// PLY property at least 2 ("0 "); a binary PLY element the sizes of its
+// scalar properties plus the count of each list (lists may be empty).
+#include "import_header_check.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace inertigrasp::geometry::import_detail {
+namespace {
+
+constexpr std::size_t kHeaderBytes = 1 << 16;  // headers are short; a PLY comment block fits easily
+
+std::string read_head(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(kHeaderBytes, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
+  return head;
+}
+
+bool parse_count(const std::string& token, long double& value) {
+  if (token.empty() || !std::all_of(token.begin(), token.end(), [](unsigned char c) { return std::isdigit(c); }))
+    return false;
+  value = std::stold(token);
+  return true;
+}
+
+std::string claim(long double needed, std::uintmax_t available, const std::string& what) {
+  std::ostringstream out;
+  out.precision(3);
+  out << "the header claims " << what << " (at least " << needed << " bytes) but the file has only " << available
+      << " bytes of data: truncated or corrupt";
+  return out.str();
+}
+
+std::optional<std::string> check_off(const std::string& head, std::uintmax_t file_size) {
+  // Tokens of the header, comments (# to the end of the line) skipped.
+  std::vector<std::string> tokens;
+  std::size_t pos = 0;
+  while (tokens.size() < 5 && pos < head.size()) {
+    const char c = head[pos];
+    if (c == '#') {
+      while (pos < head.size() && head[pos] != '\n') ++pos;
+    } else if (std::isspace(static_cast<unsigned char>(c))) {
+      ++pos;
+    } else {
+      const std::size_t start = pos;
+      while (pos < head.size() && !std::isspace(static_cast<unsigned char>(head[pos])) && head[pos] != '#') ++pos;
+      tokens.push_back(head.substr(start, pos - start));
+    }
+  }
+  if (tokens.size() < 3) return std::nullopt;
+  const std::string& keyword = tokens[0];
+  if (keyword.size() < 3 || keyword.compare(keyword.size() - 3, 3, "OFF") != 0) return std::nullopt;
+  if (tokens[1] == "BINARY") return std::nullopt;  // binary OFF: not sized here
+  long double vertices = 0, faces = 0;
+  if (!parse_count(tokens[1], vertices) || !parse_count(tokens[2], faces)) return std::nullopt;
+  const long double needed = 6.0L * vertices + 2.0L * faces;
+  if (needed <= static_cast<long double>(file_size)) return std::nullopt;
+  std::ostringstream what;
+  what.precision(12);
+  what << vertices << " vertices and " << faces << " faces";
+  return claim(needed, file_size, what.str());
+}
+
+std::optional<std::size_t> binary_size(const std::string& type) {
+  static const std::map<std::string, std::size_t> sizes = {
+      {"char", 1},  {"uchar", 1},  {"int8", 1},  {"uint8", 1},  {"short", 2},   {"ushort", 2},  {"int16", 2},
+      {"uint16", 2}, {"int", 4},   {"uint", 4},  {"int32", 4},  {"uint32", 4},  {"float", 4},   {"float32", 4},
+      {"double", 8}, {"float64", 8}};
+  const auto it = sizes.find(type);
+  if (it == sizes.end()) return std::nullopt;
+  return it->second;
+}
+
+std::optional<std::string> check_ply(const std::string& head, std::uintmax_t file_size) {
+  const std::size_t end = head.find("end_header");
+  if (head.rfind("ply", 0) != 0 || end == std::string::npos) return std::nullopt;
+  std::istringstream lines(head.substr(0, end));
+  std::string line;
+  bool ascii = false;
+  struct Element {
+    std::string name;
+    long double count = 0;
+    long double min_bytes = 0;
+  };
+  std::vector<Element> elements;
+  while (std::getline(lines, line)) {
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    if (keyword == "format") {
+      std::string format;
+      words >> format;
+      ascii = format == "ascii";
+    } else if (keyword == "element") {
+      Element e;
+      std::string count;
+      words >> e.name >> count;
+      if (!parse_count(count, e.count)) return std::nullopt;
+      elements.push_back(e);
+    } else if (keyword == "property" && !elements.empty()) {
+      std::string type;
+      words >> type;
+      if (type == "list") words >> type;  // the count's type: an empty list is the count alone
+      const auto size = binary_size(type);
+      if (!size) return std::nullopt;
+      elements.back().min_bytes += ascii ? 2.0L : static_cast<long double>(*size);
+    }
+  }
+  const std::uintmax_t body = file_size > end ? file_size - end : 0;
+  long double needed = 0;
+  std::ostringstream what;
+  what.precision(12);
+  for (const Element& e : elements) {
+    needed += e.count * e.min_bytes;
+    what << (what.tellp() > 0 ? ", " : "") << e.count << " " << e.name;
+  }
+  if (needed <= static_cast<long double>(body)) return std::nullopt;
+  return claim(needed, body, what.str());
+}
+
+std::string lower_extension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+}  // namespace
+
+std::optional<std::string> implausible_header_counts(const std::filesystem::path& path, std::uintmax_t file_size) {
+  const std::string ext = lower_extension(path);
+  if (ext != ".off" && ext != ".ply") return std::nullopt;
+  const std::string head = read_head(path);
+  return ext == ".off" ? check_off(head, file_size) : check_ply(head, file_size);
+}
+
+}  // namespace inertigrasp::geometry::import_detail

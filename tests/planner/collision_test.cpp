@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <cmath>
 #include <inertigrasp/geometry/error.hpp>
+#include <inertigrasp/geometry/ray_scene.hpp>
 #include <inertigrasp/planner/collision.hpp>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <thread>
@@ -480,6 +482,52 @@ TEST(Collision, BunnyTouchingGraspsAgreeWithBruteForce) {
   EXPECT_GT(graded, 100);
   EXPECT_GT(tip_hits, 0);     // some fingertips penetrate elsewhere (the bunny is not convex)
   EXPECT_GT(free_grasps, 0);  // and some grasps are free
+}
+
+// The queries the collision filter and the fingertip marches rely on
+// (RayScene::any_within, hinted closest_point_within) against brute force
+// over every triangle of a fine, rotated faceted cylinder: any_within is
+// closest_point_within(...).has_value(), a hint never changes the distance.
+TEST(Collision, AnyWithinAndHintedClosestPointsMatchBruteForce) {
+  std::mt19937_64 rng(7);
+  const geometry::TriangleMesh mesh =
+      test::transformed(test::prism_mesh(48, 0.03, 0.08, 24), test::random_rigid_transform(rng, 0.05));
+  const geometry::RayScene scene(mesh);
+  const geometry::Box3 box = geometry::bounding_box(mesh);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::uniform_int_distribution<std::uint32_t> any_triangle(0, static_cast<std::uint32_t>(mesh.num_triangles() - 1));
+  int near_misses = 0, near_hits = 0;
+  for (int i = 0; i < 300; ++i) {
+    Eigen::Vector3d p;
+    for (int k = 0; k < 3; ++k) p[k] = box.min[k] - 0.02 + (box.extent()[k] + 0.04) * unit(rng);
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t f = 0; f < mesh.num_triangles(); ++f)
+      nearest = std::min(nearest, point_triangle_distance(p, mesh.corner(f, 0), mesh.corner(f, 1), mesh.corner(f, 2)));
+    const geometry::ClosestPoint plain = scene.closest_point(p);
+    EXPECT_NEAR(plain.distance, nearest, 1e-12) << i;
+    const auto hinted = scene.closest_point_within(p, std::numeric_limits<double>::infinity(), any_triangle(rng));
+    ASSERT_TRUE(hinted.has_value()) << i;
+    EXPECT_EQ(hinted->distance, plain.distance) << i;
+    // Just inside and just outside the distance, and at random radii.
+    EXPECT_TRUE(scene.any_within(p, nearest * (1.0 + 1e-9))) << i;
+    near_hits += scene.any_within(p, nearest * (1.0 + 1e-9));
+    EXPECT_FALSE(scene.any_within(p, nearest * (1.0 - 1e-9))) << i;
+    near_misses += !scene.any_within(p, nearest * (1.0 - 1e-9));
+    const double r = 0.03 * unit(rng);
+    EXPECT_EQ(scene.any_within(p, r), scene.closest_point_within(p, r).has_value()) << i << " r " << r;
+    const auto within = scene.closest_point_within(p, r, any_triangle(rng));
+    EXPECT_EQ(within.has_value(), nearest <= r) << i;
+    if (within) {
+      EXPECT_EQ(within->distance, plain.distance) << i;
+    }
+  }
+  EXPECT_EQ(near_hits, 300);
+  EXPECT_EQ(near_misses, 300);
+  EXPECT_THROW((void)scene.closest_point_within(Eigen::Vector3d::Zero(), 1.0,
+                                                static_cast<std::uint32_t>(mesh.num_triangles())),
+               InputError);
+  EXPECT_THROW((void)scene.any_within(Eigen::Vector3d::Zero(), -1.0), InputError);
+  EXPECT_THROW((void)scene.any_within(Eigen::Vector3d(NAN, 0, 0), 1.0), InputError);
 }
 
 }  // namespace

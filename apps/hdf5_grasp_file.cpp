@@ -107,6 +107,13 @@ void write_grasp_file(const std::filesystem::path& file, const planner::Planner&
   h5.dataset("/object/facets", {}, std::vector<std::uint64_t>{object.mesh().num_triangles()});
   h5.dataset("/object/wrapped", {}, std::vector<std::uint64_t>{object.repair_report().wrapped ? 1u : 0u});
 
+  // ACRONYM's gripper/type and gripper/configuration: the name, the kind and
+  // the whole description (planner::to_json; parse_gripper_json reads it back).
+  h5.group("/gripper");
+  h5.dataset("/gripper/type", planner.gripper().name);
+  h5.dataset("/gripper/kind", std::string(planner::to_string(planner.gripper().kind)));
+  h5.dataset("/gripper/configuration", planner::to_json(planner.gripper()));
+
   const auto& s = result.stats;
   h5.group("/stats");
   const auto count = [](std::uint64_t v) { return static_cast<std::int64_t>(v); };

@@ -31,6 +31,9 @@
 //   /object/principal_moments 3, /object/principal_axes 3 x 3 (columns)
 //   /object/facets          uint64 scalar, triangles of the repaired surface
 //   /object/wrapped         uint64 scalar, 1 when repair alpha-wrapped the mesh
+//   /gripper/type           string, the gripper's name
+//   /gripper/kind           string (planner/gripper.hpp GripperKind)
+//   /gripper/configuration  string, the gripper description as JSON (planner::to_json)
 //   /stats                  attributes: candidates, force_closure_grasps, rejected_*
 //
 // Strings (datasets and attributes) are fixed-length UTF-8 (h5py reads them as

@@ -1,7 +1,8 @@
 """End-to-end checks of `inertigrasp batch` on a 10-object dataset
 (batch_fixtures.py):
 - one process (--jobs 2), then --shard 0/3, 1/3, 2/3 into another folder,
-  then a JSON-lines manifest of the same objects: byte-identical files;
+  then a JSON-lines manifest of the same objects with 2 planner threads
+  per object: byte-identical files;
   a second one-process run into a third folder a second later: identical
   too (no time stamps);
 - the HDF5 layout (h5py): transforms N x 4 x 4 rigid, contacts/normals
@@ -93,6 +94,9 @@ def check_layout(path, row, folder):
                               ("gripper", "two-finger-three-contact"), ("inertigrasp_version", "0.1.0")]:
             check(attrs.get(key) == expected, f"{path}: attribute {key} = {attrs.get(key)} (expected {expected})")
         check(text(f["object/file"][()]) == row["file"], f"{path}: object/file {f['object/file'][()]}")
+        gripper = json.loads(text(f["gripper/configuration"][()]))
+        check(text(f["gripper/type"][()]) == "two-finger-three-contact" and gripper.get("fingertip_radius") == 0.008,
+              f"{path}: gripper {gripper}")
         check(f["object/inertia"].shape == (3, 3) and f["object/com"].shape == (3,), f"{path}: object shapes")
         if "mass" in row:
             check(abs(f["object/mass"][()] - float(row["mass"])) < 1e-12, f"{path}: mass {f['object/mass'][()]}")
@@ -294,9 +298,9 @@ def main():
                 f.write(json.dumps({k: (float(v) if k != "file" and k != "name" else v) for k, v in row.items()}) + "\n")
         time.sleep(1.1)  # a time stamp, if any were written, would now differ
         again = os.path.join(folder, "out_jsonl")
-        r = batch(jsonl, again, "--jobs", "1")
+        r = batch(jsonl, again, "--jobs", "1", "--threads-per-object", "2")
         check(r.returncode == 0, f"JSON lines: exit {r.returncode}: {r.stderr}")
-        compare_folders(one, again, "JSON-lines manifest, a second later, --jobs 1")
+        compare_folders(one, again, "JSON-lines manifest, a second later, --jobs 1, 2 threads per object")
 
         for row, name in zip(rows, names):
             check_layout(os.path.join(one, name + ".h5"), row, folder)

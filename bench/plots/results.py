@@ -65,6 +65,8 @@ def meta(conn, res, out_dir):
     commits = sorted({short(e["git_commit"]) for e in experiments})
     res.put("Commit", pl.latex_escape(commits[0] if len(commits) == 1 else
                                       f"{len(commits)} commits ({', '.join(commits)})"))
+    res.put("CommitTitle", f"commit \\texttt{{{pl.latex_escape(commits[0])}}}" if len(commits) == 1 else
+            f"{len(commits)} commits (other work was committed while the experiments ran)")
     res.put("LibraryVersion", pl.latex_escape(first["library_version"] or "unknown"))
     res.put("Size", pl.latex_escape(",".join(sorted({e["size"] for e in experiments}))))
     res.put("Experiments", len(experiments))

@@ -125,10 +125,26 @@ def table1(conn, res, paper_table):
     if full:
         res.put("TabOneFullMaxSeconds", max(o["seconds"] for o in full))
         res.put("TabOneFullMaxFacets", max(o["configuration"]["facets"] or 0 for o in full))
+    whole = [o for o in ours if not o["configuration"]["stop_after"]]
+    if whole:
+        res.put("TabOnePlanMaxSeconds", max(o["planning"] for o in whole))
+        res.put("TabOnePlanMinSeconds", min(o["planning"] for o in whole))
+    prep = [o["preprocessing"] for o in ours if o["preprocessing"] is not None]
+    if prep:
+        res.put("TabOnePrepMinSeconds", min(prep))
+        res.put("TabOnePrepMaxSeconds", max(prep))
+    decimated = [o for o in ours if o["configuration"]["decimate_to"] and o["preprocessing"] is not None]
+    if decimated:
+        res.put("TabOneDecimatedPrepMaxSeconds", max(o["preprocessing"] for o in decimated))
+    plan_speedups = [p["seconds"] / o["planning"] for p in paper for o in whole
+                     if table1_mod.matches(p["object"], o["configuration"]) and o["planning"]]
+    if plan_speedups:
+        res.put("TabOnePlanMinSpeedup", min(plan_speedups), 2)
+        res.put("TabOnePlanMaxSpeedup", max(plan_speedups), 2)
     first20 = [o for o in ours if o["configuration"]["stop_after"]]
     if first20:
         res.put("TabOneStopAfter", first20[0]["configuration"]["stop_after"])
-        res.put("TabOneStopMaxSeconds", max(o["seconds"] for o in first20))
+        res.put("TabOneStopMaxSeconds", max(o["planning"] for o in first20))
         res.put("TabOneStopMaxCandidates", max(o["candidates"] for o in first20))
     res.put("TabOneObjectsMatched", matched)
     res.put("TabOneObjectsPaper", len(paper))

@@ -6,8 +6,11 @@ quality; copied from the paper) above our rows from the database, one per
 configuration of the `table1` experiment (full resolution and decimated to
 about the paper's facet count).
 
-Our columns: facets after repair/decimation, total time (runs.total_seconds:
-reading the file to the result, mean over seeds), force-closure grasps found
+Our columns: facets after repair/decimation, preprocessing
+(configurations.preprocessing_seconds: import, repair, decimation, mass
+properties, BVH; once per configuration), planning (runs.total_seconds:
+setup + plan(), mean over seeds), their sum as the total of the paper's
+"whole process", force-closure grasps found
 and best quality (the ranking metric; the inertia generator is deterministic
 so seeds agree, the median is shown). A configuration the harness skipped
 (e.g. a missing mesh file) is listed with its reason, never left out.
@@ -77,7 +80,12 @@ def our_rows(conn, exp_id):
         rs = [r for r in runs if r["config_id"] == c["id"]]
         row = dict(configuration=c, runs=len(rs), status=c["status"], reason=c["skip_reason"])
         if rs:
-            row["seconds"] = statistics.mean(r["total_seconds"] for r in rs if r["total_seconds"] is not None)
+            # runs.total_seconds is setup + planning; the configuration's
+            # preprocessing (import, repair, decimation, mass properties, BVH)
+            # is measured once and added for the paper's "whole process".
+            row["planning"] = statistics.mean(r["total_seconds"] for r in rs if r["total_seconds"] is not None)
+            row["preprocessing"] = c["preprocessing_seconds"]
+            row["seconds"] = row["planning"] + (c["preprocessing_seconds"] or 0.0)
             row["grasps"] = statistics.median(r["force_closure_grasps"] or 0 for r in rs)
             qualities = [r["best_quality"] for r in rs if r["best_quality"] is not None]
             row["quality"] = statistics.median(qualities) if qualities else None
@@ -110,18 +118,18 @@ def main():
         exp_id = pl.experiment_id(conn, args.experiment, args.size)
         ours = our_rows(conn, exp_id)
         used = set()
-        tex = [r"\begin{tabular}{llrrrrr}", r"\toprule",
-               r"object & source & facets & total time (s) & FC grasps & best quality & candidates \\",
+        tex = [r"\begin{tabular}{llrrrrrrr}", r"\toprule",
+               r"object & source & facets & prep.\ (s) & plan (s) & total (s) & FC grasps & best quality & candidates \\",
                r"\midrule"]
         tsv = ["paper_object\tsource\tobject_name\tfacets\ttotal_seconds\tfc_grasps\tbest_quality\tcandidates\t"
-               "first_fc\tstatus"]
+               "first_fc\tstatus"]  # total_seconds = preprocessing + planning
         for p in paper:
-            tex.append(f"{pl.latex_escape(p['object'])} & paper & {p['facets']} & "
+            tex.append(f"{pl.latex_escape(p['object'])} & paper & {p['facets']} & -- & -- & "
                        f"{p['seconds']:g} & {p['grasps']} & {p['quality']:g} & -- \\\\")
             tsv.append(f"{p['object']}\tpaper\t\t{p['facets']}\t{p['seconds']}\t{p['grasps']}\t{p['quality']}\t\t\t")
             mine = [o for o in ours if matches(p["object"], o["configuration"])]
             if not mine:
-                tex.append(r" & ours & \multicolumn{5}{l}{not in this database} \\")
+                tex.append(r" & ours & \multicolumn{7}{l}{not in this database} \\")
             for o in sorted(mine, key=lambda o: (-(o["configuration"]["decimate_to"] or 0),
                                                  o["configuration"]["stop_after"] or 0)):
                 c = o["configuration"]
@@ -131,10 +139,11 @@ def main():
                     label += f" ({pl.latex_escape(c['object_name'])})"
                 if o["status"] != "ok" or not o["runs"]:
                     reason = o["reason"] or "no finished run"
-                    tex.append(f" & {label} & \\multicolumn{{5}}{{l}}{{skipped: {pl.latex_escape(reason)[:60]}}} \\\\")
+                    tex.append(f" & {label} & \\multicolumn{{7}}{{l}}{{skipped: {pl.latex_escape(reason)[:60]}}} \\\\")
                     tsv.append(f"{p['object']}\t{describe(c)}\t{c['object_name']}\t\t\t\t\t\t\t{o['status']}")
                     continue
-                tex.append(f" & {label} & {pl.fmt(c['facets'])} & {pl.fmt(o['seconds'])} & {pl.fmt(o['grasps'])} & "
+                tex.append(f" & {label} & {pl.fmt(c['facets'])} & {pl.fmt(o['preprocessing'])} & "
+                           f"{pl.fmt(o['planning'])} & {pl.fmt(o['seconds'])} & {pl.fmt(o['grasps'])} & "
                            f"{pl.fmt(o['quality'])} & {pl.fmt(o['candidates'])} \\\\")
                 tsv.append(f"{p['object']}\t{describe(c)}\t{c['object_name']}\t{c['facets']}\t{o['seconds']:.6g}\t"
                            f"{o['grasps']}\t{o['quality'] if o['quality'] is not None else ''}\t{o['candidates']}\t"
@@ -144,8 +153,8 @@ def main():
         for o in extra_rows:  # objects of the experiment the paper did not have
             c = o["configuration"]
             tex.append(f"{pl.latex_escape(c['object_name'])} & {describe(c)} & {pl.fmt(c['facets'])} & "
-                       f"{pl.fmt(o['seconds'])} & {pl.fmt(o['grasps'])} & {pl.fmt(o['quality'])} & "
-                       f"{pl.fmt(o['candidates'])} \\\\")
+                       f"{pl.fmt(o['preprocessing'])} & {pl.fmt(o['planning'])} & {pl.fmt(o['seconds'])} & "
+                       f"{pl.fmt(o['grasps'])} & {pl.fmt(o['quality'])} & {pl.fmt(o['candidates'])} \\\\")
         if tex[-1] == r"\midrule":
             tex.pop()
         tex += [r"\bottomrule", r"\end{tabular}", ""]

@@ -90,7 +90,7 @@ def check_table1(out, context, expect_ours, expect_extra=()):
     text = open(path, encoding="utf-8").read()
     for obj in PAPER_OBJECTS:
         check(f"{obj} & paper & " in text, f"{context}: table1.tex lacks the paper's {obj} row")
-    check("Horse & paper & 600 & 7.41 & 17 & 0.66" in text,
+    check("Horse & paper & 600 & -- & -- & 7.41 & 17 & 0.66" in text,
           f"{context}: the paper's horse row (600 facets, 7.41 s, 17 grasps, 0.66) is not verbatim")
     blocks = {}
     current = None
@@ -107,7 +107,9 @@ def check_table1(out, context, expect_ours, expect_extra=()):
         check(bool(measured), f"{context}: table1.tex has no measured row under the paper's {obj}")
         for l in measured:
             cells = [c.strip() for c in l.rstrip("\\ ").split("&")]
-            check(all(c not in ("", "--") for c in cells[2:6]), f"{context}: incomplete Table I row: {l}")
+            check(all(c not in ("", "--") for c in cells[2:8]), f"{context}: incomplete Table I row: {l}")
+            check(abs(float(cells[3]) + float(cells[4]) - float(cells[5])) <= 0.02 * float(cells[5]) + 1e-3,
+                  f"{context}: Table I total is not preprocessing + planning: {l}")
     for obj in expect_extra:
         check(any(l.startswith(f"{obj} & ours") for l in text.splitlines()),
               f"{context}: table1.tex lacks the row of {obj} (not a paper object)")

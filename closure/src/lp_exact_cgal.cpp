@@ -2,7 +2,8 @@
 // substitution lambda = mu + t 1) solved exactly by CGAL's linear programming
 // solver with the Gmpzf exact number type, plus an exact rank. The double
 // wrenches are taken as exact inputs, so the decision "rank 6 and t* > 0" is
-// exact for them; the tolerance option is not used. This is the referee of
+// exact for them, once the double-precision rank screen (1e-9 relative, as
+// hull-exact's) has passed; the tolerance option is not used. This is the referee of
 // the differential tests.
 //
 // Measured caveat (bench/closure_agreement, 100 000 random grasps): about
@@ -49,6 +50,14 @@ class LpExact final : public ForceClosureTest {
   static ClosureResult decide(std::span<const Contact> contacts, const ClosureOptions& options) {
     const wrench::WrenchSet set = wrench::primitive_wrenches(contacts, options.conventions);
     const wrench::WrenchMatrix& w = set.wrenches;
+    // Rank-deficient sets are decided not FC (force_closure.hpp) on the
+    // double-precision rank first, with hull-exact's precheck tolerance
+    // (wrench_rank, 1e-9 relative), so that the two exact tests agree.
+    // Rounding the wrenches turns a set of rank 5 in real arithmetic into an
+    // exactly rank-6 one, and its exact t* is then not small: a frictionless
+    // radial contact with two frictional ones in one plane gave t* = 0.0128
+    // (tests/fuzz/regressions/closure_fuzz/lp_exact_fc_on_rounded_rank5.bin).
+    if (auto deficient = rank_deficiency(w, 1e-9)) return *deficient;
     const int rank = exact_wrench_rank(w);
     if (rank < 6)
       return decided(false, 0.0,

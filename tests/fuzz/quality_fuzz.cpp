@@ -93,7 +93,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     options.object = &object;
   }
-  const bool conventions_valid = grasp.conventions_valid && options.conventions.reference_point.allFinite();
+  // Recomputed: objects 2 and 3 replace the decoded reference point.
+  const double rho = options.conventions.rho.value;
+  const bool conventions_valid = options.conventions.cone.edges >= 3 && std::isfinite(rho) && rho > 0.0 &&
+                                 options.conventions.reference_point.allFinite();
   const bool unusable = wrench::contacts_problem(grasp.contacts).has_value();
 
   std::map<std::string_view, double> epsilon_l1;

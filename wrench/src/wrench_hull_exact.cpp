@@ -38,15 +38,7 @@ Point to_point(const double* x) {
 
 WrenchHull wrench_hull_exact(const WrenchMatrix& w) {
   WrenchHull result;
-  // The precheck's double-precision rank (1e-9 relative) is only a hint
-  // here: wrenches of very different scales (positions 1e30 from the CM with
-  // rho 1, found by tests/fuzz/closure_fuzz) are full rank exactly but look
-  // rank-deficient in double. Only its non-finite / empty refusals stand; the
-  // exact triangulation below decides the dimension.
-  if (!wrench_hull_precheck(w, result) && result.status != HullStatus::RankDeficient) return result;
-  const std::string double_precision_reason = result.status == HullStatus::RankDeficient ? result.reason : "";
-  result.status = HullStatus::Failed;
-  result.reason.clear();
+  if (!wrench_hull_precheck(w, result)) return result;
   try {
     const Kernel kernel;
     std::vector<Point> points;
@@ -56,14 +48,11 @@ WrenchHull wrench_hull_exact(const WrenchMatrix& w) {
     Triangulation triangulation(6);
     triangulation.insert(points.begin(), points.end());
     if (triangulation.current_dimension() < 6) {
-      // The exact affine dimension is below 6 (whatever the double-precision
-      // rank said): trust the exact answer (and keep the precheck's reason,
-      // which names the rank, when it saw the same).
+      // The double-precision rank test passed but the exact affine dimension
+      // is lower: trust the exact answer.
       result.status = HullStatus::RankDeficient;
-      result.reason = !double_precision_reason.empty()
-                          ? double_precision_reason
-                          : "wrench hull (exact): the wrenches span only " +
-                                std::to_string(triangulation.current_dimension()) + " dimensions exactly";
+      result.reason = "wrench hull (exact): the wrenches span only " +
+                      std::to_string(triangulation.current_dimension()) + " dimensions exactly";
       return result;
     }
 

@@ -81,8 +81,9 @@ def check_image(out, name, context):
 
 def check_table1(out, context, expect_ours, expect_extra=()):
     """table1.tex has every paper row verbatim, a measured row under each
-    paper object in expect_ours, and a row of its own for each object in
-    expect_extra (objects the paper did not have)."""
+    paper object in expect_ours, and a row for each object in expect_extra
+    (objects not named like a paper object: their own row, or a row naming
+    them under the paper object they stand in for)."""
     path = os.path.join(out, "table1.tex")
     if not os.path.isfile(path):
         check(False, f"{context}: table1.tex was not written")
@@ -110,9 +111,9 @@ def check_table1(out, context, expect_ours, expect_extra=()):
             check(all(c not in ("", "--") for c in cells[2:8]), f"{context}: incomplete Table I row: {l}")
             check(abs(float(cells[3]) + float(cells[4]) - float(cells[5])) <= 0.02 * float(cells[5]) + 1e-3,
                   f"{context}: Table I total is not preprocessing + planning: {l}")
-    for obj in expect_extra:
-        check(any(l.startswith(f"{obj} & ours") for l in text.splitlines()),
-              f"{context}: table1.tex lacks the row of {obj} (not a paper object)")
+    for obj in expect_extra:  # its own row, or a row under the paper object it stands in for
+        check(any("& ours" in l and (l.startswith(f"{obj} & ") or f"({obj})" in l) for l in text.splitlines()),
+              f"{context}: table1.tex has no row for {obj}")
 
 
 def synthetic(repo):

@@ -63,8 +63,9 @@ def meta(conn, res, out_dir):
         commit = commit or "unknown"
         return commit[:n] + ("+dirty" if commit.endswith("+dirty") else "")
     commits = sorted({short(e["git_commit"]) for e in experiments})
-    res.put("Commit", pl.latex_escape(commits[0] if len(commits) == 1 else
-                                      f"{len(commits)} commits ({', '.join(commits)})"))
+    tt = lambda c: f"\\texttt{{{pl.latex_escape(c)}}}"  # noqa: E731
+    res.put("Commit", f"commit {tt(commits[0])}" if len(commits) == 1 else
+            f"{len(commits)} commits ({', '.join(tt(c) for c in commits)})")
     res.put("CommitTitle", f"commit \\texttt{{{pl.latex_escape(commits[0])}}}" if len(commits) == 1 else
             f"{len(commits)} commits (other work was committed while the experiments ran)")
     res.put("LibraryVersion", pl.latex_escape(first["library_version"] or "unknown"))
@@ -154,14 +155,17 @@ def table1(conn, res, paper_table):
     whole = [o for o in ours if not o["configuration"]["stop_after"]] or ours
     res.put("TabOneMinGrasps", min(o["grasps"] for o in whole))
     res.put("TabOneMaxGrasps", max(o["grasps"] for o in whole))
-    res.put("TabOneMinCandidates", min(o["candidates"] for o in whole))
-    res.put("TabOneMaxCandidates", max(o["candidates"] for o in whole))
+    lo_c, hi_c = min(o["candidates"] for o in whole), max(o["candidates"] for o in whole)
+    res.put("TabOneCandidates", pl.fmt(lo_c) if lo_c == hi_c else f"{pl.fmt(lo_c)}--{pl.fmt(hi_c)}")
     qualities = [o["quality"] for o in ours if o["quality"] is not None]
     if qualities:
         res.put("TabOneMinQuality", min(qualities))
         res.put("TabOneMaxQuality", max(qualities))
     without = [o for o in ours if not o["grasps"]]
     res.put("TabOneNoGraspConfigs", len(without))
+    res.put("TabOneNoGraspSentence", "Every configuration found at least one force-closure grasp." if not without else
+            f"{len(without)} configuration(s) found no force-closure grasp: "
+            + ", ".join(pl.latex_escape(o["configuration"]["object_name"]) for o in without) + ".")
     if speedups:
         res.put("TabOneMinSpeedup", min(speedups), 2)
         res.put("TabOneMaxSpeedup", max(speedups), 2)

@@ -97,6 +97,22 @@ class OptionsClass {
     cls_.def("__repr__", [](const py::object& self) { return options_repr(self); });
     cls_.def("to_dict", [](const py::object& self) { return to_dict(self); }, "The fields as a dict (nested ones too).");
     cls_.def("copy", [](const T& self) { return T(self); }, "An independent copy.");
+    // Pickled as {field: value} with values as they are (nested options,
+    // enums and arrays pickle themselves), e.g. to ship options to workers.
+    cls_.def(py::pickle(
+                 [](const py::object& self) {
+                   py::dict fields;
+                   for (const auto& name : self.attr("_fields")) fields[name] = self.attr(name);
+                   return fields;
+                 },
+                        [what](const py::dict& fields) {
+                          T value{};
+                          {
+                            py::object view = py::cast(&value, py::return_value_policy::reference);
+                            apply_options(view, fields, what);
+                          }
+                          return value;
+                        }));
     return cls_;
   }
   py::class_<T>& cls() { return cls_; }

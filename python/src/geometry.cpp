@@ -212,10 +212,21 @@ void bind_geometry(py::module_& m) {
       .def("bounding_box", &bounding_box, "Box3 of the referenced vertices.")
       .def("surface_area", &surface_area, "Total area.")
       .def("signed_volume", &signed_volume, "Divergence-theorem volume about the bbox centre.")
-      .def("__repr__", [](const TriangleMesh& mesh) {
-        return "TriangleMesh(" + std::to_string(mesh.num_vertices()) + " vertices, " +
-               std::to_string(mesh.num_triangles()) + " triangles)";
-      });
+      .def("__repr__",
+           [](const TriangleMesh& mesh) {
+             return "TriangleMesh(" + std::to_string(mesh.num_vertices()) + " vertices, " +
+                    std::to_string(mesh.num_triangles()) + " triangles)";
+           })
+      .def(py::pickle(
+          [](const py::object& self) {
+            const TriangleMesh& mesh = self.cast<const TriangleMesh&>();
+            return py::make_tuple(py::array(vertices_view(mesh, self)).attr("copy")(),
+                                  py::array(triangles_view(mesh, self)).attr("copy")());
+          },
+          [](const py::tuple& state) {
+            if (state.size() != 2) throw InputError("TriangleMesh pickle: (vertices, triangles) expected");
+            return mesh_from_arrays(state[0], state[1]);
+          }));
 
   m.def(
       "import_mesh",

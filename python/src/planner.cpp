@@ -174,9 +174,20 @@ void bind_planner(py::module_& m) {
           "X_OB", [](const Obstacle& o) { return matrix_of(o.X_OB); },
           [](Obstacle& o, const Eigen::Matrix4d& X) { o.X_OB = pose_from_matrix(X, "obstacle '" + o.name + "'"); },
           "4 x 4 pose of the obstacle frame in the object frame (copy).")
-      .def("__repr__", [](const Obstacle& o) {
-        return "Obstacle('" + o.name + "', " + std::to_string(o.mesh.num_triangles()) + " triangles)";
-      });
+      .def("__repr__",
+           [](const Obstacle& o) {
+             return "Obstacle('" + o.name + "', " + std::to_string(o.mesh.num_triangles()) + " triangles)";
+           })
+      .def(py::pickle(
+          [](const Obstacle& o) { return py::make_tuple(o.name, py::cast(o.mesh), matrix_of(o.X_OB)); },
+          [](const py::tuple& state) {
+            if (state.size() != 3) throw InputError("Obstacle pickle: (name, mesh, X_OB) expected");
+            Obstacle o;
+            o.name = state[0].cast<std::string>();
+            o.mesh = state[1].cast<geometry::TriangleMesh>();
+            o.X_OB = pose_from_matrix(state[2].cast<Eigen::Matrix4d>(), "obstacle '" + o.name + "'");
+            return o;
+          }));
   OptionsClass<ApproachCone>(m, "ApproachCone", "Admissible approach directions -Z_G: axis and half-angle.")
       .field("direction", &ApproachCone::direction, "Axis in the object frame (any non-zero length).")
       .field("half_angle", &ApproachCone::half_angle, "Radians in [0, pi].")

@@ -75,3 +75,25 @@ def test_wrong_argument_types_raise_type_error():
         ig.plan("not an object")
     with pytest.raises(ig.InputError, match="triangles: dtype float64"):
         ig.mass_properties([[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0.0, 1.0, 2.0]])
+
+
+def test_options_and_environments_pickle_for_worker_processes():
+    import pickle
+
+    options = ig.PlanOptions(max_grasps=4, generation={"seed": 9, "mu": 0.3}, rho_policy="bbox-median",
+                             report_metrics=["epsilon-linf"], refine={"enabled": True, "method": "sbplx"})
+    back = pickle.loads(pickle.dumps(options))
+    assert back.to_dict() == options.to_dict()
+    assert back.rho_policy == ig.TorqueScalePolicy.bbox_median and back.generation.mu == 0.3
+    X_OB = np.eye(4)
+    X_OB[:3, 3] = [0.1, 0.0, 0.0]
+    wall = ig.Obstacle([[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0, 1, 2]], X_OB=X_OB, name="wall")
+    env = ig.Environment(obstacles=[wall], table_height=-0.02, approach_cone=ig.ApproachCone(half_angle=0.5))
+    env2 = pickle.loads(pickle.dumps(env))
+    assert env2.table_height == -0.02 and env2.approach_cone.half_angle == 0.5
+    (obstacle,) = env2.obstacles
+    assert obstacle.name == "wall"
+    np.testing.assert_array_equal(obstacle.X_OB, X_OB)
+    np.testing.assert_array_equal(obstacle.mesh.vertices, [[0, 0, 0], [1, 0, 0], [0, 1, 0]])
+    jaw = pickle.loads(pickle.dumps(ig.gripper("parallel-jaw")))
+    assert jaw == ig.gripper("parallel-jaw")

@@ -65,7 +65,7 @@ def meta(conn, res, out_dir):
     commits = sorted({short(e["git_commit"]) for e in experiments})
     tt = lambda c: f"\\texttt{{{pl.latex_escape(c)}}}"  # noqa: E731
     res.put("Commit", f"commit {tt(commits[0])}" if len(commits) == 1 else
-            f"{len(commits)} commits ({', '.join(tt(c) for c in commits)})")
+            f"{len(commits)} commits ({', '.join(sorted({tt(short(e['git_commit'], 8)) for e in experiments}))})")
     res.put("CommitTitle", f"commit \\texttt{{{pl.latex_escape(commits[0])}}}" if len(commits) == 1 else
             f"{len(commits)} commits (other work was committed while the experiments ran)")
     res.put("LibraryVersion", pl.latex_escape(first["library_version"] or "unknown"))

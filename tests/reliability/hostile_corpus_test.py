@@ -131,9 +131,9 @@ def classify(plan):
     return "accepted as is"
 
 
-def refusal_reason(line):
+def refusal_reason(line, path):
     """A short reason class from the one-line message, for the counts."""
-    text = line.lower()
+    text = line.replace(path, "").lower()  # the file's name must not decide the class
     for needle, reason in (("open inventor", "unsupported format"), ("no suitable reader", "unsupported format"),
                            ("assimp could not read", "unreadable"), ("bad_alloc", "unreadable"),
                            ("nan", "non-finite coordinates"), ("finite", "non-finite coordinates"),
@@ -189,7 +189,7 @@ def run_one(tool, path, expectation):
         problems.append(f"the message does not name the file: {lines[0]!r}")
     if expectation is not None:
         problems += expectation.check_refused(lines[0])
-    return "refused", f"{refusal_reason(lines[0])}: {lines[0][len('inertigrasp: '):]}", problems
+    return "refused", f"{refusal_reason(lines[0], path)}: {lines[0][len('inertigrasp: '):]}", problems
 
 
 def main():
@@ -224,8 +224,11 @@ def main():
     reasons = collections.Counter()
     failures = []
     start = time.monotonic()
+    times = []
     for path in files:
+        file_start = time.monotonic()
         outcome, detail, problems = run_one(args.tool, path, expectations.get(path))
+        times.append((time.monotonic() - file_start, os.path.basename(path)))
         if problems:
             outcome = "failed"
             failures.append(f"{path}: " + "; ".join(problems))
@@ -237,6 +240,7 @@ def main():
     total = time.monotonic() - start
     print(f"{args.source} shard {k}/{n}: {len(files)} files in {total:.1f} s: " +
           ", ".join(f"{counts[c]} {c}" for c in ("repaired", "accepted as is", "wrapped", "refused", "failed")))
+    print("  slowest: " + ", ".join(f"{name} {seconds:.1f} s" for seconds, name in sorted(times, reverse=True)[:3]))
     if reasons:
         print("  refused because: " + ", ".join(f"{c} {r}" for r, c in sorted(reasons.items())))
     if failures:

@@ -531,6 +531,7 @@ def obstacles(conn, res):
     if not labels:
         raise pl.MissingData("no run with an obstacle")
     chosen = next((l for l in labels if l.startswith("palm-box")), labels[0])
+    res.put("ObstSettings", ", ".join(f"\\texttt{{{pl.latex_escape(l)}}}" for l in labels))
     res.put("ObstName", f"\\texttt{{{pl.latex_escape(chosen)}}}")
     res.put("ObstObjects", len({r["object_name"] for r in inertia}))
     for key, rs in (("Free", [r for r in inertia if not pl.has_obstacle(r["obstacle"])]),

@@ -85,3 +85,8 @@ inertigrasp_warnings(inertigrasp_bench_harness)
 add_executable(inertigrasp-bench harness/main.cpp)
 target_link_libraries(inertigrasp-bench PRIVATE inertigrasp_bench_harness CLI11::CLI11)
 inertigrasp_warnings(inertigrasp-bench)
+# What the planner's candidate log costs (off, on, on with grasps).
+add_executable(candidate_log_bench harness/candidate_log_bench.cpp)
+target_compile_definitions(candidate_log_bench PRIVATE INERTIGRASP_SHARED_MESHES="${INERTIGRASP_SHARED_MESHES}")
+target_link_libraries(candidate_log_bench PRIVATE inertigrasp::planner benchmark::benchmark)
+inertigrasp_warnings(candidate_log_bench)

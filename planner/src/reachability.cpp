@@ -1,4 +1,5 @@
 // Approach-cone and table tests (reachability.hpp).
+#include <inertigrasp/geometry/error.hpp>
 #include <inertigrasp/planner/reachability.hpp>
 
 #include <algorithm>
@@ -21,7 +22,11 @@ bool within_approach_cone(const Eigen::Isometry3d& X_OG, const Environment& envi
   if (angle) *angle = 0.0;
   if (!environment.approach_cone) return true;
   const ApproachCone& cone = *environment.approach_cone;
-  const Eigen::Vector3d approach = -X_OG.linear().col(2).normalized();
+  // A NaN axis would compare false and pass silently as "outside the cone".
+  const Eigen::Vector3d z = X_OG.linear().col(2);
+  if (!z.allFinite() || !(z.squaredNorm() > 0.0))
+    throw InputError("within_approach_cone: X_OG's Z axis is not a finite non-zero vector (accepted: a rigid pose)");
+  const Eigen::Vector3d approach = -z.normalized();
   const double c = std::clamp(approach.dot(cone.direction.normalized()), -1.0, 1.0);
   const double between = std::acos(c);
   if (angle) *angle = between;

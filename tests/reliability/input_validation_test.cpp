@@ -15,10 +15,12 @@
 #include <inertigrasp/geometry/mass_properties.hpp>
 #include <inertigrasp/geometry/ray_scene.hpp>
 #include <inertigrasp/geometry/repair.hpp>
+#include <inertigrasp/planner/collision.hpp>
 #include <inertigrasp/planner/environment.hpp>
 #include <inertigrasp/planner/generator.hpp>
 #include <inertigrasp/planner/gripper.hpp>
 #include <inertigrasp/planner/plan.hpp>
+#include <inertigrasp/planner/reachability.hpp>
 #include <inertigrasp/quality/object_context.hpp>
 #include <inertigrasp/quality/quality_metric.hpp>
 #include <inertigrasp/wrench/friction_cone.hpp>
@@ -215,6 +217,25 @@ TEST(InputValidation, Geometry) {
        [] { (void)box_object()->rays().closest_point(Eigen::Vector3d(0, kNaN, 0)); }, {"finite"}},
       {"rays: negative max_distance",
        [] { (void)box_object()->rays().closest_point_within(Eigen::Vector3d::Zero(), -1.0); }, {"max_distance"}},
+      {"rays: NaN max_distance",
+       [] { (void)box_object()->rays().closest_point_within(Eigen::Vector3d::Zero(), kNaN); }, {"max_distance"}},
+      {"rays: hint out of range",
+       [] { (void)box_object()->rays().closest_point_within(Eigen::Vector3d::Zero(), 0.1, 1000u); }, {"1000"}},
+      {"rays: any_within NaN point",
+       [] { (void)box_object()->rays().any_within(Eigen::Vector3d(kNaN, 0, 0), 0.1); }, {"finite"}},
+      {"rays: any_within negative distance",
+       [] { (void)box_object()->rays().any_within(Eigen::Vector3d::Zero(), -0.1); }, {"max_distance"}},
+      {"rays: contains NaN point", [] { (void)box_object()->rays().contains(Eigen::Vector3d(0, 0, kNaN)); },
+       {"finite"}},
+      {"rays: batch spans of different lengths",
+       [] {
+         std::vector<geometry::Ray> rays(3);
+         std::vector<std::optional<geometry::RayHit>> hits(2);
+         box_object()->rays().first_hits(rays, hits);
+       },
+       {"3", "2"}},
+      {"features: distance from a NaN point",
+       [] { (void)box_object()->features().distance_to_feature_edge(Eigen::Vector3d(kNaN, 0, 0)); }, {"finite"}},
       {"features: region of a triangle out of range", [] { (void)box_object()->features().region_of(1000); },
        {"1000"}},
   });
@@ -550,6 +571,32 @@ TEST(InputValidation, Planner) {
          (void)g->generate(setup, *g->size(*object, paper, {}));
        },
        {"inertia"}},
+      {"collision: grasp with a NaN pose",
+       [&] {
+         const planner::Planner p(object, paper, {});
+         planner::Grasp g = planner::Planner(object, paper, {}).plan({}).grasps.at(0).grasp;
+         g.X_OG.translation().x() = kNaN;
+         (void)p.collision_world().check(paper, g);
+       },
+       {"finite"}},
+      {"collision: grasp with fewer contacts than fingertips",
+       [&] {
+         const planner::Planner p(object, paper, {});
+         planner::Grasp g = p.plan({}).grasps.at(0).grasp;
+         g.contacts.pop_back();
+         g.fingertip_centers.pop_back();
+         (void)p.collision_world().check(paper, g);
+       },
+       {"fingertip"}},
+      {"reachability: NaN pose",
+       [&] {
+         planner::Environment e;
+         e.approach_cone = planner::ApproachCone{};
+         Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+         X.linear()(0, 2) = kNaN;  // Z_G, the approach axis
+         (void)planner::within_approach_cone(X, e);
+       },
+       {"finite"}},
       {"plan: no object", [&] { (void)planner::Planner(nullptr, paper, {}); }, {"object"}},
       {"plan: unknown generator", [&] { plan_with([](auto& o) { o.generator = "nope"; }); }, {"nope", "inertia"}},
       {"plan: unknown closure", [&] { plan_with([](auto& o) { o.closure = "nope"; }); }, {"nope", "lp-margin"}},

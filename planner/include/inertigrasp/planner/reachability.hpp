@@ -29,7 +29,8 @@ struct ReachabilityResult {
   [[nodiscard]] bool reachable() const { return status == ReachabilityStatus::Reachable; }
 };
 
-/// The approach cone test alone (true without a cone).
+/// The approach cone test alone (true without a cone). Throws InputError
+/// when there is a cone and X_OG's Z axis is not finite and non-zero.
 [[nodiscard]] bool within_approach_cone(const Eigen::Isometry3d& X_OG, const Environment& environment,
                                         double* angle = nullptr);
 

@@ -114,6 +114,21 @@ def largest_budget_runs(runs):
     return [r for r in runs if (r["budget"] or 0, r["refine"] in (None, "", "none")) == best[family(r)]]
 
 
+# Generators whose candidates do not depend on the seed (planner/generator.hpp):
+# their runs with different seeds repeat one run.
+DETERMINISTIC_GENERATORS = {"inertia"}
+
+
+def distinct_runs(runs):
+    """Drops the seed repeats of deterministic generators (keeps the lowest
+    seed per configuration), so pooled counts do not count one run n times."""
+    lowest = {}
+    for r in runs:
+        if r["generator"] in DETERMINISTIC_GENERATORS:
+            lowest[r["config_id"]] = min(lowest.get(r["config_id"], r["seed"]), r["seed"])
+    return [r for r in runs if r["generator"] not in DETERMINISTIC_GENERATORS or r["seed"] == lowest[r["config_id"]]]
+
+
 def accepted_scores(conn, exp_id):
     """run id -> [(candidate index, ranking score)] of the accepted candidates."""
     scores = {}

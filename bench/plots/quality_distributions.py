@@ -4,8 +4,9 @@ of every force-closure candidate, per generator, pooled over objects and
 seeds (histograms), and per object and generator (violins).
 
 Reads candidates (stage 'accepted', score) of the runs with the largest
-budget of each configuration family (plotlib.largest_budget_runs). Writes quality_histogram.{png,pdf} and
-quality_violins.{png,pdf}.
+budget of each configuration family (plotlib.largest_budget_runs), the
+deterministic inertia generator counted once, not once per seed. Writes quality_histogram.{png,pdf}, quality_histogram_objects.{png,pdf}
+(one panel per object) and quality_violins.{png,pdf}.
 """
 
 from collections import defaultdict
@@ -16,7 +17,7 @@ import plotlib as pl
 
 
 def load(conn, exp_id):
-    runs = pl.largest_budget_runs(pl.require(pl.ok_runs(conn, exp_id), "finished runs"))
+    runs = pl.distinct_runs(pl.largest_budget_runs(pl.require(pl.ok_runs(conn, exp_id), "finished runs")))
     scores = pl.accepted_scores(conn, exp_id)
     by_gen = defaultdict(list)
     by_obj_gen = defaultdict(list)
@@ -90,6 +91,32 @@ def violins(by_obj_gen, metrics, out):
     return pl.save(fig, out, "quality_violins")
 
 
+def histograms_per_object(by_obj_gen, metrics, out):
+    objects = sorted({o for o, _ in by_obj_gen})
+    generators = sorted({g for _, g in by_obj_gen}, key=pl.generator_sort_key)
+    cols = min(4, len(objects))
+    rows = (len(objects) + cols - 1) // cols
+    fig, axes = pl.plt.subplots(rows, cols, figsize=(3.4 * cols, 2.5 * rows), squeeze=False)
+    for oi, obj in enumerate(objects):
+        ax = axes[oi // cols][oi % cols]
+        values = np.concatenate([np.asarray(by_obj_gen.get((obj, g), []), dtype=float) for g in generators])
+        bins = np.linspace(values.min(), values.max(), 21) if values.max() > values.min() else 5
+        for gi, gen in enumerate(generators):
+            v = by_obj_gen.get((obj, gen))
+            if v:
+                ax.hist(v, bins=bins, density=True, histtype="step", linewidth=1.3, color=pl.generator_color(gen, gi),
+                        label=f"{pl.generator_label(gen)} ({len(v)})")
+        ax.set_title(obj, fontsize=9)
+        ax.tick_params(labelsize=7)
+        ax.legend(fontsize=6)
+    for extra in range(len(objects), rows * cols):
+        axes[extra // cols][extra % cols].set_visible(False)
+    fig.suptitle(f"Quality of the force-closure candidates per object ({metric_axis_label(metrics)}; density)",
+                 fontsize=10)
+    fig.tight_layout()
+    return pl.save(fig, out, "quality_histogram_objects")
+
+
 def main():
     args = pl.parse_args(__doc__, "generator_compare")
 
@@ -99,6 +126,7 @@ def main():
         by_gen, by_obj_gen, metrics = load(conn, exp_id)
         histogram(by_gen, metrics, args.out)
         violins(by_obj_gen, metrics, args.out)
+        histograms_per_object(by_obj_gen, metrics, args.out)
 
     pl.run_main("quality_distributions", body)
 

@@ -30,7 +30,7 @@ PYTHON = sys.executable
 
 # script -> images it must write when its experiment is present
 IMAGES = {
-    "quality_distributions": ["quality_histogram", "quality_violins"],
+    "quality_distributions": ["quality_histogram", "quality_violins", "quality_histogram_objects"],
     "budget_curves": ["budget_curves"],
     "first_force_closure": ["first_force_closure"],
     "closure_agreement": ["closure_agreement"],
@@ -41,6 +41,8 @@ IMAGES = {
 }
 TABLES = {"closure_agreement": ["closure_table.tex"], "metric_correlation": ["metric_table.tex"],
           "refinement": ["refinement_table.tex"], "table1": ["table1.tex", "table1.tsv"],
+          "generator_table": ["generator_table.tex", "generator_table.tsv"],
+          "obstacles": ["obstacles_table.tex"],
           "results": ["results.tex", "experiments.tex", "skipped.tex"]}
 PAPER_OBJECTS = ["Horse", "Couch", "Spaceship", "Doll", "Cube"]
 
@@ -129,7 +131,7 @@ def synthetic(repo):
             check("skipped" not in proc.stderr, f"synthetic: {script} skipped: {proc.stderr.strip()}")
             for image in images:
                 check_image(out, image, f"synthetic {script}")
-        for script in ("table1", "results"):
+        for script in ("table1", "results", "generator_table"):
             run_script(repo, script, db, out)
         for script, tables in TABLES.items():
             for t in tables:
@@ -154,13 +156,32 @@ def synthetic(repo):
             means = [m for _, m in sorted(points)]
             check(all(b >= a - 1e-12 for a, b in zip(means, means[1:])), f"synthetic: budget curve {key} decreases")
 
+        # generator_table.tsv against a direct query: median candidates to the
+        # first FC grasp per (object, generator) over the seeds that found one.
+        conn = sqlite3.connect(db)
+        direct = {}
+        for obj, gen, first in conn.execute(
+                "SELECT c.object_name, c.generator, r.first_force_closure_candidate FROM runs r JOIN configurations c"
+                " ON c.id = r.configuration_id JOIN experiments e ON e.id = c.experiment_id"
+                " WHERE e.name = 'generator_compare' AND r.first_force_closure_candidate IS NOT NULL"):
+            direct.setdefault((obj, gen), []).append(first + 1)
+        conn.close()
+        table_rows = [l.split("\t") for l in open(os.path.join(out, "generator_table.tsv")).read().splitlines()[1:]]
+        check(len(table_rows) == len(direct), f"synthetic: generator_table has {len(table_rows)} rows, "
+                                              f"expected {len(direct)}")
+        for obj, gen, _, found, median, _, _ in table_rows:
+            expected = direct.get((obj, gen), [])
+            check(int(found) == len(expected), f"synthetic: generator_table found count for {obj}/{gen}")
+            check(expected and abs(float(median) - float(np.median(expected))) < 1e-9,
+                  f"synthetic: generator_table median for {obj}/{gen} is {median}, expected {np.median(expected)}")
+
         # An empty database (schema only): every script skips with a message and draws nothing.
         empty = os.path.join(tmp, "empty.sqlite")
         conn = sqlite3.connect(empty)
         conn.executescript(open(schema, encoding="utf-8").read())
         conn.close()
         empty_out = os.path.join(tmp, "empty_out")
-        for script in list(IMAGES) + ["table1"]:
+        for script in list(IMAGES) + ["table1", "generator_table"]:
             proc = run_script(repo, script, empty, empty_out)
             check("skipped" in proc.stderr, f"empty: {script} did not say it skipped: {proc.stderr.strip()}")
         run_script(repo, "results", empty, empty_out)
@@ -209,6 +230,11 @@ def tiny(repo, bench_exe):
                     check_image(out, image, f"tiny {script}")
         for script in ("closure_agreement", "metric_correlation", "refinement"):
             check(feeds[script], f"tiny: the tiny config records no data for {script}")
+        run_script(repo, "generator_table", db, out, "--experiment", name)
+        table = open(os.path.join(out, "generator_table.tex"), encoding="utf-8").read() \
+            if os.path.isfile(os.path.join(out, "generator_table.tex")) else ""
+        for obj in objects:
+            check(f"{obj} & " in table, f"tiny: generator_table.tex has no row for {obj}")
         run_script(repo, "table1", db, out, "--experiment", name)
         paper_named = [o for o in objects if o.lower() in {p.lower() for p in PAPER_OBJECTS}]
         check_table1(out, "tiny", expect_ours=paper_named,

@@ -7,6 +7,8 @@
 // produce little torque: the seed paper's argument for grasping about the CM.
 #include "metric_support.hpp"
 
+#include <cmath>
+
 namespace inertigrasp::quality::detail {
 namespace {
 
@@ -16,7 +18,14 @@ void compute_cm_distance(std::span<const wrench::Contact> contacts, const Qualit
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   for (const auto& c : contacts) centroid += c.position;
   centroid /= static_cast<double>(contacts.size());
-  result.value = (centroid - options.conventions.reference_point).norm();
+  // stableNorm: the squares of coordinates beyond ~1e154 overflow in norm()
+  // (fuzzing found inf decided for a contact 1e228 from the CM).
+  result.value = (centroid - options.conventions.reference_point).stableNorm();
+  if (!std::isfinite(result.value)) {
+    set_status(result, QualityStatus::DegenerateInput,
+               "the distance from the contact centroid to the centre of mass exceeds double range");
+    return;
+  }
   if (options.object != nullptr && options.object->size > 0.0) {
     result.value /= options.object->size;
     result.units = kSizeFractionUnits;

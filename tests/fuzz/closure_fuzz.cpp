@@ -14,9 +14,10 @@
 //  - the exact tests (lp-exact, hull-exact) agree whenever both decide;
 //  - the floating tests on the polygonal model (li-geometric, lp-margin,
 //    hull-qhull) agree with lp-exact when the input is well scaled (grid
-//    values only, fuzz_bytes.hpp) and lp-exact's t* is at least 1e-6 away
-//    from 0 (the differential suite's boundary margin is 1e-7;
-//    li-geometric-coulomb uses circular cones and is not compared);
+//    values only, fuzz_bytes.hpp), the tolerance is at most 1e-9 and
+//    lp-exact's t* is at least 1e-6 away from 0 (the differential suite's
+//    boundary margin is 1e-7; li-geometric-coulomb uses circular cones and
+//    is not compared);
 //  - nguyen-antipodal is only sufficient (closure/src/nguyen_antipodal.cpp:
 //    it misses off-line squeezes with torsion, and internal grasps whose
 //    fingers push apart, corpus/closure_fuzz/soft_internal2.bin): its FC
@@ -92,7 +93,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                "lp-exact says " << exact_lp->second.force_closure << " (" << exact_lp->second.reason
                                 << "), hull-exact says " << exact_hull->second.force_closure << " ("
                                 << exact_hull->second.reason << ")");
-  if (grasp.nice && exact_lp != results.end() && exact_lp->second.margin &&
+  // Floating tests count a margin <= tolerance as not FC (ClosureOptions), so
+  // they are compared only at tolerances at most the default.
+  if (grasp.nice && grasp.tolerance <= 1e-9 && exact_lp != results.end() && exact_lp->second.margin &&
       std::abs(*exact_lp->second.margin) >= kAgreementMargin) {
     for (const auto& [id, result] : results)
       if (compared_with_exact_lp(id))

@@ -18,7 +18,13 @@
 // loaded machine compare CPU time (the rates use it): one thread runs
 // everything on the calling thread, and the stage counters are wall clock.
 //
+// Planner::plan() reuses the per-object preprocessing (rho, the quality
+// ObjectContext, the GenerationSetup) of the previous call with the same
+// options, so from the second iteration on the timings are planning only.
+//
 //   build-pipeline/bench/plan_bench --benchmark_min_time=0.5
+//   build-speed/bench/plan_bench --benchmark_min_time=0.2 \
+//       --benchmark_filter='TableI|FirstGrasp|Sequence/.*/inertia'   (the speed goals)
 #include <inertigrasp/geometry/grasp_object.hpp>
 #include <inertigrasp/planner/plan.hpp>
 

@@ -155,6 +155,7 @@ ImportedMesh import_mesh_detailed(const std::filesystem::path& path, const Impor
   if (std::filesystem::file_size(path, ec) == 0) fail(path, "is empty (0 bytes)");
   if (const auto problem = import_detail::implausible_header_counts(path, std::filesystem::file_size(path, ec)))
     fail(path, *problem);
+  if (const auto problem = import_detail::negative_off_face_index(path)) fail(path, *problem);
   if (starts_with_inventor_header(path))
     fail(path, "is Open Inventor (.iv), which assimp 5.2 cannot read; convert it to OBJ, OFF, PLY or STL first");
 

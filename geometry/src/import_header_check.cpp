@@ -133,7 +133,47 @@ std::string lower_extension(const std::filesystem::path& path) {
   return ext;
 }
 
+/// The line's text before a '#' comment, split at whitespace.
+std::vector<std::string> tokens_of(const std::string& line) {
+  std::istringstream words(line.substr(0, line.find('#')));
+  std::vector<std::string> out;
+  for (std::string w; words >> w;) out.push_back(w);
+  return out;
+}
+
 }  // namespace
+
+std::optional<std::string> negative_off_face_index(const std::filesystem::path& path) {
+  if (lower_extension(path) != ".off") return std::nullopt;
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  // Header: the keyword, then the counts (on the keyword's line or the next).
+  std::vector<std::string> header;
+  while (header.size() < 3 && std::getline(in, line))
+    for (const std::string& t : tokens_of(line)) header.push_back(t);
+  long double vertices = 0, faces = 0;
+  if (header.size() < 3 || header[0].size() < 3 || header[0].compare(header[0].size() - 3, 3, "OFF") != 0 ||
+      header[1] == "BINARY" || !parse_count(header[1], vertices) || !parse_count(header[2], faces))
+    return std::nullopt;
+  for (long double v = 0; v < vertices && std::getline(in, line);)
+    if (!tokens_of(line).empty()) ++v;
+  for (long double f = 0; f < faces && std::getline(in, line);) {
+    const std::vector<std::string> t = tokens_of(line);
+    if (t.empty()) continue;
+    std::size_t n = 0;
+    if (!std::all_of(t[0].begin(), t[0].end(), [](unsigned char c) { return std::isdigit(c); })) return std::nullopt;
+    n = static_cast<std::size_t>(std::min<long double>(std::stold(t[0]), static_cast<long double>(t.size())));
+    for (std::size_t k = 1; k <= n && k < t.size(); ++k)
+      if (t[k].front() == '-') {
+        std::ostringstream out;
+        out << "face " << static_cast<unsigned long long>(f) << " lists vertex index " << t[k]
+            << " (accepted: 0 to " << static_cast<unsigned long long>(vertices) - 1 << ")";
+        return out.str();
+      }
+    ++f;
+  }
+  return std::nullopt;
+}
 
 std::optional<std::string> implausible_header_counts(const std::filesystem::path& path, std::uintmax_t file_size) {
   const std::string ext = lower_extension(path);

@@ -19,4 +19,10 @@ namespace inertigrasp::geometry::import_detail {
 [[nodiscard]] std::optional<std::string> implausible_header_counts(const std::filesystem::path& path,
                                                                    std::uintmax_t file_size);
 
+/// For an ASCII OFF file: the first face that lists a negative vertex index
+/// (assimp's OFF reader parses "-1" as 0 and builds a wrong face without a
+/// word), or nothing. A line-based scan of the file: vertices one per line,
+/// faces one per line, as every OFF writer does; other layouts pass.
+[[nodiscard]] std::optional<std::string> negative_off_face_index(const std::filesystem::path& path);
+
 }  // namespace inertigrasp::geometry::import_detail

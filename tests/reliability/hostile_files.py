@@ -33,8 +33,8 @@ assert abs(signed_volume(CUBE_VERTICES, CUBE_FACES) - 1.0) < 1e-12
 
 
 class Expectation:
-    def __init__(self, kind, volume=None, center=None, why=""):
-        self.kind, self.volume, self.center, self.why = kind, volume, center, why
+    def __init__(self, kind, volume=None, center=None, why="", says=None):
+        self.kind, self.volume, self.center, self.why, self.says = kind, volume, center, why, says
 
     def check_accepted(self, plan):
         if self.kind == "refuse":
@@ -54,6 +54,8 @@ class Expectation:
     def check_refused(self, line):
         if self.kind == "accept":
             return [f"refused ({line!r}), but it must be accepted ({self.why})"]
+        if self.says and self.says.lower() not in line.lower():
+            return [f"the refusal does not say {self.says!r} ({self.why}): {line!r}"]
         return []
 
 
@@ -150,7 +152,7 @@ def write_all(folder):
 
     # --- refused: nothing usable in the file ---
     for ext in ("off", "stl", "obj", "ply"):
-        put(f"empty.{ext}", b"", Expectation("refuse", why="empty file"))
+        put(f"empty.{ext}", b"", Expectation("refuse", why="empty file", says="empty"))
     put("empty_no_extension", b"", Expectation("refuse", why="empty file"))
     put("header_only.off", "OFF\n0 0 0\n", Expectation("refuse", why="no vertices"))
     put("only_vertices.off", off_text(cube_v, []), Expectation("refuse", why="vertices, no faces"))
@@ -160,39 +162,39 @@ def write_all(folder):
             Expectation("refuse", why="random bytes"))
     nan_v = list(cube_v)
     nan_v[3] = (float("nan"), 1.0, 0.0)
-    put("nan_vertex.off", off_text(nan_v, cube_f).replace("nan", "nan"), Expectation("refuse", why="NaN coordinate"))
+    put("nan_vertex.off", off_text(nan_v, cube_f), Expectation("refuse", why="NaN coordinate", says="non-finite"))
     inf_v = list(cube_v)
     inf_v[5] = (1.0, 0.0, float("inf"))
-    put("inf_vertex.off", off_text(inf_v, cube_f), Expectation("refuse", why="inf coordinate"))
+    put("inf_vertex.off", off_text(inf_v, cube_f), Expectation("refuse", why="inf coordinate", says="non-finite"))
     put("nan_vertex.obj", obj_text(nan_v, cube_f), Expectation("refuse", why="NaN coordinate"))
     put("inf_vertex_binary.stl", stl_binary(inf_v, cube_f), Expectation("refuse", why="inf coordinate"))
     put("index_out_of_range.off", off_text(cube_v, cube_f[:-1] + [(3, 7, 99)]),
-        Expectation("refuse", why="face index 99 of 8 vertices"))
+        Expectation("refuse", why="face index 99 of 8 vertices", says="out of range"))
     put("negative_index.off", off_text(cube_v, cube_f[:-1] + [(3, 7, -1)]),
-        Expectation("refuse", why="face index -1"))
+        Expectation("refuse", why="face index -1", says="index -1"))
     put("single_triangle.off", off_text(cube_v[:3], [(0, 1, 2)]), Expectation("refuse", why="bounds no volume"))
     put("back_to_back_square.off", off_text([(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0)],
                                             [(0, 1, 2), (0, 2, 3), (0, 2, 1), (0, 3, 2)]),
         Expectation("refuse", why="zero volume"))
     put("all_vertices_equal.off", off_text([(0.5, 0.5, 0.5)] * 8, cube_f), Expectation("refuse", why="one point"))
     put("collinear.off", off_text([(float(i), 0.0, 0.0) for i in range(8)], cube_f),
-        Expectation("refuse", why="all on a line"))
+        Expectation("refuse", why="all on a line", says="zero area"))
     put("planar_closed.off", off_text([(v[0], v[1], 0.0) for v in cube_v], cube_f),
         Expectation("refuse", why="a cube squashed flat"))
     # Headers that claim far more than the file holds: reading must not try
     # to allocate what the header says (runaway memory is a failure).
     put("huge_vertex_count.off", "OFF\n2000000000 12 0\n0 0 0\n1 0 0\n0 1 0\n",
-        Expectation("refuse", why="header claims 2e9 vertices"))
+        Expectation("refuse", why="header claims 2e9 vertices", says="header claims"))
     put("huge_face_count.off", off_text(cube_v, cube_f, header="8 2000000000 0"),
         Expectation("refuse", why="header claims 2e9 faces"))
     # Claims small enough to be allocated: assimp reserved 5.9 GB for this
     # 60-byte file before import checked the header against the file size.
     put("claims_5e8_vertices.off", "OFF\n500000000 12 0\n0 0 0\n1 0 0\n0 1 0\n",
-        Expectation("refuse", why="header claims 5e8 vertices"))
+        Expectation("refuse", why="header claims 5e8 vertices", says="header claims"))
     put("claims_3e8_vertices.ply", ply_ascii(cube_v, cube_f, claimed_vertices=300000000),
-        Expectation("refuse", why="header claims 3e8 vertices"))
+        Expectation("refuse", why="header claims 3e8 vertices", says="header claims"))
     put("huge_vertex_count.ply", ply_ascii(cube_v, cube_f, claimed_vertices=4000000000),
-        Expectation("refuse", why="header claims 4e9 vertices"))
+        Expectation("refuse", why="header claims 4e9 vertices", says="header claims"))
     put("huge_triangle_count.stl", stl_binary(cube_v, cube_f, claimed=0xFFFFFFFF),
         Expectation("either", why="binary STL header claims 2^32-1 triangles"))
     cases[os.path.join(folder, "does_not_exist.off")] = Expectation("refuse", why="missing file")

@@ -120,6 +120,7 @@ TEST(InputValidation, Geometry) {
   const auto truncated_ply = write_file("truncated.ply", ply);
   const auto empty = write_file("empty.off", "");
   // 60 bytes claiming 5e8 vertices: assimp reserved 5.9 GB before reading.
+  const auto negative_index = write_file("negative.off", cube_off.substr(0, cube_off.size() - 8) + "3 3 7 -1\n");
   const auto claims = write_file("claims.off", "OFF\n500000000 12 0\n0 0 0\n1 0 0\n0 1 0\n");
 
   expect_all_refused({
@@ -130,6 +131,8 @@ TEST(InputValidation, Geometry) {
        {"truncated.ply"}},
       {"import: header claims 5e8 vertices", [&] { (void)geometry::import_mesh(claims); },
        {"claims.off", "500000000 vertices", "truncated"}},
+      {"import: negative OFF face index (assimp read it as 0)",
+       [&] { (void)geometry::import_mesh(negative_index); }, {"negative.off", "index -1"}},
       {"import: NaN scale",
        [] {
          geometry::ImportOptions o;
@@ -243,6 +246,7 @@ TEST(InputValidation, Geometry) {
   std::filesystem::remove(truncated_ply);
   std::filesystem::remove(empty);
   std::filesystem::remove(claims);
+  std::filesystem::remove(negative_index);
 }
 
 // ---------------------------------------------------------------- wrench

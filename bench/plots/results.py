@@ -122,6 +122,18 @@ def table1(conn, res, paper_table):
     res.put("TabOneDecimationMisses", ", ".join(f"{pl.latex_escape(n)} ({f} facets for a target of {t})"
                                                 for n, f, t in misses) if misses else "none")
     res.put("TabOneDecimationMissCount", len(misses))
+    decimated_rows = [o for o in ours if o["configuration"]["decimate_to"]]
+    if not decimated_rows:
+        sentence = "No configuration was decimated."
+    elif not misses:
+        sentence = ("Decimation reached the paper's facet counts to within 50\\% "
+                    f"on all {len({o['configuration']['object_name'] for o in decimated_rows})} decimated objects.")
+    else:
+        sentence = ("Decimation stopped well above the paper's facet counts for "
+                    + ", ".join(f"{pl.latex_escape(n)} ({f} facets for a target of {t})" for n, f, t in misses)
+                    + ": CGAL's edge collapse only performs collapses that keep the surface a closed manifold "
+                      "(the cause per mesh was not investigated).")
+    res.put("TabOneDecimationSentence", sentence)
     full = [o for o in ours if not o["configuration"]["decimate_to"] and not o["configuration"]["stop_after"]]
     if full:
         res.put("TabOneFullMaxSeconds", max(o["seconds"] for o in full))

@@ -134,7 +134,8 @@ def classify(plan):
 def refusal_reason(line, path):
     """A short reason class from the one-line message, for the counts."""
     text = line.replace(path, "").lower()  # the file's name must not decide the class
-    for needle, reason in (("open inventor", "unsupported format"), ("no suitable reader", "unsupported format"),
+    for needle, reason in (("header claims", "header claims more than the file holds"),
+                           ("open inventor", "unsupported format"), ("no suitable reader", "unsupported format"),
                            ("assimp could not read", "unreadable"), ("bad_alloc", "unreadable"),
                            ("nan", "non-finite coordinates"), ("finite", "non-finite coordinates"),
                            ("does not exist", "missing"), ("not a regular file", "not a file"),

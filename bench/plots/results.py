@@ -18,6 +18,7 @@ Usage: results.py --db FILE --out DIR   (experiment names are the
 canonical config names; --experiment is ignored here)
 """
 
+import json
 import math
 import statistics
 import sys
@@ -244,6 +245,25 @@ def generators(conn, res):
     none_found = sorted(obj for obj, d in per_object.items() if "inertia" in d and math.isinf(d["inertia"][0]))
     res.put("GenInertiaNoneObjects", ", ".join(pl.latex_escape(o) for o in none_found) if none_found else "none")
     res.put("GenInertiaNoneCount", len(none_found))
+    why = []
+    for obj in none_found:
+        r = min((r for r in runs if r["generator"] == "inertia" and r["object_name"] == obj), key=lambda r: r["seed"])
+        reasons = {}
+        try:
+            reasons = json.loads(r.get("generation_failure_reasons") or "{}")
+        except ValueError:
+            pass
+        parts = [f"{r['candidates']} candidates"]
+        if r["generation_failures"]:
+            top = max(reasons, key=reasons.get) if reasons else None
+            parts.append(f"{r['generation_failures']} failed generation" + (f" (mostly: {pl.latex_escape(top)})"
+                                                                            if top else ""))
+        for column, text in (("rejected_reachability", "unreachable"), ("rejected_collision", "collided"),
+                             ("rejected_closure", "not force closure")):
+            if r.get(column):
+                parts.append(f"{r[column]} {text}")
+        why.append(f"{pl.latex_escape(obj)}: " + ", ".join(parts))
+    res.put("GenInertiaNoneWhy", "; ".join(why) if why else "none")
     rescued = [o for o in none_found if all(not math.isinf(per_object[o][g][0]) for g in others if g in per_object[o])]
     res.put("GenInertiaNoneRescued", f"the random generators found one on {len(rescued)} of them" if none_found else "")
     immediate = sorted({r["object_name"] for r in runs

@@ -82,7 +82,13 @@ std::optional<std::size_t> binary_size(const std::string& type) {
 
 std::optional<std::string> check_ply(const std::string& head, std::uintmax_t file_size) {
   const std::size_t end = head.find("end_header");
-  if (head.rfind("ply", 0) != 0 || end == std::string::npos) return std::nullopt;
+  if (head.rfind("ply", 0) != 0) return std::nullopt;
+  // assimp 5.2's binary PLY reader reads out of bounds (SIGSEGV) when the
+  // header never ends, e.g. "end]header" (tests/fuzz/mesh_pipeline_fuzz,
+  // tests/fuzz/regressions/mesh_pipeline_fuzz/ply_without_end_header.bin).
+  if (end == std::string::npos)
+    return std::string("the PLY header has no end_header line in its first ") + std::to_string(kHeaderBytes) +
+           " bytes: truncated or corrupt";
   std::istringstream lines(head.substr(0, end));
   std::string line;
   bool ascii = false;

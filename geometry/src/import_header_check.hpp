@@ -15,7 +15,8 @@ namespace inertigrasp::geometry::import_detail {
 
 /// Why the header of an OFF or PLY file claims more elements than its
 /// `file_size` bytes can hold, or nothing (also for other formats and for
-/// headers it cannot parse: assimp reports those).
+/// headers it cannot parse: assimp reports those). A PLY header without
+/// end_header is refused too (assimp's binary reader crashes on it).
 [[nodiscard]] std::optional<std::string> implausible_header_counts(const std::filesystem::path& path,
                                                                    std::uintmax_t file_size);
 

@@ -108,6 +108,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     default: repair_options.wrap = geometry::WrapPolicy::Always; break;
   }
   repair_options.check_self_intersections = flags & 64;
+  // A coarser envelope than the default (1/50, 1/600 of the diagonal): the
+  // default wrap of even a holed cube takes over 10 s under ASan + coverage,
+  // which would make every wrapped input a libFuzzer timeout. The code path
+  // is the same.
+  repair_options.wrap_alpha = 1.0 / 10;
+  repair_options.wrap_offset = 1.0 / 100;
   geometry::MassOptions mass_options;
   mass_options.allow_inverted = flags & 128;
 

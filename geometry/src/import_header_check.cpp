@@ -4,6 +4,10 @@
 // scalar properties plus the count of each list (lists may be empty).
 #include "import_header_check.hpp"
 
+#include <assimp/DefaultLogger.hpp>
+
+#include <stdexcept>
+
 #include <algorithm>
 #include <cctype>
 #include <fstream>
@@ -189,3 +193,25 @@ std::optional<std::string> implausible_header_counts(const std::filesystem::path
 }
 
 }  // namespace inertigrasp::geometry::import_detail
+
+// Debian's assimp 5.2 is built with ASSIMP_BUILD_DEBUG: its internal
+// ai_assert checks call Assimp::aiAssertViolation, which prints and calls
+// abort(). A PLY file with an unknown list type made TriangulateProcess
+// assert ("numOut != pMesh->mNumFaces") and kill the process
+// (tests/fuzz/regressions/mesh_pipeline_fuzz/ply_unknown_list_type_assert.bin).
+// libassimp calls the function through its PLT, so this definition in the
+// program replaces it: it logs the failed check as an assimp error and
+// throws, which Importer::ReadFile catches (it returns no scene), and the
+// importer refuses the file with an InputError. (DeadlyImportError cannot be
+// thrown from here: its base constructor is not exported.) Defined here because this
+// translation unit is always linked with the importer. (In a shared library
+// built with hidden visibility, e.g. the Python module, assimp keeps its own
+// handler.)
+namespace Assimp {
+void aiAssertViolation(const char* failed_expression, const char* file, int line) {
+  const std::string message = std::string("assimp internal check failed: ") + failed_expression + " (" + file + ":" +
+                              std::to_string(line) + ")";
+  DefaultLogger::get()->error(message.c_str());
+  throw std::runtime_error(message);
+}
+}  // namespace Assimp

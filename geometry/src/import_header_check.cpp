@@ -88,8 +88,9 @@ std::optional<std::string> check_ply(const std::string& head, std::uintmax_t fil
   const std::size_t end = head.find("end_header");
   if (head.rfind("ply", 0) != 0) return std::nullopt;
   // assimp 5.2's binary PLY reader reads out of bounds (SIGSEGV) when the
-  // header never ends, e.g. "end]header" (tests/fuzz/mesh_pipeline_fuzz,
-  // tests/fuzz/regressions/mesh_pipeline_fuzz/ply_without_end_header.bin).
+  // header never ends, e.g. "end]header", and its ASCII reader loops forever
+  // (tests/fuzz/mesh_pipeline_fuzz; tests/fuzz/regressions/mesh_pipeline_fuzz/
+  // ply_without_end_header.bin, ply_ascii_without_end_header_hang.bin).
   if (end == std::string::npos)
     return std::string("the PLY header has no end_header line in its first ") + std::to_string(kHeaderBytes) +
            " bytes: truncated or corrupt";

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <exception>
 #include <fstream>
 #include <mutex>
 #include <set>
@@ -29,6 +30,9 @@ std::string quoted(const std::filesystem::path& path) {
   s += '\'';
   return s;
 }
+
+// Polygons larger than this are refused before triangulation (see below).
+constexpr unsigned kMaxPolygonVertices = 4096;
 
 [[noreturn]] void fail(const std::filesystem::path& path, const std::string& what) {
   throw InputError("mesh file " + quoted(path) + ": " + what);
@@ -163,18 +167,32 @@ ImportedMesh import_mesh_detailed(const std::filesystem::path& path, const Impor
   install_error_collector();
   ErrorScope logged;
   Assimp::Importer importer;
-  // ValidateDataStructure runs first, before any post-processing step: the
-  // OFF and PLY readers build faces with missing indices from a truncated
-  // file, and Triangulate then aborts (an assimp assertion) or reads out of
-  // bounds; validation turns that into a read error instead.
-  const unsigned flags = aiProcess_ValidateDataStructure | aiProcess_Triangulate |
-                         (options.join_identical_vertices ? aiProcess_JoinIdenticalVertices : 0u);
-  const aiScene* scene = importer.ReadFile(path.string(), flags);
-  if (scene == nullptr) {
+  // Read and validate first, post-process after our own checks: the OFF and
+  // PLY readers build faces with missing indices from a truncated file, and
+  // Triangulate then aborts (an assimp assertion) or reads out of bounds;
+  // ValidateDataStructure turns that into a read error. Triangulate is
+  // quadratic in a polygon's size and the repair of its fan of slivers worse:
+  // one 20000-gon took 66 s and 1.2 GB, so polygons are bounded.
+  const aiScene* scene = importer.ReadFile(path.string(), aiProcess_ValidateDataStructure);
+  const auto read_failed = [&] {
     std::string why = importer.GetErrorString();
     if (why.empty()) why = "unknown error";
     fail(path, "assimp could not read it (format '" + lower_extension(path) + "'): " + why);
+  };
+  if (scene == nullptr) read_failed();
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m)
+    for (unsigned f = 0; f < scene->mMeshes[m]->mNumFaces; ++f)
+      if (scene->mMeshes[m]->mFaces[f].mNumIndices > kMaxPolygonVertices)
+        fail(path, "face " + std::to_string(f) + " is a polygon of " +
+                       std::to_string(scene->mMeshes[m]->mFaces[f].mNumIndices) + " vertices (accepted: at most " +
+                       std::to_string(kMaxPolygonVertices) + "; triangulate it first)");
+  try {  // ReadFile catches assimp's exceptions; ApplyPostProcessing may not
+    scene = importer.ApplyPostProcessing(aiProcess_Triangulate |
+                                         (options.join_identical_vertices ? aiProcess_JoinIdenticalVertices : 0u));
+  } catch (const std::exception& e) {
+    fail(path, std::string("assimp could not triangulate it: ") + e.what());
   }
+  if (scene == nullptr) read_failed();
   // Errors about indices mean the reader replaced data (geometry is wrong);
   // others (a missing .mtl material file, ...) do not touch the geometry and
   // are passed on as warnings.

@@ -250,6 +250,15 @@ def write_all(folder):
     vol, s = scaled(area * 2.0, 2.0)
     put("prism_64gon.obj", "\n".join([f"v {x!r} {y!r} {z!r}" for x, y, z in prism_v] + prism_faces) + "\n",
         Expectation("accept", vol, [0.0, 0.0, 1.0 * s], "64-gon prism with n-gon caps"))
+    # A 20000-gon cap: assimp's triangulation plus the repair of its slivers
+    # took 66 s and 1.2 GB before import bounded polygons to 4096 vertices.
+    n = 20000
+    ring = [(math.cos(2 * math.pi * k / n), math.sin(2 * math.pi * k / n)) for k in range(n)]
+    big_v = [(x, y, 0.0) for x, y in ring] + [(x, y, 2.0) for x, y in ring]
+    big_f = ["f " + " ".join(str(n - k) for k in range(n)), "f " + " ".join(str(n + 1 + k) for k in range(n))]
+    big_f += [f"f {k + 1} {(k + 1) % n + 1} {(k + 1) % n + n + 1} {k + n + 1}" for k in range(n)]
+    put("prism_20000gon.obj", "\n".join([f"v {x!r} {y!r} {z!r}" for x, y, z in big_v] + big_f) + "\n",
+        Expectation("refuse", why="a 20000-vertex polygon", says="4096"))
     v, f = box((0, 0, 0), (1.0, 1e-3, 1e-3))
     vol, s = scaled(1e-6, 1.0)
     put("needle.off", off_text(v, f), Expectation("accept", vol, [0.5 * s, 0.5e-3 * s, 0.5e-3 * s], "1 x 1e-3 needle"))

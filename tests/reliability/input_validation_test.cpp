@@ -32,6 +32,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -121,6 +122,13 @@ TEST(InputValidation, Geometry) {
   const auto empty = write_file("empty.off", "");
   // 60 bytes claiming 5e8 vertices: assimp reserved 5.9 GB before reading.
   const auto negative_index = write_file("negative.off", cube_off.substr(0, cube_off.size() - 8) + "3 3 7 -1\n");
+  std::string polygon_obj;  // a 5000-gon: triangulation is quadratic (a 20000-gon took 66 s, 1.2 GB)
+  for (int k = 0; k < 5000; ++k)
+    polygon_obj += "v " + std::to_string(std::cos(k * 2e-3 * std::numbers::pi)) + " " +
+                   std::to_string(std::sin(k * 2e-3 * std::numbers::pi)) + " 0\n";
+  polygon_obj += "f";
+  for (int k = 1; k <= 5000; ++k) polygon_obj += " " + std::to_string(k);
+  const auto polygon = write_file("polygon.obj", polygon_obj + "\n");
   const auto claims = write_file("claims.off", "OFF\n500000000 12 0\n0 0 0\n1 0 0\n0 1 0\n");
 
   expect_all_refused({
@@ -133,6 +141,8 @@ TEST(InputValidation, Geometry) {
        {"claims.off", "500000000 vertices", "truncated"}},
       {"import: negative OFF face index (assimp read it as 0)",
        [&] { (void)geometry::import_mesh(negative_index); }, {"negative.off", "index -1"}},
+      {"import: a 5000-vertex polygon", [&] { (void)geometry::import_mesh(polygon); },
+       {"polygon.obj", "5000 vertices", "4096"}},
       {"import: NaN scale",
        [] {
          geometry::ImportOptions o;
@@ -246,6 +256,7 @@ TEST(InputValidation, Geometry) {
   std::filesystem::remove(truncated_ply);
   std::filesystem::remove(empty);
   std::filesystem::remove(claims);
+  std::filesystem::remove(polygon);
   std::filesystem::remove(negative_index);
 }
 

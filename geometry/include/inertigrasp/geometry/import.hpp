@@ -23,7 +23,12 @@
 // has no Inventor reader). Some assimp readers do not fail on bad indices but
 // log an error and clamp them; such logged errors are caught and refused too
 // (through a silent assimp logger installed once, unless the application has
-// its own). Nothing is printed. Safe to call from several threads at once.
+// its own). Hostile files are refused before they cost time or memory: an
+// OFF or PLY header claiming more elements than the file can hold, an OFF
+// face with a negative index (assimp would read it as 0), a polygon of more
+// than 4096 vertices (triangulation is quadratic), and data assimp's own
+// validation rejects (truncated files). Nothing is printed. Safe to call
+// from several threads at once.
 #pragma once
 
 #include <inertigrasp/geometry/triangle_mesh.hpp>

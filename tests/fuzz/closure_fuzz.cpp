@@ -1,9 +1,10 @@
 // Fuzz target: every registered force-closure test on arbitrary contact sets
 // (issue 8). Input: one flags byte (bit 0: also run hull-exact, whose CGAL
-// Epeck_d hull takes 0.1-0.2 s at 3 contacts x 8 edges; every other test
-// always runs), then contacts and options from fuzz_contacts.hpp: 0..64
-// contacts, NaN/inf/zero normals and positions, mu zero, negative or huge,
-// coincident and antipodal points, invalid cone sizes, rho and tolerances.
+// Epeck_d hull takes 0.1-0.2 s at 3 contacts x 8 edges, on sets of at most
+// 32 primitive wrenches; every other test always runs), then contacts and
+// options from fuzz_contacts.hpp: 0..64 contacts, NaN/inf/zero normals and
+// positions, mu zero, negative or huge, coincident and antipodal points,
+// invalid cone sizes, rho and tolerances.
 //
 // The contract checked (closure/force_closure.hpp, "Status semantics"):
 //  - InputError only for invalid options, and always for them; nothing else
@@ -61,7 +62,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   std::map<std::string_view, ClosureResult> results;
   for (const closure::ForceClosureTest* test : closure::force_closure_tests()) {
-    if (test->id() == "hull-exact" && !run_exact_hull) continue;
+    if (test->id() == "hull-exact" &&
+        !(run_exact_hull && fuzz::primitive_wrench_count(grasp) <= fuzz::kMaxExactHullWrenches))
+      continue;
     const std::optional<std::string> why_not = test->why_not_applicable(grasp.contacts);
     ClosureResult result;
     try {

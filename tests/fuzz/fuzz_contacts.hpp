@@ -48,6 +48,22 @@ struct FuzzGrasp {
   bool nice = true;
 };
 
+/// How many primitive wrenches the contacts give (wrench/primitive_wrenches.hpp:
+/// m per hard contact, 2m per soft one, 1 when frictionless or mu = 0). The
+/// targets run the exact CGAL hulls only on small sets: Epeck_d needs about
+/// 0.1-0.3 s for 24 points uninstrumented, over 10 s for 128 under ASan.
+inline int primitive_wrench_count(const FuzzGrasp& grasp) {
+  int count = 0;
+  for (const auto& c : grasp.contacts) {
+    if (c.model == wrench::ContactModel::Frictionless || c.mu == 0.0) count += 1;
+    else count += (c.model == wrench::ContactModel::SoftFinger ? 2 : 1) * grasp.conventions.cone.edges;
+  }
+  return count;
+}
+
+/// The exact-hull budget of the fuzz targets (see primitive_wrench_count).
+inline constexpr int kMaxExactHullWrenches = 32;
+
 inline Eigen::Vector3d decode_vector(FuzzBytes& in) {
   const double x = in.number();
   const double y = in.number();

@@ -1,7 +1,8 @@
 // Fuzz target: every registered quality metric on arbitrary contact sets
 // (issue 8). Input: one flags byte, then a contact set (fuzz_contacts.hpp).
 //   flags bit 0: also run the exact metrics (CGAL Epeck_d hulls take about
-//                0.15 s at 3 contacts x 8 edges, so only on <= 4 contacts);
+//                0.15 s at 3 contacts x 8 edges, so only on sets of at most
+//                32 primitive wrenches, fuzz_contacts.hpp);
 //   flags bits 1-2: the object: 0 none, 1 and 2 the cube [-1, 1]^3 (mesh,
 //                mass 8, size 2 sqrt 3, distance to the nearest cube edge),
 //                2 also with the torque reference point at the cube's CM,
@@ -102,7 +103,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::map<std::string_view, double> epsilon_l1;
   for (const quality::QualityMetric* metric : quality::quality_metrics()) {
     const quality::QualityCapabilities caps = metric->capabilities();
-    if (caps.exact && !(run_exact && grasp.contacts.size() <= 4)) continue;
+    if (caps.exact && !(run_exact && fuzz::primitive_wrench_count(grasp) <= fuzz::kMaxExactHullWrenches)) continue;
     const std::optional<std::string> why_not = metric->why_not_applicable(grasp.contacts, options);
     quality::QualityResult result;
     try {

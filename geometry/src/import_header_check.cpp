@@ -93,7 +93,7 @@ std::optional<std::string> check_ply(const std::string& head, std::uintmax_t fil
   // ply_without_end_header.bin, ply_ascii_without_end_header_hang.bin).
   if (end == std::string::npos)
     return std::string("the PLY header has no end_header line in its first ") + std::to_string(kHeaderBytes) +
-           " bytes: truncated or corrupt";
+           " bytes: truncated or corrupt (not given to assimp, whose PLY reader crashes or hangs on it)";
   std::istringstream lines(head.substr(0, end));
   std::string line;
   bool ascii = false;

@@ -31,12 +31,21 @@ struct GlpkProblemDeleter {
   void operator()(glp_prob* problem) const { glp_delete_prob(problem); }
 };
 
+// GLPK creates its environment for each thread on first use (about 4 kB,
+// thread-local) and frees it only in glp_free_env(): without this guard
+// every worker thread that decided a grasp leaked it when it ended
+// (LeakSanitizer, tests/closure/thread_safety_test.cpp under ASan).
+struct GlpkThreadEnvironment {
+  GlpkThreadEnvironment() { glp_term_out(GLP_OFF); }
+  ~GlpkThreadEnvironment() { glp_free_env(); }
+  GlpkThreadEnvironment(const GlpkThreadEnvironment&) = delete;
+  GlpkThreadEnvironment& operator=(const GlpkThreadEnvironment&) = delete;
+};
+
+/// Silences GLPK in this thread, and frees its environment when the thread ends.
 void silence_glpk_in_this_thread() {
-  thread_local const bool silenced = [] {
-    glp_term_out(GLP_OFF);
-    return true;
-  }();
-  (void)silenced;
+  thread_local const GlpkThreadEnvironment environment;
+  (void)environment;
 }
 
 class LpMargin final : public ForceClosureTest {

@@ -85,8 +85,17 @@ std::optional<std::size_t> binary_size(const std::string& type) {
 }
 
 std::optional<std::string> check_ply(const std::string& head, std::uintmax_t file_size) {
-  const std::size_t end = head.find("end_header");
   if (head.rfind("ply", 0) != 0) return std::nullopt;
+  // end_header must be a line of its own: inside another word
+  // ("vertex_indicmotend_header") assimp does not see it either.
+  std::size_t end = std::string::npos;
+  for (std::size_t at = head.find("\nend_header"); at != std::string::npos; at = head.find("\nend_header", at + 1)) {
+    const std::size_t after = at + 11;
+    if (after == head.size() || head[after] == '\n' || head[after] == '\r') {
+      end = at + 1;
+      break;
+    }
+  }
   // assimp 5.2's binary PLY reader reads out of bounds (SIGSEGV) when the
   // header never ends, e.g. "end]header", and its ASCII reader loops forever
   // (tests/fuzz/mesh_pipeline_fuzz; tests/fuzz/regressions/mesh_pipeline_fuzz/

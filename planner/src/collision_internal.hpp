@@ -3,11 +3,14 @@
 // Embree sphere covers only in collision_embree.cpp.
 #pragma once
 
+#include <inertigrasp/geometry/grasp_object.hpp>
 #include <inertigrasp/geometry/ray_scene.hpp>
 #include <inertigrasp/geometry/triangle_mesh.hpp>
+#include <inertigrasp/planner/collision.hpp>
 #include <inertigrasp/planner/gripper_body.hpp>
 
 #include <memory>
+#include <optional>
 
 namespace inertigrasp::planner::detail {
 
@@ -40,6 +43,16 @@ struct FclMesh;
                                      const Capsule& capsule, double excess);
 [[nodiscard]] bool embree_intersects(const geometry::RayScene& scene, const geometry::Box3& bounds,
                                      const OrientedBox& box, double excess);
+
+/// The link-against-object test of CollisionWorld::check on its own, for
+/// plan()'s early rejection (generator.hpp, EarlyReject): true when the
+/// capsule intersects the object's surface by the same query check() makes
+/// for a link with these options (the EmbreeSpheres cover; a superset of the
+/// mesh's bounding box gives the same answer, so the object's own bounds()
+/// serve). The FCL backends build the object's model inside the world, so
+/// for them this returns nullopt (undecided).
+[[nodiscard]] std::optional<bool> link_hits_object(const geometry::GraspObject& object, const Capsule& link,
+                                                   const CollisionOptions& options);
 
 /// Squared distance from p to the axis-aligned box (0 inside).
 [[nodiscard]] double squared_distance(const geometry::Box3& bounds, const Eigen::Vector3d& p);

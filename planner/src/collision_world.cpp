@@ -90,6 +90,16 @@ bool intersects(const Target& t, const OrientedBox& b, CollisionBackend backend,
                                                     : detail::fcl_intersects(*t.fcl, b);
 }
 
+}  // namespace
+
+std::optional<bool> detail::link_hits_object(const geometry::GraspObject& object, const Capsule& link,
+                                             const CollisionOptions& options) {
+  if (options.backend != CollisionBackend::EmbreeSpheres) return std::nullopt;
+  return detail::embree_intersects(object.rays(), object.bounds(), link, options.cover_excess);
+}
+
+namespace {
+
 // Inside a closed mesh? Never outside its bounding box (no parity rays then).
 bool contains(const Target& t, const Eigen::Vector3d& p) {
   return detail::squared_distance(*t.bounds, p) == 0.0 && t.rays->contains(p);

@@ -342,13 +342,14 @@ bool strictly_inside_facet(const geometry::TriangleMesh& mesh, std::uint32_t f, 
 
 class Placer {
  public:
-  Placer(const GenerationSetup& setup, const GraspOrigin& origin)
+  Placer(const GenerationSetup& setup, const GraspOrigin& origin, const EarlyReject* early)
       : setup_(setup),
         gripper_(setup.gripper()),
         scene_(setup.object().rays()),
         offset_(scene_, gripper_.fingertip_radius, setup.options().touch_tolerance),
         reach_(setup, gripper_.fingertip_radius),
-        origin_(origin) {}
+        origin_(origin),
+        early_(early != nullptr && *early ? early : nullptr) {}
 
   Candidate two_finger_three_contact(const PlacementFrame& frame) const {
     const Eigen::Vector3d X = frame.axes.col(0), Y = frame.axes.col(1), Z = frame.axes.col(2);
@@ -359,6 +360,7 @@ class Placer {
     const auto first = first_fingertip(*hit);
     if (!first) return fail(failure::penetrates);
     const auto& [p1c, c1] = *first;
+    if (const EarlyVerdict v = early(0, p1c, Z); v != EarlyVerdict::None) return stopped(v);
     // Step 3: the second fingertip swings about P1' in the plane through P1'
     // normal to Z, from beyond P1 (psi = 0) over the +Y side (eq. 4).
     const Touch second = offset_.first_touch_on_arc(p1c, X, Y, R, std::numbers::pi, c1.triangle);
@@ -366,6 +368,7 @@ class Placer {
     Eigen::Vector3d p2c = second.center;
     geometry::ClosestPoint c2 = second.closest;
     snap_to_offset_facet(p1c, Z, R, p2c, c2);
+    if (const EarlyVerdict v = early(1, p2c, Z); v != EarlyVerdict::None) return stopped(v);
     // Step 4: relocate the frame (eqs. 5, 6).
     const Eigen::Vector3d Yg = (p1c - p2c).normalized();
     const Eigen::Vector3d Xg = Yg.cross(Z).normalized();
@@ -387,6 +390,7 @@ class Placer {
     const auto first = first_fingertip(*hit);
     if (!first) return fail(failure::penetrates);
     const auto& [p1c, c1] = *first;
+    if (const EarlyVerdict v = early(0, p1c, Z); v != EarlyVerdict::None) return stopped(v);
     const Eigen::Vector3d Xg = -X;
     const Closing jaw = close_from_outside(offset_, p1c, Xg, gripper_.max_opening, &reach_);
     if (!jaw.failure.empty()) return fail(jaw.failure);
@@ -405,6 +409,8 @@ class Placer {
       const Closing finger = close_from_outside(offset_, frame.origin, dir, reach, &reach_);
       if (!finger.failure.empty()) return fail(finger.failure);
       tips.emplace_back(finger.touch.center, finger.touch.closest);
+      if (const EarlyVerdict v = early(static_cast<std::size_t>(i), finger.touch.center, Z); v != EarlyVerdict::None)
+        return stopped(v);
     }
     // The opening of a three-finger hand is the diameter of the circle
     // through its fingertip centres (gripper.hpp).
@@ -421,6 +427,18 @@ class Placer {
   [[nodiscard]] double step_over() const { return 1e-9 * setup_.scale(); }
 
   [[nodiscard]] Candidate fail(std::string_view why) const { return Candidate{std::nullopt, why}; }
+
+  // The hook's verdict on fingertip `finger` (centre fixed, Z = the
+  // finished grasp's Z_G), None without a hook.
+  [[nodiscard]] EarlyVerdict early(std::size_t finger, const Eigen::Vector3d& center, const Eigen::Vector3d& Z) const {
+    return early_ ? (*early_)(finger, center, Z) : EarlyVerdict::None;
+  }
+  [[nodiscard]] Candidate stopped(EarlyVerdict verdict) const {
+    Candidate candidate;
+    candidate.early = verdict;
+    candidate.early_origin = origin_;
+    return candidate;
+  }
 
   // P1' = P1 + R_f n (the paper). Where a neighbouring facet comes closer
   // than R_f (a concave spot, or the facet-to-facet noise of a scanned
@@ -491,12 +509,18 @@ class Placer {
   OffsetSurface offset_;
   ReachBox reach_;
   const GraspOrigin& origin_;
+  const EarlyReject* early_;  ///< null: no hook
 };
 
 }  // namespace
 
 Candidate place_fingertips(const GenerationSetup& setup, const PlacementFrame& frame, const GraspOrigin& origin) {
-  const Placer placer(setup, origin);
+  return detail::place_fingertips(setup, frame, origin, nullptr);
+}
+
+Candidate detail::place_fingertips(const GenerationSetup& setup, const PlacementFrame& frame,
+                                   const GraspOrigin& origin, const EarlyReject* early) {
+  const Placer placer(setup, origin, early);
   switch (setup.gripper().kind) {
     case GripperKind::TwoFingerThreeContact: return placer.two_finger_three_contact(frame);
     case GripperKind::ParallelJaw: return placer.parallel_jaw(frame);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <inertigrasp/geometry/ray_scene.hpp>
+#include <inertigrasp/planner/fingertip_placement.hpp>
 #include <inertigrasp/planner/generator.hpp>
 
 #include <Eigen/Core>
@@ -70,6 +71,12 @@ void validate_gripper_for_generation(const GripperDescription& gripper);
 [[nodiscard]] std::optional<geometry::RayHit> first_exit(const geometry::RayScene& scene,
                                                         const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
                                                         double tmin, double step_over);
+
+/// place_fingertips (fingertip_placement.hpp) calling `early` (when not
+/// null and not empty) after each fingertip centre is fixed; stops with
+/// Candidate::early set when it returns a verdict.
+[[nodiscard]] Candidate place_fingertips(const GenerationSetup& setup, const PlacementFrame& frame,
+                                         const GraspOrigin& origin, const EarlyReject* early);
 
 const GraspGenerator& inertia_generator();
 const GraspGenerator& borst_random_generator();

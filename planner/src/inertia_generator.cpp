@@ -53,6 +53,11 @@ class InertiaGenerator final : public GraspGenerator {
   }
 
   [[nodiscard]] Candidate generate(const GenerationSetup& setup, std::uint64_t k) const override {
+    return generate(setup, k, EarlyReject{});
+  }
+
+  [[nodiscard]] Candidate generate(const GenerationSetup& setup, std::uint64_t k,
+                                   const EarlyReject& early) const override {
     const GeneratorOptions& o = setup.options();
     const std::uint64_t inner = inner_count(o), tilts = tilt_count(o);
     const std::uint64_t total = inner * tilts * offset_count(o);
@@ -95,7 +100,7 @@ class InertiaGenerator final : public GraspGenerator {
     origin.tilt_y = tilt_y;
     origin.roll = roll;
     origin.offset = offset;
-    return place_fingertips(setup, frame, origin);
+    return detail::place_fingertips(setup, frame, origin, &early);
   }
 };
 

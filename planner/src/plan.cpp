@@ -5,6 +5,8 @@
 #include <inertigrasp/quality/object_context.hpp>
 #include <inertigrasp/quality/quality_metric.hpp>
 
+#include "collision_internal.hpp"
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -66,6 +68,14 @@ std::string default_closure(const GripperDescription& gripper) {
                                                                                                : "lp-margin";
 }
 
+/// Would CollisionWorld::check accept these options for this gripper's body
+/// (its check_options)? The early link test runs only then, so that bad
+/// options still throw from check() as before.
+bool collision_options_usable(const GripperDescription& gripper, const CollisionOptions& o) {
+  return std::isfinite(o.fingertip_tolerance) && o.fingertip_tolerance >= 0.0 &&
+         o.fingertip_tolerance < gripper.fingertip_radius && std::isfinite(o.cover_excess) && o.cover_excess > 0.0;
+}
+
 }  // namespace
 
 const char* to_string(CandidateStage stage) {
@@ -112,6 +122,7 @@ struct Prepared {
   /// Built from the same inputs? Every field of GeneratorOptions counts (the
   /// static_assert trips when one is added, so this list is updated too).
   [[nodiscard]] bool matches(const PlanOptions& o) const {
+    // (early_link_rejection is not compared: it changes plan()'s hook, not the setup.)
     static_assert(sizeof(GeneratorOptions) == 88, "a GeneratorOptions field was added: compare it here");
     const GeneratorOptions& a = setup.options();
     const GeneratorOptions& b = o.generation;
@@ -249,6 +260,37 @@ PlanResult Planner::plan(const PlanOptions& options) const {
     return seconds;
   };
 
+  // Early rejection (GeneratorOptions::early_link_rejection, off by
+  // default; generator.hpp, EarlyReject): a finger's link is the
+  // capsule from its fingertip centre along +Z_G (gripper_body.cpp), known
+  // as soon as the generator has placed that centre. When it hits the
+  // object, check() below would reject the finished candidate too (it
+  // rejects when any part hits), so the generator stops there: on the horse
+  // most collision rejections are the first finger's link, found before the
+  // costly arc search for the second contact. The grasps found are the
+  // same; a candidate whose generation would have failed after that finger
+  // is counted as a collision rejection instead. Only where the verdict would
+  // certainly be "collision": reachability runs first and its table test
+  // depends on the whole body, so not with a table; a Z_G outside the
+  // approach cone is left to reachability; the FCL backends build the
+  // object's model inside the world, so only EmbreeSpheres.
+  EarlyReject early;
+  if (options.generation.early_link_rejection && !environment.table_height && options.collision.backend == CollisionBackend::EmbreeSpheres &&
+      collision_options_usable(gripper, options.collision)) {
+    early = [&](std::size_t, const Eigen::Vector3d& center, const Eigen::Vector3d& z_G) {
+      if (!center.allFinite() || !z_G.allFinite()) return EarlyVerdict::None;
+      if (environment.approach_cone) {
+        Eigen::Isometry3d X_OG = Eigen::Isometry3d::Identity();
+        X_OG.linear().col(2) = z_G;
+        if (!within_approach_cone(X_OG, environment)) return EarlyVerdict::None;
+      }
+      // The same capsule as gripper_body() builds, to the bit.
+      const Capsule link{center, center + gripper.finger_length * z_G, gripper.finger_radius};
+      return detail::link_hits_object(object, link, options.collision).value_or(false) ? EarlyVerdict::Collision
+                                                                                       : EarlyVerdict::None;
+    };
+  }
+
   // The candidate log (record_candidates): filled where the outcome is
   // decided, so that the normal path pays one branch per candidate.
   const bool record = options.record_candidates;
@@ -260,8 +302,13 @@ PlanResult Planner::plan(const PlanOptions& options) const {
       out.record->index = k;
     }
     auto stage_start = Clock::now();
-    Candidate candidate = generator->generate(setup, k);
+    Candidate candidate = generator->generate(setup, k, early);
     out.generate = seconds_since(stage_start);
+    if (candidate.early == EarlyVerdict::Collision) {
+      out.stage = Stage::Collision;
+      if (record) out.record->origin = *candidate.early_origin;
+      return out;
+    }
     if (!candidate.grasp) {
       out.failure = candidate.failure;
       if (record) out.record->reason = std::string(candidate.failure);

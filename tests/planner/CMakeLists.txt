@@ -12,3 +12,4 @@ inertigrasp_add_test(NAME random_generators_test SOURCES random_generators_test.
 inertigrasp_add_test(NAME refinement_test SOURCES refinement_test.cpp LIBS inertigrasp::planner)
 inertigrasp_add_test(NAME plan_test SOURCES plan_test.cpp LIBS inertigrasp::planner)
 inertigrasp_add_test(NAME plan_reuse_test SOURCES plan_reuse_test.cpp LIBS inertigrasp::planner)
+inertigrasp_add_test(NAME early_rejection_test SOURCES early_rejection_test.cpp LIBS inertigrasp::planner)

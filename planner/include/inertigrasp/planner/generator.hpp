@@ -46,7 +46,9 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <numbers>
 #include <optional>
 #include <span>
@@ -73,6 +75,15 @@ struct GeneratorOptions {
   int offset_steps = 2;       ///< shifts along the axis: m * offset_step * extent, m in [-offset_steps, offset_steps] (0..100)
   double offset_step = 0.15;  ///< fraction of the object's extent along the axis (>= 0)
   bool both_z_signs = true;   ///< also use -axis as Z (the gripper approaching from the other side)
+  /// plan() only, any generator calling the EarlyReject hook (inertia): stop
+  /// a candidate as soon as the link of a placed finger hits the object (the
+  /// collision filter would reject it anyway). The grasps found, their order
+  /// and the candidate count are the same; what changes is the split of the
+  /// rejections: a candidate that collides there but whose contact search
+  /// would have failed later counts as rejected at collision, not as a
+  /// generation failure (horse, 3000 candidates: 279 of 1191). Not used with
+  /// a table, a non-Embree collision backend or unusable collision options.
+  bool early_link_rejection = false;
 
   // --- borst-random ---
   int interior_attempts = 64;  ///< bounding-box samples tried for an interior point (1..10000)
@@ -103,9 +114,29 @@ inline constexpr std::string_view no_interior_point = "no interior point found";
 inline constexpr std::string_view no_chord = "no exit behind the surface point";
 }  // namespace failure
 
+/// What an EarlyReject hook decided about a partly built candidate.
+enum class EarlyVerdict {
+  None,       ///< undecided: build the candidate to the end
+  Collision,  ///< the planner's collision filter would certainly reject the finished candidate
+};
+
+/// An optional hook a generator calls as soon as fingertip centre `finger`
+/// (index into Grasp::fingertip_centers, in object coordinates) and the
+/// grasp-plane normal z_G (unit, = the finished X_OG's Z column) are fixed.
+/// plan() passes one that tests the finger's link (the capsule from the
+/// centre along +z_G) against the object, so that a candidate whose first
+/// finger already collides skips the costly rest of the contact search.
+/// Called from many threads at once; must be thread safe.
+using EarlyReject =
+    std::function<EarlyVerdict(std::size_t finger, const Eigen::Vector3d& center, const Eigen::Vector3d& z_G)>;
+
 struct Candidate {
   std::optional<Grasp> grasp;  ///< set on success
   std::string_view failure;    ///< empty on success, else one of failure::*
+  /// Not None when an EarlyReject hook stopped the candidate part-way (then
+  /// no grasp and an empty failure); `early_origin` is its GraspOrigin.
+  EarlyVerdict early = EarlyVerdict::None;
+  std::optional<GraspOrigin> early_origin{};
 };
 
 /// The per-(object, gripper, options) data every candidate needs, computed
@@ -164,6 +195,14 @@ class GraspGenerator {
   /// Candidate k; for a finite generator k must be < size() (else
   /// InputError). The fast path: build the setup once, call this per k.
   [[nodiscard]] virtual Candidate generate(const GenerationSetup& setup, std::uint64_t k) const = 0;
+  /// Candidate k with an EarlyReject hook (may be empty). A generator that
+  /// never calls it returns generate(setup, k); one that does returns the
+  /// same candidate unless the hook stopped it (Candidate::early).
+  [[nodiscard]] virtual Candidate generate(const GenerationSetup& setup, std::uint64_t k,
+                                           const EarlyReject& early) const {
+    (void)early;
+    return generate(setup, k);
+  }
   /// Convenience: builds a GenerationSetup (O(F + V)) and generates one
   /// candidate. Same result as the setup overload.
   [[nodiscard]] Candidate generate(const geometry::GraspObject& object, const GripperDescription& gripper,

@@ -275,7 +275,8 @@ PlanResult Planner::plan(const PlanOptions& options) const {
   // approach cone is left to reachability; the FCL backends build the
   // object's model inside the world, so only EmbreeSpheres.
   EarlyReject early;
-  if (options.generation.early_link_rejection && !environment.table_height && options.collision.backend == CollisionBackend::EmbreeSpheres &&
+  if (options.generation.early_link_rejection && !environment.table_height &&
+      options.collision.backend == CollisionBackend::EmbreeSpheres &&
       collision_options_usable(gripper, options.collision)) {
     early = [&](std::size_t, const Eigen::Vector3d& center, const Eigen::Vector3d& z_G) {
       if (!center.allFinite() || !z_G.allFinite()) return EarlyVerdict::None;

@@ -313,7 +313,12 @@ TEST(EpsilonAgreement, FastAndQhullMatchTheExactReferee) {
   std::uniform_int_distribution<int> edges(4, 8);
   int interior = 0;
   for (int trial = 0; trial < 30; ++trial) {
-    const WrenchMatrix w = wrenches(random_grasp(rng, contacts(rng)), edges(rng));
+    // Draw in a fixed order: function arguments are evaluated in an
+    // unspecified order, and gcc and clang differ (this drew other grasps
+    // under clang).
+    const int m = edges(rng);
+    const int n = contacts(rng);
+    const WrenchMatrix w = wrenches(random_grasp(rng, n), m);
     const EpsilonResult e = epsilon_l1_exact(w);
     const EpsilonResult q = epsilon_l1_qhull(w);
     const EpsilonResult f = epsilon_l1_fast(w);

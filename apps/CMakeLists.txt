@@ -12,6 +12,7 @@ add_executable(inertigrasp
   plan_png.cpp
   png_writer.cpp
   json_conversions.cpp
+  rho_option.cpp
   batch_command.cpp
   batch_manifest.cpp
   batch_job.cpp

@@ -2,6 +2,7 @@
 #include "batch_job.hpp"
 
 #include "hdf5_grasp_file.hpp"
+#include "rho_option.hpp"
 
 #include <inertigrasp/closure/force_closure.hpp>
 #include <inertigrasp/geometry/error.hpp>
@@ -25,20 +26,11 @@ constexpr const char* kClearance = "clearance";  // the planner's report metric 
 
 /// The --rho text as the planner takes it: a policy or a given length.
 void apply_rho(const std::string& text, planner::PlanOptions& options) {
-  if (const auto policy = wrench::parse_torque_scale_policy(text)) {
+  const auto rho = parse_rho_option(text);
+  if (const auto* policy = std::get_if<wrench::TorqueScalePolicy>(&rho))
     options.rho_policy = *policy;
-    return;
-  }
-  std::size_t used = 0;
-  double rho = std::nan("");
-  try {
-    rho = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !std::isfinite(rho) || rho <= 0.0)
-    throw InputError("--rho " + text + " (accepted: a length > 0, max-radius, bbox-median or gyration)");
-  options.rho = rho;
+  else
+    options.rho = std::get<double>(rho);
 }
 
 planner::PlanOptions plan_options(const BatchPlanSettings& s) {

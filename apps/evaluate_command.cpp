@@ -4,6 +4,7 @@
 #include "cli_checks.hpp"
 #include "commands.hpp"
 #include "json_conversions.hpp"
+#include "rho_option.hpp"
 
 #include <inertigrasp/closure/force_closure.hpp>
 #include <inertigrasp/geometry/error.hpp>
@@ -97,21 +98,13 @@ wrench::TorqueScale choose_rho(const EvaluateArgs& args, const geometry::GraspOb
     return wrench::torque_scale(wrench::TorqueScalePolicy::MaxRadius, object->mesh(), object->mass().center_of_mass,
                                 object->mass().inertia, object->mass().mass);
   }
-  if (const auto policy = wrench::parse_torque_scale_policy(args.rho)) {
+  const auto rho = parse_rho_option(args.rho);
+  if (const auto* policy = std::get_if<wrench::TorqueScalePolicy>(&rho)) {
     if (!object) throw InputError("--rho " + args.rho + " needs --object MESH (it is measured on the object)");
     return wrench::torque_scale(*policy, object->mesh(), object->mass().center_of_mass, object->mass().inertia,
                                 object->mass().mass);
   }
-  std::size_t used = 0;
-  double value = std::nan("");
-  try {
-    value = std::stod(args.rho, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != args.rho.size() || !std::isfinite(value) || value <= 0.0)
-    throw InputError("--rho " + args.rho + " (accepted: a length > 0, max-radius, bbox-median or gyration)");
-  return wrench::given_torque_scale(value);
+  return wrench::given_torque_scale(std::get<double>(rho));
 }
 
 /// The median of `repeat` runs of `f`'s reported seconds; returns the last result.

@@ -6,6 +6,7 @@
 #include "plan_html.hpp"
 #include "plan_output.hpp"
 #include "plan_scene.hpp"
+#include "rho_option.hpp"
 
 #include <inertigrasp/geometry/error.hpp>
 #include <inertigrasp/geometry/grasp_object.hpp>
@@ -184,20 +185,11 @@ int run_plan(const PlanArgs& a) {
   options.metric = a.metric;
   options.report_metrics = a.report_metrics;
   options.cone.edges = a.edges;
-  if (const auto policy = wrench::parse_torque_scale_policy(a.rho)) {
+  const auto rho = parse_rho_option(a.rho);
+  if (const auto* policy = std::get_if<wrench::TorqueScalePolicy>(&rho))
     options.rho_policy = *policy;
-  } else {
-    std::size_t used = 0;
-    double rho = std::nan("");
-    try {
-      rho = std::stod(a.rho, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != a.rho.size() || used == 0 || !std::isfinite(rho) || rho <= 0.0)
-      throw InputError("--rho " + a.rho + " (accepted: a length > 0, max-radius, bbox-median or gyration)");
-    options.rho = rho;
-  }
+  else
+    options.rho = std::get<double>(rho);
   options.threads = a.threads;
   options.refine.enabled = a.refine;
   options.refine.method = planner::parse_refine_method(a.refine_method);

@@ -13,6 +13,7 @@ add_executable(inertigrasp
   png_writer.cpp
   json_conversions.cpp
   rho_option.cpp
+  plan_settings.cpp
   batch_command.cpp
   batch_manifest.cpp
   batch_job.cpp

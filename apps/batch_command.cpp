@@ -9,6 +9,7 @@
 #include "batch_isolation.hpp"
 #include "batch_job.hpp"
 #include "batch_manifest.hpp"
+#include "cli_checks.hpp"
 #include "commands.hpp"
 
 #include <inertigrasp/geometry/error.hpp>
@@ -175,27 +176,9 @@ CommandRun add_batch_command(CLI::App& app) {
   cmd->add_flag("--in-process", a->in_process,
                 "Plan in this process instead of one child process per object (a crash then ends the batch)");
   cmd->add_option("--summary-json", a->summary_json, "Also write the summary rows as a JSON list");
-  cmd->add_option("--gripper", s.gripper, "Built-in gripper name or a gripper JSON file");
-  cmd->add_option("--generator", s.generator, "inertia | borst-random | surface-random");
-  cmd->add_option("--closure", s.closure, "Force-closure test id (default: li-geometric or lp-margin)");
-  cmd->add_option("--metric", s.metric, "Ranking metric id");
-  cmd->add_option("--report-metric", s.report_metrics, "Further metric ids to store (repeatable)");
-  cmd->add_option("--table-height", s.table_height, "Support plane z = H in each object's frame");
-  cmd->add_option("--mu", s.mu, "Friction coefficient (default: the gripper's)")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--edges", s.edges, "Friction-cone edges m")->check(CLI::Range(3, 4096));
-  cmd->add_option("--rho", s.rho, "Torque scale: max-radius | bbox-median | gyration | a length");
-  cmd->add_option("--grasps", s.grasps, "Grasps to keep per object, best first (0: all)");
-  cmd->add_option("--budget", s.budget, "Candidates per object at most (0: the generator's default)");
-  cmd->add_flag("--stop-when-found", s.stop_when_found, "Stop at the first --grasps force-closure grasps");
-  cmd->add_option("--seed", s.seed, "Seed of the random generators (the same for every object)");
-  cmd->add_flag("--refine", s.refine, "Refine the best grasps with NLopt");
-  cmd->add_option("--refine-method", s.refine_method, "cobyla | bobyqa | sbplx");
-  cmd->add_option("--refine-evaluations", s.refine_evaluations, "Objective evaluations per refined grasp")
-      ->check(CLI::Range(1, 100000));
-  cmd->add_option("--refine-grasps", s.refine_grasps, "How many of the best grasps to refine")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--threads-per-object", s.threads_per_object, "Planner threads per object (0: all)")
-      ->check(CLI::NonNegativeNumber);
+  add_plan_settings_options(*cmd, s);
+  cmd->add_option("--threads-per-object", s.threads, "Planner threads per object (0: all)")
+      ->check(integer_between(0, 1024));
   return [a] { return run_batch(*a); };
 }
 

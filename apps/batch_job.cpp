@@ -2,7 +2,6 @@
 #include "batch_job.hpp"
 
 #include "hdf5_grasp_file.hpp"
-#include "rho_option.hpp"
 
 #include <inertigrasp/closure/force_closure.hpp>
 #include <inertigrasp/geometry/error.hpp>
@@ -23,36 +22,6 @@ namespace inertigrasp::apps {
 namespace {
 
 constexpr const char* kClearance = "clearance";  // the planner's report metric (plan.hpp)
-
-/// The --rho text as the planner takes it: a policy or a given length.
-void apply_rho(const std::string& text, planner::PlanOptions& options) {
-  const auto rho = parse_rho_option(text);
-  if (const auto* policy = std::get_if<wrench::TorqueScalePolicy>(&rho))
-    options.rho_policy = *policy;
-  else
-    options.rho = std::get<double>(rho);
-}
-
-planner::PlanOptions plan_options(const BatchPlanSettings& s) {
-  planner::PlanOptions o;
-  o.generator = s.generator;
-  o.generation.seed = s.seed;
-  o.generation.mu = s.mu;
-  o.budget = s.budget;
-  o.max_grasps = s.grasps;
-  o.stop_when_found = s.stop_when_found;
-  o.closure = s.closure;
-  o.metric = s.metric;
-  o.report_metrics = s.report_metrics;
-  o.cone.edges = s.edges;
-  apply_rho(s.rho, o);
-  o.threads = s.threads_per_object;
-  o.refine.enabled = s.refine;
-  o.refine.method = planner::parse_refine_method(s.refine_method);
-  o.refine.max_evaluations = s.refine_evaluations;
-  o.refine.grasps = s.refine_grasps;
-  return o;
-}
 
 std::string canonical_metric(const std::string& id) {
   const quality::QualityMetric* metric = quality::find_quality_metric(id);
@@ -126,9 +95,9 @@ void validate_batch_settings(BatchPlanSettings& s) {
   s.metric = canonical_metric(s.metric);
   for (auto& id : s.report_metrics)
     if (id != kClearance) id = canonical_metric(id);
-  if (s.threads_per_object < 0) throw InputError("--threads-per-object must be >= 0");
+  if (s.threads < 0) throw InputError("--threads-per-object must be >= 0");
   if (s.table_height && !std::isfinite(*s.table_height)) throw InputError("--table-height must be finite");
-  const planner::PlanOptions o = plan_options(s);  // --rho and --refine-method
+  const planner::PlanOptions o = to_plan_options(s);  // --rho and --refine-method
   wrench::validate(o.cone);
   if (o.refine.enabled) planner::validate(o.refine);
 }
@@ -191,7 +160,7 @@ ObjectOutcome run_object_job(const ManifestEntry& entry, const BatchPlanSettings
     planner::Environment environment;
     environment.table_height = settings.table_height;
     const planner::Planner planner(object, planner::gripper_by_name_or_file(settings.gripper), environment);
-    const planner::PlanResult result = planner.plan(plan_options(settings));
+    const planner::PlanResult result = planner.plan(to_plan_options(settings));
     outcome.grasps = result.grasps.size();
     if (!result.grasps.empty()) outcome.best_quality = result.grasps.front().score;
 

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "batch_manifest.hpp"
+#include "plan_settings.hpp"
 
 #include <cstdint>
 #include <filesystem>
@@ -20,25 +21,11 @@ namespace inertigrasp::apps {
 /// The planning options of a batch (the subset of `plan`'s that make sense
 /// for a dataset: no obstacles, no pictures). Defaults as `plan`'s, except
 /// `grasps` (0: keep every force-closure grasp).
-struct BatchPlanSettings {
-  std::string gripper = "two-finger-three-contact";
-  std::string generator = "inertia";
-  std::string closure;  ///< empty: the planner's default for the gripper
-  std::string metric = "epsilon-l1/fast";
-  std::vector<std::string> report_metrics;
-  std::optional<double> table_height;
-  std::optional<double> mu;
-  int edges = 8;
-  std::string rho = "max-radius";
-  std::size_t grasps = 0;
-  std::uint64_t budget = 0;
-  bool stop_when_found = false;
-  std::uint64_t seed = 0;
-  bool refine = false;
-  std::string refine_method = "cobyla";
-  int refine_evaluations = 60;
-  std::size_t refine_grasps = 1;
-  int threads_per_object = 1;  ///< results do not depend on it
+struct BatchPlanSettings : PlanSettings {
+  BatchPlanSettings() {
+    grasps = 0;   // a dataset keeps every force-closure grasp
+    threads = 1;  // per object (--threads-per-object); results do not depend on it
+  }
 };
 
 /// Checks every id and value once, before any object is planned, and

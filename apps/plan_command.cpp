@@ -6,7 +6,7 @@
 #include "plan_html.hpp"
 #include "plan_output.hpp"
 #include "plan_scene.hpp"
-#include "rho_option.hpp"
+#include "plan_settings.hpp"
 
 #include <inertigrasp/geometry/error.hpp>
 #include <inertigrasp/geometry/grasp_object.hpp>
@@ -31,27 +31,10 @@ struct PlanArgs {
   std::string file;
   double scale = 1.0;
   std::optional<double> longest_side;
-  std::string gripper = "two-finger-three-contact";
-  std::string generator = "inertia";
-  std::string closure;
-  std::string metric = "epsilon-l1/fast";
-  std::vector<std::string> report_metrics;
+  PlanSettings planning;
   std::vector<std::string> obstacles;
   std::vector<std::string> obstacle_poses;
-  std::optional<double> table_height;
-  std::optional<double> mu;
-  int edges = 8;
-  std::string rho = "max-radius";
-  std::size_t grasps = 10;
-  std::uint64_t budget = 0;
-  bool stop_when_found = false;
-  std::uint64_t seed = 0;
-  int threads = 0;
   std::string json_file;
-  bool refine = false;
-  std::string refine_method = "cobyla";
-  int refine_evaluations = 60;
-  std::size_t refine_grasps = 1;
   std::string glb_file;
   std::size_t glb_grasps = 3;
   std::string png_file;
@@ -100,7 +83,7 @@ planner::Environment environment(const PlanArgs& a) {
     if (i < a.obstacle_poses.size()) obstacle.X_OB = parse_pose(a.obstacle_poses[i]);
     env.obstacles.push_back(std::move(obstacle));
   }
-  env.table_height = a.table_height;
+  env.table_height = a.planning.table_height;
   return env;
 }
 
@@ -174,31 +157,11 @@ int run_plan(const PlanArgs& a) {
   object_options.longest_side = a.longest_side;
   const auto object = geometry::GraspObject::load(a.file, object_options);
 
-  planner::PlanOptions options;
-  options.generator = a.generator;
-  options.generation.seed = a.seed;
-  options.generation.mu = a.mu;
-  options.budget = a.budget;
-  options.max_grasps = a.grasps;
-  options.stop_when_found = a.stop_when_found;
-  options.closure = a.closure;
-  options.metric = a.metric;
-  options.report_metrics = a.report_metrics;
-  options.cone.edges = a.edges;
-  const auto rho = parse_rho_option(a.rho);
-  if (const auto* policy = std::get_if<wrench::TorqueScalePolicy>(&rho))
-    options.rho_policy = *policy;
-  else
-    options.rho = std::get<double>(rho);
-  options.threads = a.threads;
-  options.refine.enabled = a.refine;
-  options.refine.method = planner::parse_refine_method(a.refine_method);
-  options.refine.max_evaluations = a.refine_evaluations;
-  options.refine.grasps = a.refine_grasps;
+  planner::PlanOptions options = to_plan_options(a.planning);
   ProgressBar progress;
   options.progress = [&progress](std::uint64_t done, std::uint64_t total) { progress(done, total); };
 
-  const planner::Planner planner(object, planner::gripper_by_name_or_file(a.gripper), environment(a));
+  const planner::Planner planner(object, planner::gripper_by_name_or_file(a.planning.gripper), environment(a));
   const planner::PlanResult result = planner.plan(options);
   const double total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -241,34 +204,12 @@ CommandRun add_plan_command(CLI::App& app) {
   cmd->add_option("--scale", a->scale, "Multiply the file's coordinates")->check(finite_real(RealBound::Positive));
   cmd->add_option("--longest-side", a->longest_side, "Scale so the longest bounding-box side is this (m)")
       ->check(finite_real(RealBound::Positive));
-  cmd->add_option("--gripper", a->gripper, "Built-in gripper name or a gripper JSON file");
-  cmd->add_option("--generator", a->generator, "inertia | borst-random | surface-random");
-  cmd->add_option("--closure", a->closure, "Force-closure test id (default: li-geometric or lp-margin)");
-  cmd->add_option("--metric", a->metric, "Ranking metric id");
-  cmd->add_option("--report-metric", a->report_metrics, "Further metric ids to report (repeatable)");
+  add_plan_settings_options(*cmd, a->planning);
   cmd->add_option("--obstacle", a->obstacles, "Obstacle mesh file (repeatable)");
   cmd->add_option("--obstacle-pose", a->obstacle_poses,
                   "Pose of the matching --obstacle in the object frame: x,y,z[,qw,qx,qy,qz]");
-  cmd->add_option("--table-height", a->table_height, "Support plane z = H in the object frame: no gripper part below")
-      ->check(finite_real());
-  cmd->add_option("--mu", a->mu, "Friction coefficient (default: the gripper's)")
-      ->check(finite_real(RealBound::NonNegative));
-  cmd->add_option("--edges", a->edges, "Friction-cone edges m")->check(integer_between(3, 4096));
-  cmd->add_option("--rho", a->rho, "Torque scale: max-radius | bbox-median | gyration | a length");
-  cmd->add_option("--grasps", a->grasps, "Grasps to keep, best first (0: all)")->check(integer_between(0, 1000000));
-  cmd->add_option("--budget", a->budget, "Candidates to evaluate at most (0: the generator's default)")
-      ->check(integer_between(0, 100000000));
-  cmd->add_flag("--stop-when-found", a->stop_when_found, "Stop at the first --grasps force-closure grasps");
-  cmd->add_option("--seed", a->seed, "Seed of the random generators")
-      ->check(integer_between(0, std::numeric_limits<std::uint64_t>::max()));
-  cmd->add_option("--threads", a->threads, "Threads (0: all)")->check(integer_between(0, 1024));
+  cmd->add_option("--threads", a->planning.threads, "Threads (0: all)")->check(integer_between(0, 1024));
   cmd->add_option("--json", a->json_file, "Write the plan as JSON (- for stdout, then no table)");
-  cmd->add_flag("--refine", a->refine, "Refine the best grasps with NLopt (offset, tilts, roll)");
-  cmd->add_option("--refine-method", a->refine_method, "cobyla | bobyqa | sbplx");
-  cmd->add_option("--refine-evaluations", a->refine_evaluations, "Objective evaluations per refined grasp")
-      ->check(integer_between(1, 100000));
-  cmd->add_option("--refine-grasps", a->refine_grasps, "How many of the best grasps to refine")
-      ->check(integer_between(1, 1000));
   cmd->add_option("--glb", a->glb_file, "Write a glTF binary scene (object, obstacles, best grasps, contacts)");
   cmd->add_option("--glb-grasps", a->glb_grasps, "Grasps drawn in the GLB scene, best first")
       ->check(integer_between(1, 1000));

@@ -3,7 +3,7 @@
 4: the seed paper's central claim that inertia-guided candidates reach a good
 grasp with few candidates).
 
-For each run the curve is q(b) = the best ranking-metric value among the
+For each run the curve is q(b) (plotlib.budget_curve) = the best ranking-metric value among the
 force-closure candidates with index < b (candidates are evaluated in index
 order, so this is what a planner stopped after b candidates would return).
 Before the first force-closure grasp q(b) = 0, the value of "no grasp" for
@@ -24,85 +24,50 @@ import numpy as np
 import plotlib as pl
 
 
-def load_runs(conn, exp_id):
-    runs = pl.largest_budget_runs(pl.require(pl.ok_runs(conn, exp_id), "finished runs"))
-    return runs, pl.accepted_scores(conn, exp_id)
-
-
-def curve(budgets, accepted, candidates, lower_is_better):
-    """q(b) for each b in budgets (see the module docstring)."""
-    values = np.full(len(budgets), np.nan if lower_is_better else 0.0)
-    if not accepted:
-        return values
-    accepted = sorted(accepted)
-    idx = np.array([a for a, _ in accepted])
-    score = np.array([s for _, s in accepted])
-    running = np.minimum.accumulate(score) if lower_is_better else np.maximum.accumulate(score)
-    for i, b in enumerate(budgets):
-        b_eff = min(b, candidates) if candidates else b
-        n = np.searchsorted(idx, b_eff, side="left")  # accepted indices < b_eff
-        if n > 0:
-            values[i] = running[n - 1]
-    return values
-
-
 def budget_grid(max_budget):
     grid = np.unique(np.round(np.logspace(0, np.log10(max(max_budget, 1)), 40)).astype(int))
     return grid[grid >= 1]
 
 
-def main():
-    args = pl.parse_args(__doc__, "generator_compare")
-
-    def body():
-        conn = pl.connect(args.db)
-        exp_id = pl.experiment_id(conn, args.experiment, args.size)
-        runs, scores = load_runs(conn, exp_id)
-        max_budget = max(max(r["budget"] or 0, r["candidates"] or 0) for r in runs)
-        budgets = budget_grid(max_budget)
-        groups = defaultdict(list)  # (object, generator) -> list of curves over seeds
-        metrics = set()
-        for r in runs:
-            lower = r["metric"] in pl.LOWER_IS_BETTER
-            metrics.add(r["metric"])
-            groups[(r["object_name"], r["generator"])].append(
-                curve(budgets, scores.get(r["id"], []), r["candidates"], lower))
-        objects = sorted({o for o, _ in groups})
-        generators = sorted({g for _, g in groups}, key=pl.generator_sort_key)
-        cols = min(3, len(objects))
-        rows = (len(objects) + cols - 1) // cols
-        fig, axes = pl.plt.subplots(rows, cols, figsize=(4.2 * cols, 3.2 * rows), squeeze=False, sharex=True)
-        lines = ["object\tgenerator\tbudget\tseeds\tmean\tci_low\tci_high"]
-        for oi, obj in enumerate(objects):
-            ax = axes[oi // cols][oi % cols]
-            for gi, gen in enumerate(generators):
-                curves = groups.get((obj, gen))
-                if not curves:
-                    continue
-                stats = []
-                for bi, b in enumerate(budgets):
-                    column = [c[bi] for c in curves if np.isfinite(c[bi])]
-                    stats.append(pl.bootstrap_mean_ci(column) if column else (np.nan,) * 3)
-                    lines.append(f"{obj}\t{gen}\t{b}\t{len(column)}\t" + "\t".join(f"{v:.6g}" for v in stats[-1]))
-                stats = np.array(stats)
-                color = pl.generator_color(gen, gi)
-                ax.plot(budgets, stats[:, 0], color=color, label=f"{pl.generator_label(gen)} ({len(curves)} seeds)")
-                ax.fill_between(budgets, stats[:, 1], stats[:, 2], color=color, alpha=0.2, linewidth=0)
-            ax.set_xscale("log")
-            ax.set_title(obj, fontsize=10)
-            ax.set_xlabel("candidate budget")
-            ax.set_ylabel("best quality")
-            ax.legend(fontsize=7)
-        for extra in range(len(objects), rows * cols):
-            axes[extra // cols][extra % cols].set_visible(False)
-        fig.suptitle(f"Best {', '.join(sorted(metrics))} vs candidate budget (mean over seeds, 95% bootstrap band)",
-                     fontsize=10)
-        fig.tight_layout()
-        pl.save(fig, args.out, "budget_curves")
-        pl.write_text(args.out, "budget_curves.tsv", "\n".join(lines) + "\n")
-
-    pl.run_main("budget_curves", body)
+def draw(conn, exp_id, args):
+    runs = pl.comparison_runs(conn, exp_id)
+    scores = pl.accepted_scores(conn, exp_id)
+    max_budget = max(max(r["budget"] or 0, r["candidates"] or 0) for r in runs)
+    budgets = budget_grid(max_budget)
+    groups = defaultdict(list)  # (object, generator) -> list of curves over seeds
+    metrics = set()
+    for r in runs:
+        lower = r["metric"] in pl.LOWER_IS_BETTER
+        metrics.add(r["metric"])
+        groups[(r["object_name"], r["generator"])].append(
+            pl.budget_curve(budgets, scores.get(r["id"], []), r["candidates"], lower))
+    objects, generators = pl.objects_and_generators(groups)
+    fig, axes = pl.panel_grid(len(objects), 3, 4.2, 3.2, sharex=True)
+    lines = ["object\tgenerator\tbudget\tseeds\tmean\tci_low\tci_high"]
+    for ax, obj in zip(axes, objects):
+        for gi, gen in enumerate(generators):
+            curves = groups.get((obj, gen))
+            if not curves:
+                continue
+            stats = []
+            for bi, b in enumerate(budgets):
+                column = [c[bi] for c in curves if np.isfinite(c[bi])]
+                stats.append(pl.bootstrap_mean_ci(column) if column else (np.nan,) * 3)
+                lines.append(f"{obj}\t{gen}\t{b}\t{len(column)}\t" + "\t".join(f"{v:.6g}" for v in stats[-1]))
+            stats = np.array(stats)
+            color = pl.generator_color(gen, gi)
+            ax.plot(budgets, stats[:, 0], color=color, label=f"{pl.generator_label(gen)} ({len(curves)} seeds)")
+            ax.fill_between(budgets, stats[:, 1], stats[:, 2], color=color, alpha=0.2, linewidth=0)
+        ax.set_xscale("log")
+        ax.set_title(obj, fontsize=10)
+        ax.set_xlabel("candidate budget")
+        ax.set_ylabel("best quality")
+        ax.legend(fontsize=7)
+    fig.suptitle(f"Best {', '.join(sorted(metrics))} vs candidate budget (mean over seeds, 95% bootstrap band)",
+                 fontsize=10)
+    pl.save(fig, args.out, "budget_curves", tight_layout=True)
+    pl.write_tsv(args.out, "budget_curves.tsv", lines)
 
 
 if __name__ == "__main__":
-    main()
+    pl.run_script("budget_curves", __doc__, "generator_compare", draw)

@@ -17,63 +17,54 @@ import numpy as np
 import plotlib as pl
 
 
-def main():
-    args = pl.parse_args(__doc__, "generator_compare")
-
-    def body():
-        conn = pl.connect(args.db)
-        exp_id = pl.experiment_id(conn, args.experiment, args.size)
-        runs = pl.largest_budget_runs(pl.require(pl.ok_runs(conn, exp_id), "finished runs"))
-        found = defaultdict(list)
-        censored = defaultdict(list)
-        for r in runs:
-            key = (r["object_name"], r["generator"])
-            if r["first_force_closure_candidate"] is None:
-                censored[key].append(r["candidates"] or r["budget"])
-            else:
-                found[key].append(r["first_force_closure_candidate"] + 1)
-        keys = set(found) | set(censored)
-        objects = sorted({o for o, _ in keys})
-        generators = sorted({g for _, g in keys}, key=pl.generator_sort_key)
-        fig, ax = pl.plt.subplots(figsize=(min(16, max(6, 0.45 * len(objects) * len(generators))), 4.0))
-        width = 0.8 / len(generators)
-        rng = np.random.default_rng(3)  # jitter only
-        lines = ["object\tgenerator\truns\tfound\tmedian\tmean\tmin\tmax"]
-        for gi, gen in enumerate(generators):
-            color = pl.generator_color(gen, gi)
-            labelled = False
-            for oi, obj in enumerate(objects):
-                pos = oi + (gi - (len(generators) - 1) / 2) * width
-                values = found.get((obj, gen), [])
-                lost = censored.get((obj, gen), [])
-                if values:
-                    ax.boxplot([values], positions=[pos], widths=width * 0.7, showfliers=False,
-                               medianprops={"color": color}, boxprops={"color": color},
-                               whiskerprops={"color": color}, capprops={"color": color})
-                    ax.scatter(pos + rng.uniform(-0.15, 0.15, len(values)) * width, values, s=8, color=color,
-                               alpha=0.6, label=None if labelled else pl.generator_label(gen))
-                    labelled = True
-                if lost:
-                    ax.scatter([pos] * len(lost), lost, marker="^", facecolors="none", edgecolors=color, s=30,
-                               label=None if labelled else pl.generator_label(gen))
-                    labelled = True
-                if values or lost:
-                    lines.append(f"{obj}\t{gen}\t{len(values) + len(lost)}\t{len(values)}\t"
-                                 + ("\t".join(f"{v:g}" for v in (np.median(values), np.mean(values), min(values),
-                                                                  max(values))) if values else "\t".join(["nan"] * 4)))
-        if any(censored.values()):
-            ax.scatter([], [], marker="^", facecolors="none", edgecolors="k", label="none found (at budget)")
-        ax.set_yscale("log")
-        ax.set_xticks(range(len(objects)))
-        ax.set_xticklabels(objects, rotation=30, ha="right")
-        ax.set_ylabel("candidates to the first force-closure grasp")
-        ax.set_title("Candidates to the first force-closure grasp (one point per seed)")
-        ax.legend(fontsize=8)
-        pl.save(fig, args.out, "first_force_closure")
-        pl.write_text(args.out, "first_force_closure.tsv", "\n".join(lines) + "\n")
-
-    pl.run_main("first_force_closure", body)
+def draw(conn, exp_id, args):
+    runs = pl.comparison_runs(conn, exp_id)
+    found = defaultdict(list)
+    censored = defaultdict(list)
+    for r in runs:
+        key = (r["object_name"], r["generator"])
+        if r["first_force_closure_candidate"] is None:
+            censored[key].append(r["candidates"] or r["budget"])
+        else:
+            found[key] += pl.first_fc_counts([r])
+    objects, generators = pl.objects_and_generators(set(found) | set(censored))
+    fig, ax = pl.grouped_figure(len(objects), len(generators))
+    width = 0.8 / len(generators)
+    rng = np.random.default_rng(3)  # jitter only
+    lines = ["object\tgenerator\truns\tfound\tmedian\tmean\tmin\tmax"]
+    for gi, gen in enumerate(generators):
+        color = pl.generator_color(gen, gi)
+        labelled = False
+        for oi, obj in enumerate(objects):
+            pos = pl.group_offset(oi, gi, len(generators), width)
+            values = found.get((obj, gen), [])
+            lost = censored.get((obj, gen), [])
+            if values:
+                ax.boxplot([values], positions=[pos], widths=width * 0.7, showfliers=False,
+                           medianprops={"color": color}, boxprops={"color": color},
+                           whiskerprops={"color": color}, capprops={"color": color})
+                ax.scatter(pos + rng.uniform(-0.15, 0.15, len(values)) * width, values, s=8, color=color,
+                           alpha=0.6, label=None if labelled else pl.generator_label(gen))
+                labelled = True
+            if lost:
+                ax.scatter([pos] * len(lost), lost, marker="^", facecolors="none", edgecolors=color, s=30,
+                           label=None if labelled else pl.generator_label(gen))
+                labelled = True
+            if values or lost:
+                lines.append(f"{obj}\t{gen}\t{len(values) + len(lost)}\t{len(values)}\t"
+                             + ("\t".join(f"{v:g}" for v in (np.median(values), np.mean(values), min(values),
+                                                              max(values))) if values else "\t".join(["nan"] * 4)))
+    if any(censored.values()):
+        ax.scatter([], [], marker="^", facecolors="none", edgecolors="k", label="none found (at budget)")
+    ax.set_yscale("log")
+    ax.set_xticks(range(len(objects)))
+    ax.set_xticklabels(objects, rotation=30, ha="right")
+    ax.set_ylabel("candidates to the first force-closure grasp")
+    ax.set_title("Candidates to the first force-closure grasp (one point per seed)")
+    ax.legend(fontsize=8)
+    pl.save(fig, args.out, "first_force_closure")
+    pl.write_tsv(args.out, "first_force_closure.tsv", lines)
 
 
 if __name__ == "__main__":
-    main()
+    pl.run_script("first_force_closure", __doc__, "generator_compare", draw)

@@ -13,83 +13,56 @@ Writes metric_correlation.{png,pdf}, metric_time.{png,pdf} and
 metric_table.tex.
 """
 
-from collections import defaultdict
-
 import numpy as np
-from scipy import stats
 
 import plotlib as pl
 
 
-def main():
-    args = pl.parse_args(__doc__, "metric_compare")
+def draw(conn, exp_id, args):
+    values, seconds = pl.metric_values(conn, exp_id)  # lower-is-better metrics negated
+    metrics = sorted(seconds)
+    n = len(metrics)
+    rho = np.full((n, n), np.nan)
+    for i, a in enumerate(metrics):
+        for j, b in enumerate(metrics):
+            r = pl.spearman(pl.decided_pairs(values, a, b))
+            if r is not None:
+                rho[i, j] = r
+    if not np.isfinite(rho).any():
+        raise pl.MissingData("fewer than 3 grasps with two decided, non-constant metrics")
+    labels = [m + (" (neg.)" if m in pl.LOWER_IS_BETTER else "") for m in metrics]
+    fig, ax = pl.plt.subplots(figsize=(0.9 * n + 3, 0.8 * n + 2))
+    image = ax.imshow(rho, vmin=-1, vmax=1, cmap="RdBu_r")
+    for i in range(n):
+        for j in range(n):
+            if np.isfinite(rho[i, j]):
+                ax.text(j, i, f"{rho[i, j]:.2f}", ha="center", va="center", fontsize=7,
+                        color="white" if abs(rho[i, j]) > 0.6 else "black")
+    ax.set_xticks(range(n))
+    ax.set_yticks(range(n))
+    ax.set_xticklabels(labels, rotation=40, ha="right", fontsize=8)
+    ax.set_yticklabels(labels, fontsize=8)
+    ax.set_title(f"Spearman rank correlation between metrics ({len(values)} grasps)", fontsize=9)
+    fig.colorbar(image, ax=ax, fraction=0.046)
+    pl.save(fig, args.out, "metric_correlation")
 
-    def body():
-        conn = pl.connect(args.db)
-        exp_id = pl.experiment_id(conn, args.experiment, args.size)
-        rows = pl.require(conn.execute(
-            """SELECT m.run_id, m.idx, m.metric, m.value, m.seconds FROM metric_values m
-               JOIN runs r ON r.id = m.run_id JOIN configurations c ON c.id = r.configuration_id
-               WHERE c.experiment_id = ? AND c.status = 'ok'""", (exp_id,)).fetchall(), "metric values")
-        values = defaultdict(dict)
-        seconds = defaultdict(list)
-        for r in rows:
-            v = r["value"]
-            if v is not None and r["metric"] in pl.LOWER_IS_BETTER:
-                v = -v
-            values[(r["run_id"], r["idx"])][r["metric"]] = v
-            seconds[r["metric"]].append(r["seconds"])
-        metrics = sorted(seconds)
-        n = len(metrics)
-        rho = np.full((n, n), np.nan)
-        pairs = np.zeros((n, n), dtype=int)
-        for i, a in enumerate(metrics):
-            for j, b in enumerate(metrics):
-                both = [(d[a], d[b]) for d in values.values() if d.get(a) is not None and d.get(b) is not None]
-                pairs[i, j] = len(both)
-                if len(both) >= 3:
-                    x, y = np.array(both).T
-                    if np.ptp(x) > 0 and np.ptp(y) > 0:
-                        rho[i, j] = stats.spearmanr(x, y).statistic
-        if not np.isfinite(rho).any():
-            raise pl.MissingData("fewer than 3 grasps with two decided, non-constant metrics")
-        labels = [m + (" (neg.)" if m in pl.LOWER_IS_BETTER else "") for m in metrics]
-        fig, ax = pl.plt.subplots(figsize=(0.9 * n + 3, 0.8 * n + 2))
-        image = ax.imshow(rho, vmin=-1, vmax=1, cmap="RdBu_r")
-        for i in range(n):
-            for j in range(n):
-                if np.isfinite(rho[i, j]):
-                    ax.text(j, i, f"{rho[i, j]:.2f}", ha="center", va="center", fontsize=7,
-                            color="white" if abs(rho[i, j]) > 0.6 else "black")
-        ax.set_xticks(range(n))
-        ax.set_yticks(range(n))
-        ax.set_xticklabels(labels, rotation=40, ha="right", fontsize=8)
-        ax.set_yticklabels(labels, fontsize=8)
-        ax.set_title(f"Spearman rank correlation between metrics ({len(values)} grasps)", fontsize=9)
-        fig.colorbar(image, ax=ax, fraction=0.046)
-        pl.save(fig, args.out, "metric_correlation")
+    medians = [float(np.median(seconds[m])) * 1e6 for m in metrics]
+    fig, ax = pl.plt.subplots(figsize=(6, 0.3 * n + 1.5))
+    ax.barh(range(n), medians, color="C0")
+    ax.set_yticks(range(n))
+    ax.set_yticklabels(metrics, fontsize=8)
+    ax.set_xscale("log")
+    ax.set_xlabel("median time per evaluation (microseconds, log scale)")
+    ax.invert_yaxis()
+    pl.save(fig, args.out, "metric_time")
 
-        medians = [float(np.median(seconds[m])) * 1e6 for m in metrics]
-        fig, ax = pl.plt.subplots(figsize=(6, 0.3 * n + 1.5))
-        ax.barh(range(n), medians, color="C0")
-        ax.set_yticks(range(n))
-        ax.set_yticklabels(metrics, fontsize=8)
-        ax.set_xscale("log")
-        ax.set_xlabel("median time per evaluation (microseconds, log scale)")
-        ax.invert_yaxis()
-        pl.save(fig, args.out, "metric_time")
-
-        table = [r"\begin{tabular}{lrrr}", r"\toprule", r"metric & evaluations & undecided & median $\mu$s \\",
-                 r"\midrule"]
-        for m, med in zip(metrics, medians):
-            evaluated = [d for d in values.values() if m in d]
-            undecided = sum(d[m] is None for d in evaluated)
-            table.append(f"{pl.latex_escape(m)} & {len(evaluated)} & {undecided} & {pl.fmt(med)} \\\\")
-        table += [r"\bottomrule", r"\end{tabular}", ""]
-        pl.write_text(args.out, "metric_table.tex", "\n".join(table))
-
-    pl.run_main("metric_correlation", body)
+    table = pl.tabular_head("lrrr", r"metric & evaluations & undecided & median $\mu$s")
+    for m, med in zip(metrics, medians):
+        evaluated = [d for d in values.values() if m in d]
+        undecided = sum(d[m] is None for d in evaluated)
+        table.append(f"{pl.latex_escape(m)} & {len(evaluated)} & {undecided} & {pl.fmt(med)} \\\\")
+    pl.write_tabular(args.out, "metric_table.tex", table)
 
 
 if __name__ == "__main__":
-    main()
+    pl.run_script("metric_correlation", __doc__, "metric_compare", draw)

@@ -7,6 +7,12 @@ the database (or has no usable rows), the script says so on stderr and writes
 nothing: the report (paper/) then prints "not measured in this build" instead
 of a figure, so an empty picture is never presented as data.
 
+Every script's main() is run_script(...) with a draw(conn, exp_id, args);
+what two scripts compute alike (the run selections, the candidates to the
+first force-closure grasp, the budget curve, the closure decisions and metric
+values on the same candidates, the table and figure set-up) is here once, so
+the figures and results.tex cannot drift apart.
+
 Conventions used by all scripts:
 - An experiment is selected by its config name (experiments.name), the most
   recent row when several sizes were run, or the one of `--size`.
@@ -19,7 +25,9 @@ import argparse
 import math
 import os
 import sqlite3
+import statistics
 import sys
+from collections import defaultdict
 
 import matplotlib
 
@@ -141,6 +149,161 @@ def accepted_scores(conn, exp_id):
     return scores
 
 
+def comparison_runs(conn, exp_id, what="finished runs"):
+    """The finished runs of a generator comparison, each candidate counted
+    once (largest_budget_runs); MissingData naming `what` when there are none."""
+    return largest_budget_runs(require(ok_runs(conn, exp_id), what))
+
+
+def timed_runs(conn, exp_id, what):
+    """Finished runs that have a facet count and candidates (the scaling
+    experiment's time per candidate divides by them)."""
+    return require([r for r in ok_runs(conn, exp_id) if r["facets"] and r["candidates"]], what)
+
+
+def seconds_per_candidate(run):
+    """Wall clock of plan() (setup excluded) per candidate of the run."""
+    return run["planning_seconds"] / run["candidates"]
+
+
+def first_fc_counts(runs):
+    """Candidates to the first force-closure grasp of each run that found
+    one: runs.first_force_closure_candidate is 0-based, so + 1 (the first
+    candidate being force closure counts 1). Runs that found none are left out."""
+    return [r["first_force_closure_candidate"] + 1 for r in runs if r["first_force_closure_candidate"] is not None]
+
+
+def best_qualities(runs):
+    """runs.best_quality of the runs that have one."""
+    return [r["best_quality"] for r in runs if r["best_quality"] is not None]
+
+
+def fc_grasp_counts(runs):
+    """Force-closure grasps of each run (NULL counts 0)."""
+    return [r["force_closure_grasps"] or 0 for r in runs]
+
+
+def succeeded(runs):
+    """The runs that found at least one force-closure grasp."""
+    return [r for r in runs if (r["force_closure_grasps"] or 0) > 0]
+
+
+def median_or_none(values):
+    return statistics.median(values) if values else None
+
+
+def budget_curve(budgets, accepted, candidates, lower_is_better):
+    """q(b) for each b in budgets: the best ranking-metric value among the
+    force-closure candidates with index < b, accepted being the run's
+    [(candidate index, score)] (accepted_scores). Candidates are evaluated in
+    index order, so this is what a planner stopped after b candidates would
+    return. Before the first force-closure grasp q(b) = 0, the value of "no
+    grasp" for the wrench-space metrics (Q1 of a non-force-closure grasp is
+    0); for a lower-is-better metric it is NaN (no value) instead. Past the
+    run's last candidate (a finite generator exhausted, or stop_after
+    reached) q(b) holds its last value."""
+    values = np.full(len(budgets), np.nan if lower_is_better else 0.0)
+    if not accepted:
+        return values
+    accepted = sorted(accepted)
+    idx = np.array([a for a, _ in accepted])
+    score = np.array([s for _, s in accepted])
+    running = np.minimum.accumulate(score) if lower_is_better else np.maximum.accumulate(score)
+    for i, b in enumerate(budgets):
+        b_eff = min(b, candidates) if candidates else b
+        n = np.searchsorted(idx, b_eff, side="left")  # accepted indices < b_eff
+        if n > 0:
+            values[i] = running[n - 1]
+    return values
+
+
+def best_at_budget(run, scores, budget):
+    """budget_curve of one run at one budget, higher-is-better (0 before the
+    first force-closure grasp); scores as returned by accepted_scores."""
+    return budget_curve([budget], scores.get(run["id"], []), run["candidates"], False)[0]
+
+
+CLOSURE_DECISIONS_SQL = """
+SELECT d.run_id, d.idx, d.test, d.decision, d.seconds FROM closure_decisions d
+JOIN runs r ON r.id = d.run_id JOIN configurations c ON c.id = r.configuration_id
+WHERE c.experiment_id = ? AND c.status = 'ok'
+"""
+
+
+def closure_decisions(conn, exp_id):
+    """The force-closure tests' decisions on the same candidates, as
+    (decisions, seconds): decisions[(run id, candidate index)][test] is 1, 0
+    or None (undecided); seconds[test] lists the measured seconds of each of
+    its evaluations, in row order. MissingData when there are none."""
+    rows = require(conn.execute(CLOSURE_DECISIONS_SQL, (exp_id,)).fetchall(), "closure decisions")
+    decisions = defaultdict(dict)
+    seconds = defaultdict(list)
+    for r in rows:
+        decisions[(r["run_id"], r["idx"])][r["test"]] = r["decision"]
+        seconds[r["test"]].append(r["seconds"])
+    return decisions, seconds
+
+
+METRIC_VALUES_SQL = """
+SELECT m.run_id, m.idx, m.metric, m.value, m.seconds FROM metric_values m
+JOIN runs r ON r.id = m.run_id JOIN configurations c ON c.id = r.configuration_id
+WHERE c.experiment_id = ? AND c.status = 'ok'
+"""
+
+
+def metric_values(conn, exp_id):
+    """The quality metrics' values on the same grasps, as (values, seconds):
+    values[(run id, candidate index)][metric] is the value, negated for the
+    LOWER_IS_BETTER metrics so that higher always means better, or None
+    (undecided); seconds[metric] lists the seconds of each evaluation, in row
+    order. MissingData when there are none."""
+    rows = require(conn.execute(METRIC_VALUES_SQL, (exp_id,)).fetchall(), "metric values")
+    values = defaultdict(dict)
+    seconds = defaultdict(list)
+    for r in rows:
+        v = r["value"]
+        if v is not None and r["metric"] in LOWER_IS_BETTER:
+            v = -v
+        values[(r["run_id"], r["idx"])][r["metric"]] = v
+        seconds[r["metric"]].append(r["seconds"])
+    return values, seconds
+
+
+def decided_pairs(by_item, a, b):
+    """[(value of a, value of b)] over the items (candidates or grasps) on
+    which both a and b decided (neither missing nor None)."""
+    return [(d[a], d[b]) for d in by_item.values() if d.get(a) is not None and d.get(b) is not None]
+
+
+def spearman(pairs):
+    """Spearman's rank correlation of decided_pairs, or None when it is not
+    defined: fewer than 3 pairs, or one side constant."""
+    if len(pairs) < 3:
+        return None
+    x, y = np.array(pairs).T
+    if not (np.ptp(x) > 0 and np.ptp(y) > 0):
+        return None
+    from scipy import stats  # only the metric comparison needs scipy
+    return stats.spearmanr(x, y).statistic
+
+
+def refinement_improved(before, after):
+    """Which refinements improved the quality (arrays of quality before and
+    after): by more than a relative 1e-9 and an absolute 1e-15, so a
+    round-off change does not count."""
+    return after > before * (1 + 1e-9) + 1e-15
+
+
+def loglog_slope(x, y):
+    """Least-squares slope of log10(y) against log10(x) over the points with
+    both positive; None with fewer than 2 such points or a single x."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    keep = (x > 0) & (y > 0)
+    if keep.sum() < 2 or np.ptp(np.log(x[keep])) == 0:
+        return None
+    return float(np.polyfit(np.log10(x[keep]), np.log10(y[keep]), 1)[0])
+
+
 def require(rows, what):
     if not rows:
         raise MissingData(f"no {what}")
@@ -163,8 +326,40 @@ def generator_color(gen, fallback_index=0):
     return GENERATOR_COLORS.get(gen, f"C{3 + fallback_index}")
 
 
-def save(fig, out_dir, name):
-    """Writes name.png and name.pdf; returns the PNG path."""
+def objects_and_generators(keys):
+    """The sorted objects and the generators in GENERATOR_ORDER of a set of
+    (object, generator) keys."""
+    return sorted({o for o, _ in keys}), sorted({g for _, g in keys}, key=generator_sort_key)
+
+
+def grouped_figure(groups, series):
+    """Figure and axes for `series` boxes, violins or bars side by side in
+    each of `groups` x positions, wide enough for them (at most 16 inches)."""
+    return plt.subplots(figsize=(min(16, max(6, 0.45 * groups * series)), 4.0))
+
+
+def group_offset(group, member, members, width):
+    """x of member `member` of `members` side by side around x = group."""
+    return group + (member - (members - 1) / 2) * width
+
+
+def panel_grid(panels, max_cols, panel_width, panel_height, **subplots_kw):
+    """Figure and the axes of `panels` panels in rows of at most max_cols
+    (the cells of the last row past them hidden), in reading order."""
+    cols = min(max_cols, panels)
+    rows = (panels + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(panel_width * cols, panel_height * rows), squeeze=False,
+                             **subplots_kw)
+    for extra in range(panels, rows * cols):
+        axes[extra // cols][extra % cols].set_visible(False)
+    return fig, [axes[i // cols][i % cols] for i in range(panels)]
+
+
+def save(fig, out_dir, name, tight_layout=False):
+    """Writes name.png and name.pdf (after fig.tight_layout() when asked, for
+    figures with several panels or a suptitle); returns the PNG path."""
+    if tight_layout:
+        fig.tight_layout()
     png = os.path.join(out_dir, name + ".png")
     fig.savefig(png, dpi=150, bbox_inches="tight")
     fig.savefig(os.path.join(out_dir, name + ".pdf"), bbox_inches="tight")
@@ -181,6 +376,29 @@ def write_text(out_dir, name, text):
     return path
 
 
+def write_tsv(out_dir, name, lines):
+    """Writes the lines (header first) as a tab-separated file ending in a newline."""
+    return write_text(out_dir, name, "\n".join(lines) + "\n")
+
+
+def tabular_head(columns, header):
+    """The opening lines of a booktabs LaTeX tabular: column spec, \\toprule,
+    the header row (cells joined by &, without the row end) and \\midrule."""
+    return [f"\\begin{{tabular}}{{{columns}}}", r"\toprule", header + r" \\", r"\midrule"]
+
+
+def tabular_text(lines):
+    """The tabular begun by tabular_head as text: a trailing \\midrule (left
+    after the last row group) is dropped, \\bottomrule and the end added."""
+    if lines[-1] == r"\midrule":
+        lines = lines[:-1]
+    return "\n".join(lines + [r"\bottomrule", r"\end{tabular}", ""])
+
+
+def write_tabular(out_dir, name, lines):
+    return write_text(out_dir, name, tabular_text(lines))
+
+
 def run_main(script, body):
     """Runs body(); a MissingData becomes one clear stderr line and exit 0
     (absence is a normal state of a partial database, not an error)."""
@@ -188,6 +406,24 @@ def run_main(script, body):
         body()
     except MissingData as e:
         print(f"{script}: skipped, {e}", file=sys.stderr)
+
+
+def run_script(script, description, default_experiment, draw, extra=None, before=None):
+    """The whole main() of a plot script that reads one experiment: parses
+    the common options (parse_args; extra adds the script's own), runs
+    before(args) when given (a check that may raise MissingData before the
+    database is opened), opens the database read-only, finds the experiment
+    and calls draw(conn, exp_id, args). A MissingData from any of them is the
+    skip line of run_main."""
+    args = parse_args(description, default_experiment, extra)
+
+    def body():
+        if before is not None:
+            before(args)
+        conn = connect(args.db)
+        draw(conn, experiment_id(conn, args.experiment, args.size), args)
+
+    run_main(script, body)
 
 
 def bootstrap_mean_ci(values, level=0.95, resamples=2000, seed=1):
@@ -211,6 +447,11 @@ def latex_escape(text):
                  ("_", r"\_"), ("{", r"\{"), ("}", r"\}"), ("~", r"\textasciitilde{}"), ("^", r"\^{}")):
         text = text.replace(a, b)
     return text
+
+
+def texttt(text):
+    """text escaped and set in typewriter (names of tests, metrics, commits)."""
+    return f"\\texttt{{{latex_escape(text)}}}"
 
 
 def fmt(value, digits=3):

@@ -17,7 +17,7 @@ import plotlib as pl
 
 
 def load(conn, exp_id):
-    runs = pl.distinct_runs(pl.largest_budget_runs(pl.require(pl.ok_runs(conn, exp_id), "finished runs")))
+    runs = pl.distinct_runs(pl.comparison_runs(conn, exp_id))
     scores = pl.accepted_scores(conn, exp_id)
     by_gen = defaultdict(list)
     by_obj_gen = defaultdict(list)
@@ -57,16 +57,15 @@ def histogram(by_gen, metrics, out):
 
 
 def violins(by_obj_gen, metrics, out):
-    objects = sorted({o for o, _ in by_obj_gen})
-    generators = sorted({g for _, g in by_obj_gen}, key=pl.generator_sort_key)
-    fig, ax = pl.plt.subplots(figsize=(min(16, max(6, 0.45 * len(objects) * len(generators))), 4.0))
+    objects, generators = pl.objects_and_generators(by_obj_gen)
+    fig, ax = pl.grouped_figure(len(objects), len(generators))
     width = 0.8 / len(generators)
     for gi, gen in enumerate(generators):
         positions, data = [], []
         for oi, obj in enumerate(objects):
             values = by_obj_gen.get((obj, gen))
             if values:
-                positions.append(oi + (gi - (len(generators) - 1) / 2) * width)
+                positions.append(pl.group_offset(oi, gi, len(generators), width))
                 data.append(values)
         if not data:
             continue
@@ -92,13 +91,9 @@ def violins(by_obj_gen, metrics, out):
 
 
 def histograms_per_object(by_obj_gen, metrics, out):
-    objects = sorted({o for o, _ in by_obj_gen})
-    generators = sorted({g for _, g in by_obj_gen}, key=pl.generator_sort_key)
-    cols = min(4, len(objects))
-    rows = (len(objects) + cols - 1) // cols
-    fig, axes = pl.plt.subplots(rows, cols, figsize=(3.4 * cols, 2.5 * rows), squeeze=False)
-    for oi, obj in enumerate(objects):
-        ax = axes[oi // cols][oi % cols]
+    objects, generators = pl.objects_and_generators(by_obj_gen)
+    fig, axes = pl.panel_grid(len(objects), 4, 3.4, 2.5)
+    for ax, obj in zip(axes, objects):
         values = np.concatenate([np.asarray(by_obj_gen.get((obj, g), []), dtype=float) for g in generators])
         bins = np.linspace(values.min(), values.max(), 21) if values.max() > values.min() else 5
         for gi, gen in enumerate(generators):
@@ -109,27 +104,17 @@ def histograms_per_object(by_obj_gen, metrics, out):
         ax.set_title(obj, fontsize=9)
         ax.tick_params(labelsize=7)
         ax.legend(fontsize=6)
-    for extra in range(len(objects), rows * cols):
-        axes[extra // cols][extra % cols].set_visible(False)
     fig.suptitle(f"Quality of the force-closure candidates per object ({metric_axis_label(metrics)}; density)",
                  fontsize=10)
-    fig.tight_layout()
-    return pl.save(fig, out, "quality_histogram_objects")
+    return pl.save(fig, out, "quality_histogram_objects", tight_layout=True)
 
 
-def main():
-    args = pl.parse_args(__doc__, "generator_compare")
-
-    def body():
-        conn = pl.connect(args.db)
-        exp_id = pl.experiment_id(conn, args.experiment, args.size)
-        by_gen, by_obj_gen, metrics = load(conn, exp_id)
-        histogram(by_gen, metrics, args.out)
-        violins(by_obj_gen, metrics, args.out)
-        histograms_per_object(by_obj_gen, metrics, args.out)
-
-    pl.run_main("quality_distributions", body)
+def draw(conn, exp_id, args):
+    by_gen, by_obj_gen, metrics = load(conn, exp_id)
+    histogram(by_gen, metrics, args.out)
+    violins(by_obj_gen, metrics, args.out)
+    histograms_per_object(by_obj_gen, metrics, args.out)
 
 
 if __name__ == "__main__":
-    main()
+    pl.run_script("quality_distributions", __doc__, "generator_compare", draw)

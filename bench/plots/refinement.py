@@ -17,54 +17,43 @@ import numpy as np
 import plotlib as pl
 
 
-def main():
-    args = pl.parse_args(__doc__, "refinement")
-
-    def body():
-        conn = pl.connect(args.db)
-        exp_id = pl.experiment_id(conn, args.experiment, args.size)
-        rows = pl.require(conn.execute(
-            """SELECT f.method, f.quality_before, f.quality_after, f.evaluations, f.seconds, c.object_name
-               FROM refinements f JOIN runs r ON r.id = f.run_id JOIN configurations c ON c.id = r.configuration_id
-               WHERE c.experiment_id = ? AND c.status = 'ok' AND r.status = 'ok'
-                 AND f.quality_before IS NOT NULL AND f.quality_after IS NOT NULL""", (exp_id,)).fetchall(),
-            "refinements with qualities before and after")
-        by_method = defaultdict(list)
-        for r in rows:
-            by_method[r["method"]].append(r)
-        fig, (ax1, ax2) = pl.plt.subplots(1, 2, figsize=(10, 4))
-        table = [r"\begin{tabular}{lrrrrrr}", r"\toprule",
-                 r"method & grasps & improved & mean before & mean after & evaluations & seconds \\",
-                 r"\midrule"]
-        for i, (method, rs) in enumerate(sorted(by_method.items())):
-            before = np.array([r["quality_before"] for r in rs])
-            after = np.array([r["quality_after"] for r in rs])
-            ax1.scatter(before, after, s=14, color=f"C{i}", label=f"{method} (n={len(rs)})")
-            evals = [r["evaluations"] or 0 for r in rs]
-            secs = [r["seconds"] or 0.0 for r in rs]
-            ax2.scatter(evals, secs, s=14, color=f"C{i}", label=method)
-            improved = int(np.sum(after > before * (1 + 1e-9) + 1e-15))
-            table.append(f"{pl.latex_escape(method)} & {len(rs)} & {improved} & {pl.fmt(float(before.mean()))} & "
-                         f"{pl.fmt(float(after.mean()))} & {pl.fmt(float(np.mean(evals)))} & "
-                         f"{pl.fmt(float(np.mean(secs)))} \\\\")
-        all_q = [r["quality_before"] for r in rows] + [r["quality_after"] for r in rows]
-        lo, hi = min(all_q), max(all_q)
-        ax1.plot([lo, hi], [lo, hi], color="0.5", linewidth=0.8, label="no change")
-        ax1.set_xlabel("quality before refinement")
-        ax1.set_ylabel("quality after refinement")
-        ax1.set_title("Quality before and after", fontsize=10)
-        ax1.legend(fontsize=7)
-        ax2.set_xlabel("objective evaluations")
-        ax2.set_ylabel("seconds per refined grasp")
-        ax2.set_title("Cost of refinement", fontsize=10)
-        ax2.legend(fontsize=7)
-        fig.tight_layout()
-        pl.save(fig, args.out, "refinement")
-        table += [r"\bottomrule", r"\end{tabular}", ""]
-        pl.write_text(args.out, "refinement_table.tex", "\n".join(table))
-
-    pl.run_main("refinement", body)
+def draw(conn, exp_id, args):
+    rows = pl.require(conn.execute(
+        """SELECT f.method, f.quality_before, f.quality_after, f.evaluations, f.seconds, c.object_name
+           FROM refinements f JOIN runs r ON r.id = f.run_id JOIN configurations c ON c.id = r.configuration_id
+           WHERE c.experiment_id = ? AND c.status = 'ok' AND r.status = 'ok'
+             AND f.quality_before IS NOT NULL AND f.quality_after IS NOT NULL""", (exp_id,)).fetchall(),
+        "refinements with qualities before and after")
+    by_method = defaultdict(list)
+    for r in rows:
+        by_method[r["method"]].append(r)
+    fig, (ax1, ax2) = pl.plt.subplots(1, 2, figsize=(10, 4))
+    table = pl.tabular_head("lrrrrrr", "method & grasps & improved & mean before & mean after & evaluations & seconds")
+    for i, (method, rs) in enumerate(sorted(by_method.items())):
+        before = np.array([r["quality_before"] for r in rs])
+        after = np.array([r["quality_after"] for r in rs])
+        ax1.scatter(before, after, s=14, color=f"C{i}", label=f"{method} (n={len(rs)})")
+        evals = [r["evaluations"] or 0 for r in rs]
+        secs = [r["seconds"] or 0.0 for r in rs]
+        ax2.scatter(evals, secs, s=14, color=f"C{i}", label=method)
+        improved = int(np.sum(pl.refinement_improved(before, after)))
+        table.append(f"{pl.latex_escape(method)} & {len(rs)} & {improved} & {pl.fmt(float(before.mean()))} & "
+                     f"{pl.fmt(float(after.mean()))} & {pl.fmt(float(np.mean(evals)))} & "
+                     f"{pl.fmt(float(np.mean(secs)))} \\\\")
+    all_q = [r["quality_before"] for r in rows] + [r["quality_after"] for r in rows]
+    lo, hi = min(all_q), max(all_q)
+    ax1.plot([lo, hi], [lo, hi], color="0.5", linewidth=0.8, label="no change")
+    ax1.set_xlabel("quality before refinement")
+    ax1.set_ylabel("quality after refinement")
+    ax1.set_title("Quality before and after", fontsize=10)
+    ax1.legend(fontsize=7)
+    ax2.set_xlabel("objective evaluations")
+    ax2.set_ylabel("seconds per refined grasp")
+    ax2.set_title("Cost of refinement", fontsize=10)
+    ax2.legend(fontsize=7)
+    pl.save(fig, args.out, "refinement", tight_layout=True)
+    pl.write_tabular(args.out, "refinement_table.tex", table)
 
 
 if __name__ == "__main__":
-    main()
+    pl.run_script("refinement", __doc__, "refinement", draw)

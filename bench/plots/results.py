@@ -26,7 +26,6 @@ from collections import defaultdict
 
 import numpy as np
 
-import budget_curves
 import plotlib as pl
 import table1 as table1_mod
 
@@ -64,16 +63,15 @@ def meta(conn, res, out_dir):
         commit = commit or "unknown"
         return commit[:n] + ("+dirty" if commit.endswith("+dirty") else "")
     commits = sorted({short(e["git_commit"]) for e in experiments})
-    tt = lambda c: f"\\texttt{{{pl.latex_escape(c)}}}"  # noqa: E731
-    res.put("Commit", f"commit {tt(commits[0])}" if len(commits) == 1 else
-            f"{len(commits)} commits ({', '.join(sorted({tt(short(e['git_commit'], 8)) for e in experiments}))})")
-    res.put("CommitTitle", f"commit \\texttt{{{pl.latex_escape(commits[0])}}}" if len(commits) == 1 else
+    res.put("Commit", f"commit {pl.texttt(commits[0])}" if len(commits) == 1 else
+            f"{len(commits)} commits "
+            f"({', '.join(sorted({pl.texttt(short(e['git_commit'], 8)) for e in experiments}))})")
+    res.put("CommitTitle", f"commit {pl.texttt(commits[0])}" if len(commits) == 1 else
             f"{len(commits)} commits (other work was committed while the experiments ran)")
     res.put("LibraryVersion", pl.latex_escape(first["library_version"] or "unknown"))
     res.put("Size", pl.latex_escape(",".join(sorted({e["size"] for e in experiments}))))
     res.put("Experiments", len(experiments))
-    tex = [r"\begin{tabular}{llrrrrl}", r"\toprule",
-           r"experiment & size & configurations & skipped & runs & candidates & commit \\", r"\midrule"]
+    tex = pl.tabular_head("llrrrrl", "experiment & size & configurations & skipped & runs & candidates & commit")
     skipped_rows = []
     total_runs = 0
     for e in experiments:
@@ -86,20 +84,18 @@ def meta(conn, res, out_dir):
             " ON c.id = r.configuration_id WHERE c.experiment_id = ? AND r.status = 'ok'", (e["id"],)).fetchone()
         total_runs += runs
         tex.append(f"{pl.latex_escape(e['name'])} & {pl.latex_escape(e['size'])} & {n_ok} & {len(skipped)} & "
-                   f"{runs} & {candidates} & \\texttt{{{pl.latex_escape(short(e['git_commit'], 8))}}} \\\\")
+                   f"{runs} & {candidates} & {pl.texttt(short(e['git_commit'], 8))} \\\\")
         for s in skipped:
             skipped_rows.append(f"{pl.latex_escape(e['name'])} & {pl.latex_escape(s['object_name'])} & "
                                 f"{pl.latex_escape((s['skip_reason'] or 'no reason recorded')[:90])} \\\\")
-    tex += [r"\bottomrule", r"\end{tabular}", ""]
     res.put("TotalRuns", total_runs)
     res.put("SkippedConfigurations", len(skipped_rows))
-    pl.write_text(out_dir, "experiments.tex", "\n".join(tex))
+    pl.write_tabular(out_dir, "experiments.tex", tex)
     if skipped_rows:
-        body = [r"\begin{tabular}{llp{0.55\linewidth}}", r"\toprule", r"experiment & object & reason \\",
-                r"\midrule"] + skipped_rows[:40] + [r"\bottomrule", r"\end{tabular}", ""]
+        pl.write_tabular(out_dir, "skipped.tex",
+                         pl.tabular_head(r"llp{0.55\linewidth}", "experiment & object & reason") + skipped_rows[:40])
     else:
-        body = ["No configuration was skipped.", ""]
-    pl.write_text(out_dir, "skipped.tex", "\n".join(body))
+        pl.write_text(out_dir, "skipped.tex", "No configuration was skipped.\n")
 
 
 def table1(conn, res, paper_table):
@@ -189,7 +185,7 @@ def table1(conn, res, paper_table):
 
 def generators(conn, res):
     exp_id = pl.experiment_id(conn, "generator_compare")
-    runs = pl.largest_budget_runs(pl.require(pl.ok_runs(conn, exp_id), "generator comparison runs"))
+    runs = pl.comparison_runs(conn, exp_id, "generator comparison runs")
     scores = pl.accepted_scores(conn, exp_id)
     objects = sorted({r["object_name"] for r in runs})
     res.put("GenObjects", len(objects))
@@ -200,16 +196,13 @@ def generators(conn, res):
     for gen in sorted({r["generator"] for r in runs}, key=pl.generator_sort_key):
         rs = [r for r in runs if r["generator"] == gen]
         found = [r for r in rs if r["first_force_closure_candidate"] is not None]
-        first = [r["first_force_closure_candidate"] + 1 for r in found]
+        first = pl.first_fc_counts(found)
         accepted = sum(len(scores.get(r["id"], [])) for r in rs)
         candidates = sum(r["candidates"] or 0 for r in rs)
         best = [r["best_quality"] if r["best_quality"] is not None else 0.0 for r in rs]
         mean_q = [s for r in rs for _, s in scores.get(r["id"], [])]
-        at = {}
-        for b in (10, 100):
-            at[b] = float(np.mean([budget_curves.curve([b], scores.get(r["id"], []), r["candidates"], False)[0]
-                                   for r in rs]))
-        summary[gen] = dict(runs=len(rs), found=len(found) / len(rs), first=statistics.median(first) if first else None,
+        at = {b: float(np.mean([pl.best_at_budget(r, scores, b) for r in rs])) for b in (10, 100)}
+        summary[gen] = dict(runs=len(rs), found=len(found) / len(rs), first=pl.median_or_none(first),
                             fc_rate=accepted / candidates if candidates else None, best=float(np.mean(best)),
                             mean_q=float(np.mean(mean_q)) if mean_q else None, at10=at[10], at100=at[100])
         key = GENERATOR_KEYS.get(gen)
@@ -228,7 +221,7 @@ def generators(conn, res):
             ro = [r for r in rs if r["object_name"] == obj]
             if not ro:
                 continue
-            f = [r["first_force_closure_candidate"] + 1 for r in ro if r["first_force_closure_candidate"] is not None]
+            f = pl.first_fc_counts(ro)
             # A generator that found nothing on an object counts as needing more than its budget.
             per_object[obj][gen] = (statistics.median(f) if f else math.inf,
                                     float(np.mean([r["best_quality"] or 0.0 for r in ro])))
@@ -313,8 +306,7 @@ def generators(conn, res):
             curves = defaultdict(list)
             for r in runs:
                 if r["object_name"] == obj:
-                    curves[r["generator"]].append(
-                        budget_curves.curve([b], scores.get(r["id"], []), r["candidates"], False)[0])
+                    curves[r["generator"]].append(pl.best_at_budget(r, scores, b))
             if "inertia" not in curves or not any(g in curves for g in others):
                 continue
             compared_b += 1
@@ -330,7 +322,7 @@ def generators(conn, res):
     sentence.append(f"With only 10 candidates, its mean best quality is {pl.fmt(i['at10'])} against "
                     + ", ".join(f"{pl.fmt(ten_others[g])} ({name(g)})" for g in others)
                     + (f", {pl.fmt(ratio_ten, 2)} times the best baseline's" if ratio_ten > 1 else
-                       f", below the best baseline's")
+                       ", below the best baseline's")
                     + "; this is the paper's claim that few candidates suffice for a good grasp, and on it "
                     + ("the inertia generator leads." if ratio_ten > 1.05 else "the inertia generator does not lead."))
     res.put("GenFinding", " ".join(sentence))
@@ -356,21 +348,13 @@ def generators(conn, res):
 
 def closure(conn, res):
     exp_id = pl.experiment_id(conn, "closure_compare")
-    rows = pl.require(conn.execute(
-        """SELECT d.run_id, d.idx, d.test, d.decision, d.seconds FROM closure_decisions d JOIN runs r ON r.id = d.run_id
-           JOIN configurations c ON c.id = r.configuration_id WHERE c.experiment_id = ? AND c.status = 'ok'""",
-        (exp_id,)).fetchall(), "closure decisions")
-    decisions = defaultdict(dict)
-    seconds = defaultdict(float)
-    count = defaultdict(int)
-    for r in rows:
-        decisions[(r["run_id"], r["idx"])][r["test"]] = r["decision"]
-        seconds[r["test"]] += r["seconds"]
-        count[r["test"]] += 1
+    decisions, times = pl.closure_decisions(conn, exp_id)
+    count = {t: len(v) for t, v in times.items()}
+    seconds = {t: sum(v) for t, v in times.items()}
     tests = sorted(count)
     most = max(count.values())
     limited = [t for t in tests if count[t] < most]
-    res.put("ClosureLimited", ", ".join(f"\\texttt{{{pl.latex_escape(t)}}} ({count[t]} candidates)" for t in limited)
+    res.put("ClosureLimited", ", ".join(f"{pl.texttt(t)} ({count[t]} candidates)" for t in limited)
             if limited else "none")
     res.put("ClosureCandidates", len(decisions))
     res.put("ClosureTests", len(tests))
@@ -379,20 +363,19 @@ def closure(conn, res):
         for b in tests:
             if a >= b:
                 continue
-            both = [(d[a], d[b]) for d in decisions.values() if d.get(a) is not None and d.get(b) is not None]
+            both = pl.decided_pairs(decisions, a, b)
             if both:
                 agree = sum(x == y for x, y in both) / len(both)
                 if worst is None or agree < worst[0]:
                     worst = (agree, a, b, len(both) - sum(x == y for x, y in both))
     if worst:
         res.put("ClosureMinAgreementPercent", 100 * worst[0], 4)
-        res.put("ClosureMinAgreementPair", f"\\texttt{{{pl.latex_escape(worst[1])}}} and "
-                                           f"\\texttt{{{pl.latex_escape(worst[2])}}}")
+        res.put("ClosureMinAgreementPair", f"{pl.texttt(worst[1])} and {pl.texttt(worst[2])}")
         res.put("ClosureMinAgreementDisagreements", worst[3])
     # Groups of tests that agree on every candidate both decided (connected
     # components of the perfect-agreement graph), worded from the data.
     def agree_all(a, b):
-        both = [(d[a], d[b]) for d in decisions.values() if d.get(a) is not None and d.get(b) is not None]
+        both = pl.decided_pairs(decisions, a, b)
         return bool(both) and all(x == y for x, y in both)
     groups = []
     for t in tests:
@@ -402,7 +385,7 @@ def closure(conn, res):
                 break
         else:
             groups.append([t])
-    tt = lambda names: ", ".join(f"\\texttt{{{pl.latex_escape(n)}}}" for n in names)  # noqa: E731
+    tt = lambda names: ", ".join(pl.texttt(n) for n in names)  # noqa: E731
     multi = [g for g in groups if len(g) > 1]
     if multi:
         res.put("ClosureGroups", "; ".join("\\{" + tt(g) + "\\}" for g in multi))
@@ -422,22 +405,21 @@ def closure(conn, res):
                                                       sorted(per_object.items(), key=lambda kv: -kv[1])) or "none")
     if "li-geometric" in tests:
         for ref in ("lp-exact", "lp-margin"):
-            both = [(d["li-geometric"], d[ref]) for d in decisions.values()
-                    if d.get("li-geometric") is not None and d.get(ref) is not None]
+            both = pl.decided_pairs(decisions, "li-geometric", ref)
             if both:
                 differ = sum(x != y for x, y in both)
                 key = "Exact" if ref == "lp-exact" else "Float"
-                res.put(f"ClosureLiVs{key}", (f"agrees with \\texttt{{{ref}}} on all {len(both)} candidates both decided"
+                res.put(f"ClosureLiVs{key}", (f"agrees with {pl.texttt(ref)} on all {len(both)} candidates both decided"
                                             if differ == 0 else
-                                            f"disagrees with \\texttt{{{ref}}} on {differ} of the {len(both)} candidates "
+                                            f"disagrees with {pl.texttt(ref)} on {differ} of the {len(both)} candidates "
                                             "both decided"))
     rates = {t: count[t] / seconds[t] for t in tests if seconds[t] > 0}
     if rates:
         fastest = max(rates, key=rates.get)
         slowest = min(rates, key=rates.get)
-        res.put("ClosureFastest", f"\\texttt{{{pl.latex_escape(fastest)}}}")
+        res.put("ClosureFastest", pl.texttt(fastest))
         res.put("ClosureFastestRate", rates[fastest])
-        res.put("ClosureSlowest", f"\\texttt{{{pl.latex_escape(slowest)}}}")
+        res.put("ClosureSlowest", pl.texttt(slowest))
         res.put("ClosureSlowestRate", rates[slowest])
         if "li-geometric" in rates:
             res.put("ClosureLiRate", rates["li-geometric"])
@@ -447,24 +429,12 @@ def closure(conn, res):
 
 
 def metrics(conn, res):
-    from scipy import stats
     exp_id = pl.experiment_id(conn, "metric_compare")
-    rows = pl.require(conn.execute(
-        """SELECT m.run_id, m.idx, m.metric, m.value, m.seconds FROM metric_values m JOIN runs r ON r.id = m.run_id
-           JOIN configurations c ON c.id = r.configuration_id WHERE c.experiment_id = ? AND c.status = 'ok'""",
-        (exp_id,)).fetchall(), "metric values")
-    values = defaultdict(dict)
-    seconds = defaultdict(list)
-    for r in rows:
-        v = r["value"]
-        if v is not None and r["metric"] in pl.LOWER_IS_BETTER:
-            v = -v
-        values[(r["run_id"], r["idx"])][r["metric"]] = v
-        seconds[r["metric"]].append(r["seconds"])
+    values, seconds = pl.metric_values(conn, exp_id)  # lower-is-better metrics negated
     names = sorted(seconds)
     most = max(len(v) for v in seconds.values())
     limited = [m for m in names if len(seconds[m]) < most]
-    res.put("MetricLimited", ", ".join(f"\\texttt{{{pl.latex_escape(m)}}} ({len(seconds[m])} grasps)" for m in limited)
+    res.put("MetricLimited", ", ".join(f"{pl.texttt(m)} ({len(seconds[m])} grasps)" for m in limited)
             if limited else "none")
     res.put("MetricGrasps", len(values))
     res.put("MetricCount", len(names))
@@ -473,11 +443,9 @@ def metrics(conn, res):
         for b in names:
             if a >= b:
                 continue
-            both = [(d[a], d[b]) for d in values.values() if d.get(a) is not None and d.get(b) is not None]
-            if len(both) >= 3:
-                x, y = np.array(both).T
-                if np.ptp(x) > 0 and np.ptp(y) > 0:
-                    pairs.append((stats.spearmanr(x, y).statistic, a, b))
+            rho = pl.spearman(pl.decided_pairs(values, a, b))
+            if rho is not None:
+                pairs.append((rho, a, b))
     # Implementations of one metric (epsilon-l1/fast, /qhull, /exact) agree by
     # construction: the strongest and weakest pairs are taken between families.
     family = lambda m: m.split("/")[0]  # noqa: E731
@@ -494,7 +462,7 @@ def metrics(conn, res):
             for f in merged:
                 linked[f] = merged
     clusters = sorted({tuple(sorted(c)) for c in linked.values() if len(c) > 1})
-    res.put("MetricClusters", "; ".join("\\{" + ", ".join(f"\\texttt{{{pl.latex_escape(f)}}}" for f in c) + "\\}"
+    res.put("MetricClusters", "; ".join("\\{" + ", ".join(pl.texttt(f) for f in c) + "\\}"
                                         for c in clusters) if clusters else "none")
     res.put("MetricClusterCount", len(clusters))
     for r, a, b in pairs:
@@ -503,10 +471,9 @@ def metrics(conn, res):
             res.put("MetricEpsCmStrength", "weak" if abs(r) < 0.4 else "moderate" if abs(r) < 0.7 else "strong")
     if pairs:
         hi, lo = max(pairs), min(pairs)
-        tt = lambda s: f"\\texttt{{{pl.latex_escape(s)}}}"  # noqa: E731
-        res.put("MetricStrongestPair", f"{tt(hi[1])} and {tt(hi[2])}")
+        res.put("MetricStrongestPair", f"{pl.texttt(hi[1])} and {pl.texttt(hi[2])}")
         res.put("MetricStrongestRho", hi[0], 2)
-        res.put("MetricWeakestPair", f"{tt(lo[1])} and {tt(lo[2])}")
+        res.put("MetricWeakestPair", f"{pl.texttt(lo[1])} and {pl.texttt(lo[2])}")
         res.put("MetricWeakestRho", lo[0], 2)
         for r, a, b in pairs:
             if {a, b} == {"epsilon-l1/fast", "epsilon-linf"}:
@@ -517,27 +484,26 @@ def metrics(conn, res):
     if "epsilon-l1/qhull" in med:
         res.put("MetricEpsQhullMicros", med["epsilon-l1/qhull"])
     slowest = max(med, key=med.get)
-    res.put("MetricSlowest", f"\\texttt{{{pl.latex_escape(slowest)}}}")
+    res.put("MetricSlowest", pl.texttt(slowest))
     res.put("MetricSlowestMicros", med[slowest])
 
 
 def scaling(conn, res):
-    import scaling as scaling_mod
     exp_id = pl.experiment_id(conn, "scaling")
-    runs = pl.require([r for r in pl.ok_runs(conn, exp_id) if r["facets"] and r["candidates"]], "scaling runs")
+    runs = pl.timed_runs(conn, exp_id, "scaling runs")
     facets = sorted({r["facets"] for r in runs})
     res.put("ScalingMinFacets", facets[0])
     res.put("ScalingMaxFacets", facets[-1])
     by_f = defaultdict(list)
     pre = {}
     for r in runs:
-        by_f[r["facets"]].append(r["planning_seconds"] / r["candidates"])
+        by_f[r["facets"]].append(pl.seconds_per_candidate(r))
         if r["preprocessing_seconds"] is not None:
             pre[r["facets"]] = r["preprocessing_seconds"]
     t = [float(np.mean(by_f[f])) for f in facets]
     res.put("ScalingMinMicrosPerCandidate", 1e6 * t[0])
     res.put("ScalingMaxMicrosPerCandidate", 1e6 * t[-1])
-    slope_c = scaling_mod.slope(facets, t)
+    slope_c = pl.loglog_slope(facets, t)
     res.put("ScalingCandidateSlope", slope_c, 2)
     if slope_c is not None:
         res.put("ScalingCandidateVerdict", "nearly independent of the facet count" if slope_c < 0.15 else
@@ -547,7 +513,7 @@ def scaling(conn, res):
     res.put("ScalingFacetRatio", facets[-1] / facets[0], 2)
     if pre:
         f = sorted(pre)
-        res.put("ScalingPreprocSlope", scaling_mod.slope(f, [pre[x] for x in f]), 2)
+        res.put("ScalingPreprocSlope", pl.loglog_slope(f, [pre[x] for x in f]), 2)
         res.put("ScalingMaxPreprocSeconds", pre[f[-1]])
 
 
@@ -563,21 +529,21 @@ def obstacles(conn, res):
     if not labels:
         raise pl.MissingData("no run with an obstacle")
     chosen = next((l for l in labels if l.startswith("palm-box")), labels[0])
-    res.put("ObstSettings", ", ".join(f"\\texttt{{{pl.latex_escape(l)}}}" for l in labels))
-    res.put("ObstName", f"\\texttt{{{pl.latex_escape(chosen)}}}")
+    res.put("ObstSettings", ", ".join(pl.texttt(l) for l in labels))
+    res.put("ObstName", pl.texttt(chosen))
     res.put("ObstObjects", len({r["object_name"] for r in inertia}))
     for key, rs in (("Free", [r for r in inertia if not pl.has_obstacle(r["obstacle"])]),
                     ("Obstacle", [r for r in inertia if r["obstacle"] == chosen])):
         if not rs:
             continue
-        ok = [r for r in rs if (r["force_closure_grasps"] or 0) > 0]
+        ok = pl.succeeded(rs)
         res.put(f"Obst{key}Runs", len(rs))
         res.put(f"Obst{key}SuccessPercent", 100.0 * len(ok) / len(rs), 3)
-        q = [r["best_quality"] for r in ok if r["best_quality"] is not None]
+        q = pl.best_qualities(ok)
         if q:
             res.put(f"Obst{key}Quality", float(np.mean(q)))
-        res.put(f"Obst{key}Grasps", float(np.mean([r["force_closure_grasps"] or 0 for r in rs])))
-        first = [r["first_force_closure_candidate"] + 1 for r in ok if r["first_force_closure_candidate"] is not None]
+        res.put(f"Obst{key}Grasps", float(np.mean(pl.fc_grasp_counts(rs))))
+        first = pl.first_fc_counts(ok)
         if first:
             res.put(f"Obst{key}FirstFC", statistics.median(first))
     # Objects on which the obstacle moved the planner to another first grasp
@@ -597,7 +563,7 @@ def refinement(conn, res):
            AND f.quality_after IS NOT NULL""", (exp_id,)).fetchall(), "refinements")
     before = np.array([r["quality_before"] for r in rows])
     after = np.array([r["quality_after"] for r in rows])
-    improved = after > before * (1 + 1e-9) + 1e-15
+    improved = pl.refinement_improved(before, after)
     res.put("RefineGrasps", len(rows))
     res.put("RefineImproved", int(improved.sum()))
     gains = [(a - b) / b for a, b in zip(after, before) if b > 0]
@@ -611,10 +577,7 @@ def refinement(conn, res):
 
 
 def main():
-    def extra(parser):
-        parser.add_argument("--paper-table", default=table1_mod.DEFAULT_PAPER_TABLE)
-
-    args = pl.parse_args(__doc__, "all", extra)
+    args = pl.parse_args(__doc__, "all", table1_mod.add_paper_table_option)
     conn = pl.connect(args.db)
     res = Results()
     sections = [("meta", lambda: meta(conn, res, args.out)), ("table1", lambda: table1(conn, res, args.paper_table)),

@@ -7,7 +7,7 @@ plan(), setup excluded), averaged over seeds; preprocessing =
 configurations.preprocessing_seconds (import, repair, decimation or
 subdivision, mass properties, ray scene: what the harness measured once per
 configuration). The fitted log-log slope (least squares) is printed in the
-legend: 0 means independent of the facet count, 1 linear.
+legend (plotlib.loglog_slope): 0 means independent of the facet count, 1 linear.
 
 Writes scaling.{png,pdf} and scaling.tsv.
 """
@@ -19,68 +19,50 @@ import numpy as np
 import plotlib as pl
 
 
-def slope(x, y):
-    x, y = np.asarray(x, float), np.asarray(y, float)
-    keep = (x > 0) & (y > 0)
-    if keep.sum() < 2 or np.ptp(np.log(x[keep])) == 0:
-        return None
-    return float(np.polyfit(np.log10(x[keep]), np.log10(y[keep]), 1)[0])
-
-
-def main():
-    args = pl.parse_args(__doc__, "scaling")
-
-    def body():
-        conn = pl.connect(args.db)
-        exp_id = pl.experiment_id(conn, args.experiment, args.size)
-        runs = [r for r in pl.ok_runs(conn, exp_id) if r["facets"] and r["candidates"]]
-        pl.require(runs, "finished runs with facets and candidates")
-        per_candidate = defaultdict(lambda: defaultdict(list))  # (object, generator) -> facets -> [s]
-        preprocessing = defaultdict(dict)  # object -> facets -> s
-        for r in runs:
-            per_candidate[(r["object_name"], r["generator"])][r["facets"]].append(
-                r["planning_seconds"] / r["candidates"])
-            if r["preprocessing_seconds"] is not None:
-                preprocessing[r["object_name"]][r["facets"]] = r["preprocessing_seconds"]
-        objects = sorted({o for o, _ in per_candidate})
-        fig, (ax1, ax2) = pl.plt.subplots(1, 2, figsize=(10, 3.8))
-        lines = ["series\tobject\tgenerator\tfacets\tseconds"]
-        for i, ((obj, gen), by_facets) in enumerate(sorted(per_candidate.items(),
-                                                           key=lambda kv: (kv[0][0], pl.generator_sort_key(kv[0][1])))):
+def draw(conn, exp_id, args):
+    runs = pl.timed_runs(conn, exp_id, "finished runs with facets and candidates")
+    per_candidate = defaultdict(lambda: defaultdict(list))  # (object, generator) -> facets -> [s]
+    preprocessing = defaultdict(dict)  # object -> facets -> s
+    for r in runs:
+        per_candidate[(r["object_name"], r["generator"])][r["facets"]].append(pl.seconds_per_candidate(r))
+        if r["preprocessing_seconds"] is not None:
+            preprocessing[r["object_name"]][r["facets"]] = r["preprocessing_seconds"]
+    objects = sorted({o for o, _ in per_candidate})
+    fig, (ax1, ax2) = pl.plt.subplots(1, 2, figsize=(10, 3.8))
+    lines = ["series\tobject\tgenerator\tfacets\tseconds"]
+    for i, ((obj, gen), by_facets) in enumerate(sorted(per_candidate.items(),
+                                                       key=lambda kv: (kv[0][0], pl.generator_sort_key(kv[0][1])))):
+        f = sorted(by_facets)
+        t = [float(np.mean(by_facets[x])) for x in f]
+        s = pl.loglog_slope(f, t)
+        ax1.plot(f, [1e6 * v for v in t], marker="o", color=pl.generator_color(gen, i),
+                 linestyle=["-", "--", ":", "-."][objects.index(obj) % 4],
+                 label=f"{obj}, {pl.generator_label(gen)}" + ("" if s is None else f" (slope {s:.2f})"))
+        lines += [f"per_candidate\t{obj}\t{gen}\t{x}\t{v:.6g}" for x, v in zip(f, t)]
+    ax1.set_xscale("log")
+    ax1.set_yscale("log")
+    ax1.set_xlabel("facets")
+    ax1.set_ylabel("planning time per candidate (us)")
+    ax1.set_title("Time per candidate", fontsize=10)
+    ax1.legend(fontsize=7)
+    if preprocessing:
+        for i, (obj, by_facets) in enumerate(sorted(preprocessing.items())):
             f = sorted(by_facets)
-            t = [float(np.mean(by_facets[x])) for x in f]
-            s = slope(f, t)
-            ax1.plot(f, [1e6 * v for v in t], marker="o", color=pl.generator_color(gen, i),
-                     linestyle=["-", "--", ":", "-."][objects.index(obj) % 4],
-                     label=f"{obj}, {pl.generator_label(gen)}" + ("" if s is None else f" (slope {s:.2f})"))
-            lines += [f"per_candidate\t{obj}\t{gen}\t{x}\t{v:.6g}" for x, v in zip(f, t)]
-        ax1.set_xscale("log")
-        ax1.set_yscale("log")
-        ax1.set_xlabel("facets")
-        ax1.set_ylabel("planning time per candidate (us)")
-        ax1.set_title("Time per candidate", fontsize=10)
-        ax1.legend(fontsize=7)
-        if preprocessing:
-            for i, (obj, by_facets) in enumerate(sorted(preprocessing.items())):
-                f = sorted(by_facets)
-                t = [by_facets[x] for x in f]
-                s = slope(f, t)
-                ax2.plot(f, t, marker="s", color=f"C{i}", label=obj + ("" if s is None else f" (slope {s:.2f})"))
-                lines += [f"preprocessing\t{obj}\t\t{x}\t{v:.6g}" for x, v in zip(f, t)]
-            ax2.set_xscale("log")
-            ax2.set_yscale("log")
-            ax2.legend(fontsize=7)
-        else:
-            ax2.text(0.5, 0.5, "no preprocessing times recorded", ha="center", va="center", transform=ax2.transAxes)
-        ax2.set_xlabel("facets")
-        ax2.set_ylabel("preprocessing (s)")
-        ax2.set_title("Preprocessing (import, repair, mass properties, BVH)", fontsize=10)
-        fig.tight_layout()
-        pl.save(fig, args.out, "scaling")
-        pl.write_text(args.out, "scaling.tsv", "\n".join(lines) + "\n")
-
-    pl.run_main("scaling", body)
+            t = [by_facets[x] for x in f]
+            s = pl.loglog_slope(f, t)
+            ax2.plot(f, t, marker="s", color=f"C{i}", label=obj + ("" if s is None else f" (slope {s:.2f})"))
+            lines += [f"preprocessing\t{obj}\t\t{x}\t{v:.6g}" for x, v in zip(f, t)]
+        ax2.set_xscale("log")
+        ax2.set_yscale("log")
+        ax2.legend(fontsize=7)
+    else:
+        ax2.text(0.5, 0.5, "no preprocessing times recorded", ha="center", va="center", transform=ax2.transAxes)
+    ax2.set_xlabel("facets")
+    ax2.set_ylabel("preprocessing (s)")
+    ax2.set_title("Preprocessing (import, repair, mass properties, BVH)", fontsize=10)
+    pl.save(fig, args.out, "scaling", tight_layout=True)
+    pl.write_tsv(args.out, "scaling.tsv", lines)
 
 
 if __name__ == "__main__":
-    main()
+    pl.run_script("scaling", __doc__, "scaling", draw)

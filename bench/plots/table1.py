@@ -86,12 +86,9 @@ def our_rows(conn, exp_id):
             row["planning"] = statistics.mean(r["total_seconds"] for r in rs if r["total_seconds"] is not None)
             row["preprocessing"] = c["preprocessing_seconds"]
             row["seconds"] = row["planning"] + (c["preprocessing_seconds"] or 0.0)
-            row["grasps"] = statistics.median(r["force_closure_grasps"] or 0 for r in rs)
-            qualities = [r["best_quality"] for r in rs if r["best_quality"] is not None]
-            row["quality"] = statistics.median(qualities) if qualities else None
-            first = [r["first_force_closure_candidate"] + 1 for r in rs
-                     if r["first_force_closure_candidate"] is not None]
-            row["first"] = statistics.median(first) if first else None
+            row["grasps"] = statistics.median(pl.fc_grasp_counts(rs))
+            row["quality"] = pl.median_or_none(pl.best_qualities(rs))
+            row["first"] = pl.median_or_none(pl.first_fc_counts(rs))
             row["candidates"] = statistics.median(r["candidates"] or 0 for r in rs)
         out.append(row)
     return out
@@ -104,65 +101,58 @@ def describe(c):
     return text
 
 
-def main():
-    def extra(parser):
-        parser.add_argument("--paper-table", default=DEFAULT_PAPER_TABLE, help="the paper's Table I rows (TSV)")
+def check_paper_table(args):
+    if not os.path.isfile(args.paper_table):
+        raise pl.MissingData(f"the paper's Table I file {args.paper_table} does not exist")
 
-    args = pl.parse_args(__doc__, "table1", extra)
 
-    def body():
-        if not os.path.isfile(args.paper_table):
-            raise pl.MissingData(f"the paper's Table I file {args.paper_table} does not exist")
-        paper = read_paper_table(args.paper_table)
-        conn = pl.connect(args.db)
-        exp_id = pl.experiment_id(conn, args.experiment, args.size)
-        ours = our_rows(conn, exp_id)
-        used = set()
-        tex = [r"\begin{tabular}{llrrrrrrr}", r"\toprule",
-               r"object & source & facets & prep.\ (s) & plan (s) & total (s) & FC grasps & best quality & candidates \\",
-               r"\midrule"]
-        tsv = ["paper_object\tsource\tobject_name\tfacets\ttotal_seconds\tfc_grasps\tbest_quality\tcandidates\t"
-               "first_fc\tstatus"]  # total_seconds = preprocessing + planning
-        for p in paper:
-            tex.append(f"{pl.latex_escape(p['object'])} & paper & {p['facets']} & -- & -- & "
-                       f"{p['seconds']:g} & {p['grasps']} & {p['quality']:g} & -- \\\\")
-            tsv.append(f"{p['object']}\tpaper\t\t{p['facets']}\t{p['seconds']}\t{p['grasps']}\t{p['quality']}\t\t\t")
-            mine = [o for o in ours if matches(p["object"], o["configuration"])]
-            if not mine:
-                tex.append(r" & ours & \multicolumn{7}{l}{not in this database} \\")
-            for o in sorted(mine, key=lambda o: (-(o["configuration"]["decimate_to"] or 0),
-                                                 o["configuration"]["stop_after"] or 0)):
-                c = o["configuration"]
-                used.add(c["id"])
-                label = describe(c)
-                if c["object_name"].lower() != p["object"].lower():  # name our stand-in when it differs
-                    label += f" ({pl.latex_escape(c['object_name'])})"
-                if o["status"] != "ok" or not o["runs"]:
-                    reason = o["reason"] or "no finished run"
-                    tex.append(f" & {label} & \\multicolumn{{7}}{{l}}{{skipped: {pl.latex_escape(reason)[:60]}}} \\\\")
-                    tsv.append(f"{p['object']}\t{describe(c)}\t{c['object_name']}\t\t\t\t\t\t\t{o['status']}")
-                    continue
-                tex.append(f" & {label} & {pl.fmt(c['facets'])} & {pl.fmt(o['preprocessing'])} & "
-                           f"{pl.fmt(o['planning'])} & {pl.fmt(o['seconds'])} & {pl.fmt(o['grasps'])} & "
-                           f"{pl.fmt(o['quality'])} & {pl.fmt(o['candidates'])} \\\\")
-                tsv.append(f"{p['object']}\t{describe(c)}\t{c['object_name']}\t{c['facets']}\t{o['seconds']:.6g}\t"
-                           f"{o['grasps']}\t{o['quality'] if o['quality'] is not None else ''}\t{o['candidates']}\t"
-                           f"{o['first'] if o['first'] is not None else ''}\tok")
-            tex.append(r"\midrule")
-        extra_rows = [o for o in ours if o["configuration"]["id"] not in used and o["runs"]]
-        for o in extra_rows:  # objects of the experiment the paper did not have
+def add_paper_table_option(parser):
+    parser.add_argument("--paper-table", default=DEFAULT_PAPER_TABLE, help="the paper's Table I rows (TSV)")
+
+
+def draw(conn, exp_id, args):
+    paper = read_paper_table(args.paper_table)
+    ours = our_rows(conn, exp_id)
+    used = set()
+    tex = pl.tabular_head("llrrrrrrr", r"object & source & facets & prep.\ (s) & plan (s) & total (s) & FC grasps & "
+                                       "best quality & candidates")
+    tsv = ["paper_object\tsource\tobject_name\tfacets\ttotal_seconds\tfc_grasps\tbest_quality\tcandidates\t"
+           "first_fc\tstatus"]  # total_seconds = preprocessing + planning
+    for p in paper:
+        tex.append(f"{pl.latex_escape(p['object'])} & paper & {p['facets']} & -- & -- & "
+                   f"{p['seconds']:g} & {p['grasps']} & {p['quality']:g} & -- \\\\")
+        tsv.append(f"{p['object']}\tpaper\t\t{p['facets']}\t{p['seconds']}\t{p['grasps']}\t{p['quality']}\t\t\t")
+        mine = [o for o in ours if matches(p["object"], o["configuration"])]
+        if not mine:
+            tex.append(r" & ours & \multicolumn{7}{l}{not in this database} \\")
+        for o in sorted(mine, key=lambda o: (-(o["configuration"]["decimate_to"] or 0),
+                                             o["configuration"]["stop_after"] or 0)):
             c = o["configuration"]
-            tex.append(f"{pl.latex_escape(c['object_name'])} & {describe(c)} & {pl.fmt(c['facets'])} & "
-                       f"{pl.fmt(o['preprocessing'])} & {pl.fmt(o['planning'])} & {pl.fmt(o['seconds'])} & "
-                       f"{pl.fmt(o['grasps'])} & {pl.fmt(o['quality'])} & {pl.fmt(o['candidates'])} \\\\")
-        if tex[-1] == r"\midrule":
-            tex.pop()
-        tex += [r"\bottomrule", r"\end{tabular}", ""]
-        pl.write_text(args.out, "table1.tex", "\n".join(tex))
-        pl.write_text(args.out, "table1.tsv", "\n".join(tsv) + "\n")
-
-    pl.run_main("table1", body)
+            used.add(c["id"])
+            label = describe(c)
+            if c["object_name"].lower() != p["object"].lower():  # name our stand-in when it differs
+                label += f" ({pl.latex_escape(c['object_name'])})"
+            if o["status"] != "ok" or not o["runs"]:
+                reason = o["reason"] or "no finished run"
+                tex.append(f" & {label} & \\multicolumn{{7}}{{l}}{{skipped: {pl.latex_escape(reason)[:60]}}} \\\\")
+                tsv.append(f"{p['object']}\t{describe(c)}\t{c['object_name']}\t\t\t\t\t\t\t{o['status']}")
+                continue
+            tex.append(f" & {label} & {pl.fmt(c['facets'])} & {pl.fmt(o['preprocessing'])} & "
+                       f"{pl.fmt(o['planning'])} & {pl.fmt(o['seconds'])} & {pl.fmt(o['grasps'])} & "
+                       f"{pl.fmt(o['quality'])} & {pl.fmt(o['candidates'])} \\\\")
+            tsv.append(f"{p['object']}\t{describe(c)}\t{c['object_name']}\t{c['facets']}\t{o['seconds']:.6g}\t"
+                       f"{o['grasps']}\t{o['quality'] if o['quality'] is not None else ''}\t{o['candidates']}\t"
+                       f"{o['first'] if o['first'] is not None else ''}\tok")
+        tex.append(r"\midrule")
+    extra_rows = [o for o in ours if o["configuration"]["id"] not in used and o["runs"]]
+    for o in extra_rows:  # objects of the experiment the paper did not have
+        c = o["configuration"]
+        tex.append(f"{pl.latex_escape(c['object_name'])} & {describe(c)} & {pl.fmt(c['facets'])} & "
+                   f"{pl.fmt(o['preprocessing'])} & {pl.fmt(o['planning'])} & {pl.fmt(o['seconds'])} & "
+                   f"{pl.fmt(o['grasps'])} & {pl.fmt(o['quality'])} & {pl.fmt(o['candidates'])} \\\\")
+    pl.write_tabular(args.out, "table1.tex", tex)
+    pl.write_tsv(args.out, "table1.tsv", tsv)
 
 
 if __name__ == "__main__":
-    main()
+    pl.run_script("table1", __doc__, "table1", draw, extra=add_paper_table_option, before=check_paper_table)

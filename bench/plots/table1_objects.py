@@ -41,7 +41,7 @@ def main():
     parser.add_argument("--db", required=True)
     parser.add_argument("--build", default=os.path.join(REPO, "build"))
     parser.add_argument("--experiment", default="table1")
-    parser.add_argument("--paper-table", default=table1_mod.DEFAULT_PAPER_TABLE)
+    table1_mod.add_paper_table_option(parser)
     args = parser.parse_args()
     conn = pl.connect(args.db)
     try:

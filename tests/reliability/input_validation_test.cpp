@@ -39,6 +39,8 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace inertigrasp {
@@ -362,55 +364,70 @@ TEST(InputValidation, Wrench) {
   });
 }
 
-// ---------------------------------------------------------------- closure
-TEST(InputValidation, Closure) {
-  auto run = [](std::string_view id, closure::ClosureOptions o) {
-    (void)closure::test_force_closure(id, three_contacts(), o);
+// ------------------------------------------------------ closure and quality
+// Both registries take the wrench conventions in options.conventions, and
+// every entry must refuse the same bad conventions: one table of them, run
+// over every force-closure test and every quality metric.
+
+/// One bad setting of an entry's options and a word its refusal must name.
+template <class Options>
+struct BadOption {
+  std::string what;
+  std::function<void(Options&)> spoil;
+  std::string word;
+};
+
+/// The bad wrench conventions (cone edges, rho, reference point) for any
+/// options type with a `conventions` member.
+template <class Options>
+std::vector<BadOption<Options>> bad_conventions() {
+  return {
+      {"2 cone edges", [](Options& o) { o.conventions.cone.edges = 2; }, "edges"},
+      {"rho 0", [](Options& o) { o.conventions.rho.value = 0.0; }, "rho"},
+      {"rho NaN", [](Options& o) { o.conventions.rho.value = kNaN; }, "rho"},
+      {"NaN reference point x", [](Options& o) { o.conventions.reference_point.x() = kNaN; }, "reference"},
+      {"NaN reference point z", [](Options& o) { o.conventions.reference_point.z() = kNaN; }, "reference"},
   };
-  auto options = [] {
+}
+
+/// A refusal row for each registry entry and each bad option: run(id, the
+/// good options() spoiled by the row) must throw an InputError naming the
+/// row's word.
+template <class Registry, class Options>
+void add_rows_per_entry(std::vector<Case>& cases, const Registry& registry, const std::function<Options()>& options,
+                        const std::function<void(std::string_view, const Options&)>& run,
+                        const std::vector<BadOption<Options>>& bad) {
+  for (const auto* entry : registry) {
+    const std::string id(entry->id());
+    for (const BadOption<Options>& row : bad)
+      cases.push_back({id + ": " + row.what,
+                       [=] {
+                         Options o = options();
+                         row.spoil(o);
+                         run(id, o);
+                       },
+                       {row.word}});
+  }
+}
+
+TEST(InputValidation, Closure) {
+  const std::function<void(std::string_view, const closure::ClosureOptions&)> run =
+      [](std::string_view id, const closure::ClosureOptions& o) {
+        (void)closure::test_force_closure(id, three_contacts(), o);
+      };
+  const std::function<closure::ClosureOptions()> options = [] {
     closure::ClosureOptions o;
     o.conventions = conventions();
     return o;
   };
   std::vector<Case> cases = {{"unknown id", [&] { run("no-such-test", options()); }, {"no-such-test", "lp-margin"}}};
-  for (const closure::ForceClosureTest* t : closure::force_closure_tests()) {
-    const std::string id(t->id());
-    cases.push_back({id + ": NaN tolerance",
-                     [&, id] {
-                       auto o = options();
-                       o.tolerance = kNaN;
-                       run(id, o);
-                     },
-                     {"tolerance"}});
-    cases.push_back({id + ": negative tolerance",
-                     [&, id] {
-                       auto o = options();
-                       o.tolerance = -1.0;
-                       run(id, o);
-                     },
-                     {"tolerance"}});
-    cases.push_back({id + ": 2 cone edges",
-                     [&, id] {
-                       auto o = options();
-                       o.conventions.cone.edges = 2;
-                       run(id, o);
-                     },
-                     {"edges"}});
-    cases.push_back({id + ": rho 0",
-                     [&, id] {
-                       auto o = options();
-                       o.conventions.rho.value = 0.0;
-                       run(id, o);
-                     },
-                     {"rho"}});
-    cases.push_back({id + ": NaN reference point",
-                     [&, id] {
-                       auto o = options();
-                       o.conventions.reference_point.x() = kNaN;
-                       run(id, o);
-                     },
-                     {"reference"}});
-  }
+  std::vector<BadOption<closure::ClosureOptions>> bad = {
+      {"NaN tolerance", [](closure::ClosureOptions& o) { o.tolerance = kNaN; }, "tolerance"},
+      {"negative tolerance", [](closure::ClosureOptions& o) { o.tolerance = -1.0; }, "tolerance"},
+  };
+  for (auto& row : bad_conventions<closure::ClosureOptions>())
+    bad.push_back(std::move(row));
+  add_rows_per_entry(cases, closure::force_closure_tests(), options, run, bad);
   expect_all_refused(cases);
 
   // Degenerate contacts are not bad options: a status with a reason, never
@@ -427,15 +444,17 @@ TEST(InputValidation, Closure) {
   }
 }
 
-// ---------------------------------------------------------------- quality
 TEST(InputValidation, Quality) {
   const auto object = box_object();
   const wrench::WrenchConventions conv = conventions();
   const quality::ObjectContext context = quality::make_object_context(*object, conv);
-  auto options = [&] { return quality::quality_options(context, conv.cone, conv.rho); };
-  auto run = [](std::string_view id, const quality::QualityOptions& o) {
-    (void)quality::evaluate_quality(id, three_contacts(), o);
+  const std::function<quality::QualityOptions()> options = [&] {
+    return quality::quality_options(context, conv.cone, conv.rho);
   };
+  const std::function<void(std::string_view, const quality::QualityOptions&)> run =
+      [](std::string_view id, const quality::QualityOptions& o) {
+        (void)quality::evaluate_quality(id, three_contacts(), o);
+      };
   std::vector<Case> cases = {
       {"unknown id", [&] { run("no-such-metric", options()); }, {"no-such-metric", "epsilon-l1/fast"}},
       {"object context: object without mass properties",
@@ -451,30 +470,7 @@ TEST(InputValidation, Quality) {
        },
        {"open box"}},
   };
-  for (const quality::QualityMetric* m : quality::quality_metrics()) {
-    const std::string id(m->id());
-    cases.push_back({id + ": 2 cone edges",
-                     [&, id] {
-                       auto o = options();
-                       o.conventions.cone.edges = 2;
-                       run(id, o);
-                     },
-                     {"edges"}});
-    cases.push_back({id + ": rho NaN",
-                     [&, id] {
-                       auto o = options();
-                       o.conventions.rho.value = kNaN;
-                       run(id, o);
-                     },
-                     {"rho"}});
-    cases.push_back({id + ": NaN reference point",
-                     [&, id] {
-                       auto o = options();
-                       o.conventions.reference_point.z() = kNaN;
-                       run(id, o);
-                     },
-                     {"reference"}});
-  }
+  add_rows_per_entry(cases, quality::quality_metrics(), options, run, bad_conventions<quality::QualityOptions>());
   expect_all_refused(cases);
 
   // Degenerate contacts: a status and a reason, never a number.
@@ -503,6 +499,12 @@ TEST(InputValidation, Planner) {
     o.budget = 10;
     change(o);
     (void)planner::Planner(object, paper, {}).plan(o);
+  };
+  auto refine_with = [&](auto change) {  // a plan with refinement on and change(refinement options)
+    plan_with([&](planner::PlanOptions& o) {
+      o.refine.enabled = true;
+      change(o.refine);
+    });
   };
   auto env_with = [](auto change) {
     planner::Environment e;
@@ -622,30 +624,9 @@ TEST(InputValidation, Planner) {
       {"plan: rho NaN", [&] { plan_with([](auto& o) { o.rho = kNaN; }); }, {"rho"}},
       {"plan: rho 0", [&] { plan_with([](auto& o) { o.rho = 0.0; }); }, {"rho"}},
       {"plan: generation mu NaN", [&] { plan_with([](auto& o) { o.generation.mu = kNaN; }); }, {"mu"}},
-      {"plan: refine evaluations 0",
-       [&] {
-         plan_with([](auto& o) {
-           o.refine.enabled = true;
-           o.refine.max_evaluations = 0;
-         });
-       },
-       {"max_evaluations"}},
-      {"plan: refine grasps 0",
-       [&] {
-         plan_with([](auto& o) {
-           o.refine.enabled = true;
-           o.refine.grasps = 0;
-         });
-       },
-       {"grasps"}},
-      {"plan: refine offset range NaN",
-       [&] {
-         plan_with([](auto& o) {
-           o.refine.enabled = true;
-           o.refine.offset_range = kNaN;
-         });
-       },
-       {"offset_range"}},
+      {"plan: refine evaluations 0", [&] { refine_with([](auto& r) { r.max_evaluations = 0; }); }, {"max_evaluations"}},
+      {"plan: refine grasps 0", [&] { refine_with([](auto& r) { r.grasps = 0; }); }, {"grasps"}},
+      {"plan: refine offset range NaN", [&] { refine_with([](auto& r) { r.offset_range = kNaN; }); }, {"offset_range"}},
       {"plan: unknown refine method", [] { (void)planner::parse_refine_method("simplex"); }, {"simplex", "cobyla"}},
       {"plan: collision fingertip_tolerance NaN",
        [&] { plan_with([](auto& o) { o.collision.fingertip_tolerance = kNaN; }); }, {"fingertip_tolerance"}},

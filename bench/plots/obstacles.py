@@ -69,9 +69,7 @@ def draw(conn, exp_id, args):
     pl.save(fig, args.out, "obstacles", tight_layout=True)
 
     for (gen, obj, label), rs in sorted(groups.items()):
-        ok = pl.succeeded(rs)
-        q = pl.best_qualities(ok)
-        first = pl.first_fc_counts(ok)
+        ok, q, first = pl.success_summary(rs)
         lines.append(f"{gen}\t{obj}\t{label}\t{len(rs)}\t{len(ok)}\t"
                      f"{np.mean(pl.fc_grasp_counts(rs)):.6g}\t"
                      f"{np.mean(q) if q else float('nan'):.6g}\t{np.mean(first) if first else float('nan'):.6g}")
@@ -84,9 +82,7 @@ def draw(conn, exp_id, args):
             rs = [r for (g, _, l), group in groups.items() if g == gen and l == label for r in group]
             if not rs:
                 continue
-            ok = pl.succeeded(rs)
-            q = pl.best_qualities(ok)
-            first = pl.first_fc_counts(ok)
+            ok, q, first = pl.success_summary(rs)
             table.append(f"{pl.latex_escape(label)} & {pl.latex_escape(pl.generator_label(gen))} & {len(rs)} & "
                          f"{pl.fmt(100.0 * len(ok) / len(rs))} & "
                          f"{pl.fmt(float(np.mean(pl.fc_grasp_counts(rs))))} & "

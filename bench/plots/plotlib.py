@@ -188,6 +188,13 @@ def succeeded(runs):
     return [r for r in runs if (r["force_closure_grasps"] or 0) > 0]
 
 
+def success_summary(runs):
+    """(the runs that found a force-closure grasp, their best qualities,
+    their candidates to the first one): what the obstacle comparison reports."""
+    ok = succeeded(runs)
+    return ok, best_qualities(ok), first_fc_counts(ok)
+
+
 def median_or_none(values):
     return statistics.median(values) if values else None
 
@@ -230,18 +237,26 @@ WHERE c.experiment_id = ? AND c.status = 'ok'
 """
 
 
+def _on_same_candidates(conn, sql, exp_id, what, name, value):
+    """Rows of sql (run_id, idx, the column `name`, seconds, ...) as
+    (by_candidate, seconds): by_candidate[(run id, idx)][row[name]] =
+    value(row), seconds[row[name]] the list of row seconds in row order."""
+    rows = require(conn.execute(sql, (exp_id,)).fetchall(), what)
+    by_candidate = defaultdict(dict)
+    seconds = defaultdict(list)
+    for r in rows:
+        by_candidate[(r["run_id"], r["idx"])][r[name]] = value(r)
+        seconds[r[name]].append(r["seconds"])
+    return by_candidate, seconds
+
+
 def closure_decisions(conn, exp_id):
     """The force-closure tests' decisions on the same candidates, as
     (decisions, seconds): decisions[(run id, candidate index)][test] is 1, 0
     or None (undecided); seconds[test] lists the measured seconds of each of
     its evaluations, in row order. MissingData when there are none."""
-    rows = require(conn.execute(CLOSURE_DECISIONS_SQL, (exp_id,)).fetchall(), "closure decisions")
-    decisions = defaultdict(dict)
-    seconds = defaultdict(list)
-    for r in rows:
-        decisions[(r["run_id"], r["idx"])][r["test"]] = r["decision"]
-        seconds[r["test"]].append(r["seconds"])
-    return decisions, seconds
+    return _on_same_candidates(conn, CLOSURE_DECISIONS_SQL, exp_id, "closure decisions", "test",
+                               lambda r: r["decision"])
 
 
 METRIC_VALUES_SQL = """
@@ -257,16 +272,11 @@ def metric_values(conn, exp_id):
     LOWER_IS_BETTER metrics so that higher always means better, or None
     (undecided); seconds[metric] lists the seconds of each evaluation, in row
     order. MissingData when there are none."""
-    rows = require(conn.execute(METRIC_VALUES_SQL, (exp_id,)).fetchall(), "metric values")
-    values = defaultdict(dict)
-    seconds = defaultdict(list)
-    for r in rows:
+    def higher_is_better(r):
         v = r["value"]
-        if v is not None and r["metric"] in LOWER_IS_BETTER:
-            v = -v
-        values[(r["run_id"], r["idx"])][r["metric"]] = v
-        seconds[r["metric"]].append(r["seconds"])
-    return values, seconds
+        return -v if v is not None and r["metric"] in LOWER_IS_BETTER else v
+
+    return _on_same_candidates(conn, METRIC_VALUES_SQL, exp_id, "metric values", "metric", higher_is_better)
 
 
 def decided_pairs(by_item, a, b):

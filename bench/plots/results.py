@@ -536,14 +536,12 @@ def obstacles(conn, res):
                     ("Obstacle", [r for r in inertia if r["obstacle"] == chosen])):
         if not rs:
             continue
-        ok = pl.succeeded(rs)
+        ok, q, first = pl.success_summary(rs)
         res.put(f"Obst{key}Runs", len(rs))
         res.put(f"Obst{key}SuccessPercent", 100.0 * len(ok) / len(rs), 3)
-        q = pl.best_qualities(ok)
         if q:
             res.put(f"Obst{key}Quality", float(np.mean(q)))
         res.put(f"Obst{key}Grasps", float(np.mean(pl.fc_grasp_counts(rs))))
-        first = pl.first_fc_counts(ok)
         if first:
             res.put(f"Obst{key}FirstFC", statistics.median(first))
     # Objects on which the obstacle moved the planner to another first grasp

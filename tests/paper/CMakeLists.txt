@@ -1,12 +1,17 @@
 # The reproduction report's plot and table scripts (bench/plots), driven by
-# Debian's Python: on a synthetic database with every experiment and on an
-# empty one (paper_plots_synthetic_test), and on the real database the
-# harness writes for bench/experiments/tiny.json (paper_plots_tiny_test).
+# Debian's Python: their shared helpers one by one (paper_plotlib_test); the
+# scripts on a synthetic database with every experiment and on an empty one
+# (paper_plots_synthetic_test), and on the real database the harness writes
+# for bench/experiments/tiny.json (paper_plots_tiny_test).
 # The full PDF build (./scripts/paper) is not a test.
 find_package(Python 3.11 REQUIRED COMPONENTS Interpreter)
 add_test(NAME paper_plots_synthetic_test
          COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plots_test.py synthetic ${PROJECT_SOURCE_DIR})
 set_tests_properties(paper_plots_synthetic_test PROPERTIES TIMEOUT 600)
+# The helpers the scripts share (bench/plots/plotlib.py) against hand-worked values.
+add_test(NAME paper_plotlib_test
+         COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plotlib_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(paper_plotlib_test PROPERTIES TIMEOUT 120)
 if(INERTIGRASP_BUILD_BENCH)
   add_test(NAME paper_plots_tiny_test
            COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plots_test.py tiny ${PROJECT_SOURCE_DIR}

@@ -1,0 +1,207 @@
+"""Unit tests of the shared helpers of the plot scripts (bench/plots/plotlib.py),
+each against values worked out by hand, run by CTest with Debian's
+/usr/bin/python3:
+
+    plotlib_test.py REPO
+
+The scripts' end-to-end runs are plots_test.py; this file pins the helpers
+they share, so that a change to one of them shows here with the value that
+moved, not only as a changed figure.
+"""
+
+import math
+import os
+import sqlite3
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+
+REPO = sys.argv.pop(1) if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", "..")
+sys.path.insert(0, os.path.join(REPO, "bench", "plots"))
+import plotlib as pl  # noqa: E402
+
+
+def run(**fields):
+    """A runs-with-configuration row as ok_runs returns it, with defaults."""
+    row = dict(id=1, config_id=1, seed=0, object_name="box", facets=12, gripper="g", generator="inertia",
+               closure="lp-margin", metric="epsilon-l1/fast", budget=100, stop_after=None, obstacle=None,
+               refine=None, decimate_to=None, candidates=100, force_closure_grasps=0,
+               first_force_closure_candidate=None, best_quality=None)
+    row.update(fields)
+    return row
+
+
+class RunSelections(unittest.TestCase):
+    def test_first_fc_counts_are_one_based_and_skip_runs_without_one(self):
+        runs = [run(first_force_closure_candidate=0), run(), run(first_force_closure_candidate=4)]
+        self.assertEqual(pl.first_fc_counts(runs), [1, 5])
+
+    def test_success_summary(self):
+        runs = [run(force_closure_grasps=3, best_quality=0.2, first_force_closure_candidate=2),
+                run(force_closure_grasps=None, best_quality=None),
+                run(force_closure_grasps=1, best_quality=None, first_force_closure_candidate=9)]
+        ok, qualities, first = pl.success_summary(runs)
+        self.assertEqual([r["force_closure_grasps"] for r in ok], [3, 1])
+        self.assertEqual(qualities, [0.2])
+        self.assertEqual(first, [3, 10])
+        self.assertEqual(pl.fc_grasp_counts(runs), [3, 0, 1])
+
+    def test_largest_budget_and_unrefined_run_of_a_family(self):
+        small = run(id=1, config_id=1, budget=10)
+        large = run(id=2, config_id=2, budget=100)
+        refined = run(id=3, config_id=3, budget=100, refine="cobyla")
+        other_object = run(id=4, config_id=4, budget=10, object_name="cup")
+        kept = pl.largest_budget_runs([small, large, refined, other_object])
+        self.assertEqual([r["id"] for r in kept], [2, 4])
+
+    def test_distinct_runs_count_a_deterministic_generator_once(self):
+        runs = [run(id=1, seed=3), run(id=2, seed=1), run(id=3, seed=0, generator="borst-random"),
+                run(id=4, seed=1, generator="borst-random")]
+        self.assertEqual([r["id"] for r in pl.distinct_runs(runs)], [2, 3, 4])
+
+    def test_median_or_none(self):
+        self.assertIsNone(pl.median_or_none([]))
+        self.assertEqual(pl.median_or_none([4, 1, 2, 10]), 3)
+
+
+class BudgetCurve(unittest.TestCase):
+    accepted = [(7, 0.6), (2, 0.3), (5, 0.1)]  # (candidate index, score), any order
+
+    def test_best_so_far_higher_is_better(self):
+        q = pl.budget_curve([1, 2, 3, 6, 8, 100], self.accepted, 10, False)
+        np.testing.assert_array_equal(q, [0.0, 0.0, 0.3, 0.3, 0.6, 0.6])
+
+    def test_budget_past_the_last_candidate_holds_the_last_value(self):
+        q = pl.budget_curve([8, 100], self.accepted, 6, False)  # index 7 was never evaluated
+        np.testing.assert_array_equal(q, [0.3, 0.3])
+
+    def test_lower_is_better_has_no_value_before_the_first_grasp(self):
+        q = pl.budget_curve([2, 3, 6], self.accepted, 10, True)
+        self.assertTrue(math.isnan(q[0]))
+        np.testing.assert_array_equal(q[1:], [0.3, 0.1])
+
+    def test_best_at_budget(self):
+        scores = {5: self.accepted}
+        self.assertEqual(pl.best_at_budget(run(id=5, candidates=10), scores, 6), 0.3)
+        self.assertEqual(pl.best_at_budget(run(id=6, candidates=10), scores, 6), 0.0)  # no accepted candidate
+
+
+class SameCandidateComparisons(unittest.TestCase):
+    def test_decided_pairs_skip_missing_and_undecided(self):
+        by_candidate = {(1, 0): {"a": 1, "b": None}, (1, 1): {"a": 1, "b": 0}, (1, 2): {"a": 0},
+                        (1, 3): {"a": 0, "b": 0}}
+        self.assertEqual(pl.decided_pairs(by_candidate, "a", "b"), [(1, 0), (0, 0)])
+
+    def test_spearman_against_the_rank_formula(self):
+        # Ranks differ by d = (-1, 1, -1, 1, 0): rho = 1 - 6 * 4 / (5 * 24) = 0.8.
+        pairs = list(zip([1, 2, 3, 4, 5], [2, 1, 4, 3, 5]))
+        self.assertAlmostEqual(pl.spearman(pairs), 0.8, places=12)
+        self.assertAlmostEqual(pl.spearman([(x, x ** 3) for x in (0.1, 2, 5, 9)]), 1.0, places=12)
+        self.assertAlmostEqual(pl.spearman([(x, -x) for x in range(4)]), -1.0, places=12)
+
+    def test_spearman_undefined(self):
+        self.assertIsNone(pl.spearman([(1, 2), (2, 3)]))  # fewer than 3 pairs
+        self.assertIsNone(pl.spearman([(1, 5), (2, 5), (3, 5)]))  # one side constant
+
+    def test_closure_decisions_and_metric_values_from_a_database(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "db.sqlite")
+            conn = sqlite3.connect(path)
+            with open(os.path.join(REPO, "bench", "harness", "schema.sql"), encoding="utf-8") as schema:
+                conn.executescript(schema.read())
+            conn.execute("INSERT INTO experiments (id, name, size, config_json) VALUES (1, 'e', 'tiny', '{}')")
+            for cid, status in ((1, "ok"), (2, "skipped")):
+                conn.execute("INSERT INTO configurations (id, experiment_id, key, object_name, object_file, gripper,"
+                             " generator, closure, metric, budget, params_json, status)"
+                             " VALUES (?, 1, ?, 'box', 'box.off', 'g', 'inertia', 'c', 'm', 10, '{}', ?)",
+                             (cid, str(cid), status))
+                conn.execute("INSERT INTO runs (id, configuration_id, seed, threads, status) VALUES (?, ?, 0, 1, 'ok')",
+                             (cid, cid))
+            conn.executemany("INSERT INTO closure_decisions (run_id, idx, test, decision, seconds) VALUES (?, ?, ?, ?, ?)",
+                             [(1, 0, "lp", 1, 0.5), (1, 0, "li", None, 0.25), (1, 1, "lp", 0, 1.5),
+                              (2, 0, "lp", 1, 9.0)])  # the skipped configuration's row does not count
+            conn.executemany("INSERT INTO metric_values (run_id, idx, metric, value, seconds) VALUES (?, ?, ?, ?, ?)",
+                             [(1, 0, "cm-distance", 0.25, 1.0), (1, 0, "epsilon-linf", 0.5, 2.0),
+                              (1, 1, "cm-distance", None, 3.0)])
+            conn.commit()
+            conn.close()
+            ro = pl.connect(path)
+            decisions, seconds = pl.closure_decisions(ro, 1)
+            self.assertEqual(dict(decisions), {(1, 0): {"lp": 1, "li": None}, (1, 1): {"lp": 0}})
+            self.assertEqual(sorted(seconds["lp"]), [0.5, 1.5])
+            self.assertEqual(seconds["li"], [0.25])
+            values, metric_seconds = pl.metric_values(ro, 1)
+            # cm-distance is lower-is-better: negated; an undecided value stays None.
+            self.assertEqual(dict(values), {(1, 0): {"cm-distance": -0.25, "epsilon-linf": 0.5},
+                                            (1, 1): {"cm-distance": None}})
+            self.assertEqual(sorted(metric_seconds["cm-distance"]), [1.0, 3.0])
+            with self.assertRaises(pl.MissingData):
+                pl.closure_decisions(ro, 2)  # no such experiment: no rows
+            ro.close()
+
+
+class Numbers(unittest.TestCase):
+    def test_loglog_slope(self):
+        self.assertAlmostEqual(pl.loglog_slope([10, 100, 1000], [3e2, 3e4, 3e6]), 2.0, places=12)
+        self.assertAlmostEqual(pl.loglog_slope([0, 10, 100], [5, 7, 7]), 0.0, places=12)  # x = 0 dropped
+        self.assertIsNone(pl.loglog_slope([10, 10], [1, 2]))  # a single x
+        self.assertIsNone(pl.loglog_slope([10, 100], [0, 1]))  # one point left
+
+    def test_refinement_improved_ignores_round_off(self):
+        before = np.array([1.0, 1.0, 0.0, 0.0])
+        after = np.array([1.0 + 1e-12, 1.1, 1e-16, 2e-15])
+        self.assertEqual(list(pl.refinement_improved(before, after)), [False, True, False, True])
+
+    def test_bootstrap_interval_contains_the_mean_and_is_reproducible(self):
+        values = [1.0, 2.0, 3.0, 10.0]
+        mean, lo, hi = pl.bootstrap_mean_ci(values)
+        self.assertEqual(mean, 4.0)
+        self.assertTrue(1.0 <= lo < mean < hi <= 10.0)
+        self.assertEqual(pl.bootstrap_mean_ci(values), (mean, lo, hi))
+        self.assertEqual(pl.bootstrap_mean_ci([2.5, 2.5]), (2.5, 2.5, 2.5))
+
+
+class Tables(unittest.TestCase):
+    def test_tabular_with_a_trailing_group_rule(self):
+        lines = pl.tabular_head("lr", "name & value") + [r"a & 1 \\", r"\midrule"]
+        self.assertEqual(pl.tabular_text(lines),
+                         "\\begin{tabular}{lr}\n\\toprule\nname & value \\\\\n\\midrule\na & 1 \\\\\n"
+                         "\\bottomrule\n\\end{tabular}\n")
+
+    def test_texttt_and_fmt(self):
+        self.assertEqual(pl.texttt("epsilon_l1/fast"), r"\texttt{epsilon\_l1/fast}")
+        self.assertEqual(pl.fmt(0.012345), "0.0123")
+        self.assertEqual(pl.fmt(1234.5), "1234")  # %f rounds half to even
+        self.assertEqual(pl.fmt(None), "--")
+        self.assertEqual(pl.fmt(np.int64(7)), "7")
+
+
+class Figures(unittest.TestCase):
+    def test_objects_and_generators_order(self):
+        keys = {("b", "surface-random"), ("a", "inertia"), ("a", "zzz"), ("a", "borst-random")}
+        objects, generators = pl.objects_and_generators(keys)
+        self.assertEqual(objects, ["a", "b"])
+        self.assertEqual(generators, ["inertia", "borst-random", "surface-random", "zzz"])
+
+    def test_group_offset_centres_the_members(self):
+        self.assertAlmostEqual(pl.group_offset(2, 0, 3, 0.2), 1.8)
+        self.assertAlmostEqual(pl.group_offset(2, 1, 3, 0.2), 2.0)
+        self.assertAlmostEqual(pl.group_offset(2, 2, 3, 0.2), 2.2)
+        self.assertEqual(pl.group_offset(4, 0, 1, 0.5), 4)
+
+    def test_panel_grid_hides_the_cells_past_the_panels(self):
+        fig, axes = pl.panel_grid(5, 3, 4.0, 3.0)
+        self.assertEqual(len(axes), 5)
+        self.assertEqual(list(fig.get_size_inches()), [12.0, 6.0])
+        self.assertEqual([ax.get_visible() for ax in fig.axes], [True] * 5 + [False])
+        self.assertTrue(all(ax.get_visible() for ax in axes))
+        pl.plt.close(fig)
+        fig, axes = pl.panel_grid(2, 4, 3.0, 2.0)  # fewer panels than a row: one row of 2
+        self.assertEqual(list(fig.get_size_inches()), [6.0, 2.0])
+        pl.plt.close(fig)
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=1)

@@ -159,24 +159,100 @@ namespace {
 // patch this leaves only the triangles whose disc holds the foot of p (the
 // ball bound |p - c| - r leaves all within about sqrt(2 d r) of it).
 // A zero-area triangle has n = 0: the bound is the ball bound.
-struct TriangleBound {
-  Eigen::Vector3d center;
-  double radius;
-  Eigen::Vector3d normal;
-  double slab;  // 64 bytes: one cache line each
+//
+// Stored in float, 32 bytes, two to a cache line: the callbacks of one query
+// read a hundred of them, and with 64-byte double records those loads (L3 or
+// memory misses) were most of the planner's time (perf, horse). The float
+// rounding is folded into s and r (build_bound), and the float normal's
+// length error (< 1e-6) into the test's margin, so the bound stays a lower
+// bound.
+struct alignas(32) TriangleBound {
+  std::array<float, 3> center;
+  float radius;
+  std::array<float, 3> normal;
+  float slab;
 };
+static_assert(sizeof(TriangleBound) == 32);
 
 // Could the triangle hold a point within `reach` of p? The bound's rounding
-// (a few ulps of |p - c|) is covered by the margin, so no triangle that is
-// within reach is ever skipped.
+// (a few ulps of |p - c|) and the float normal's length error (|n'| within
+// 4e-7 of 1, which moves h and l by at most 4e-7 |h| each, the bound by at
+// most 6e-7 |h|) are covered by the margin, so no triangle that is within
+// reach is ever skipped.
 bool may_be_within(const TriangleBound& t, const Eigen::Vector3d& p, double reach) {
-  const Eigen::Vector3d d = p - t.center;
-  const double h = t.normal.dot(d);
-  const double l = (d - h * t.normal).norm();
+  const Eigen::Vector3d center(t.center[0], t.center[1], t.center[2]);
+  const Eigen::Vector3d normal(t.normal[0], t.normal[1], t.normal[2]);
+  const Eigen::Vector3d d = p - center;
+  const double h = normal.dot(d);
+  const double l = (d - h * normal).norm();
   const double height = std::max(0.0, std::abs(h) - t.slab);
   const double lateral = std::max(0.0, l - t.radius);
-  const double limit = reach + 1e-12 * (reach + l + std::abs(h));
+  const double limit = reach + 1e-6 * (reach + l + std::abs(h));
   return height * height + lateral * lateral <= limit * limit;
+}
+
+// The bound of triangle abc, rounded outwards to float. A float conversion
+// (in any rounding mode) moves each coordinate by at most one float ulp,
+// 2^-23 |x| (or the smallest subnormal), so the float centre c' is within
+// ec = sqrt(3) (2^-23 max|c_k| + 2^-149) of c, and the float normal n'
+// within en = sqrt(3) (2^-23 + 2^-149) of the unit n; its unit vector u is
+// then within 2 en + 1e-15 of n. Every corner t satisfies
+// |u.(t - c')| <= s + (2 en + 1e-15) r + ec and |t - c'| <= r + ec.
+// (The bounds are a priori on purpose: reading the converted floats back
+// to measure the error is folded away by Debian's GCC 12.2 at -O2 when
+// vectorised, double -> float -> double becoming the identity.)
+TriangleBound build_bound(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const Eigen::Vector3d center = (a + b + c) / 3.0;
+  const double radius = std::max({(a - center).norm(), (b - center).norm(), (c - center).norm()}) * (1.0 + 1e-12);
+  const Eigen::Vector3d cross = (b - a).cross(c - a);
+  const double area2 = cross.norm();
+  const Eigen::Vector3d normal = area2 > 0.0 ? Eigen::Vector3d(cross / area2) : Eigen::Vector3d::Zero();
+  // How far rounding (or a sliver's inaccurate normal) puts the corners off
+  // the plane, doubled for the rounding of this very estimate.
+  const double slab = 2.0 * std::max({std::abs(normal.dot(a - center)), std::abs(normal.dot(b - center)),
+                                      std::abs(normal.dot(c - center))});
+  const double ulp = std::ldexp(1.0, -23), tiny = std::ldexp(1.0, -149);
+  const double ec = std::sqrt(3.0) * (ulp * center.cwiseAbs().maxCoeff() + tiny) * (1.0 + 1e-12);
+  const double en = area2 > 0.0 ? std::sqrt(3.0) * (ulp + tiny) * (1.0 + 1e-12) : 0.0;
+  TriangleBound t{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    t.center[i] = static_cast<float>(center[static_cast<Eigen::Index>(i)]);
+    t.normal[i] = static_cast<float>(normal[static_cast<Eigen::Index>(i)]);
+  }
+  t.radius = round_up((radius + ec) * (1.0 + 1e-12));
+  t.slab = round_up((slab + (2.0 * en + 1e-15) * radius + ec) * (1.0 + 1e-12));
+  return t;
+}
+
+// 21 bits of x in every third bit (Morton interleave).
+std::uint64_t spread_bits(std::uint64_t x) {
+  x &= 0x1fffff;
+  x = (x | x << 32) & 0x1f00000000ffffULL;
+  x = (x | x << 16) & 0x1f0000ff0000ffULL;
+  x = (x | x << 8) & 0x100f00f00f00f00fULL;
+  x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
+  x = (x | x << 2) & 0x1249249249249249ULL;
+  return x;
+}
+
+// The triangles sorted by the Morton code of their centroid on a 2^21 grid
+// over the bounding box (ties by index: the order is deterministic).
+std::vector<std::uint32_t> morton_order(const TriangleMesh& m, const Box3& box) {
+  const Eigen::Vector3d extent = (box.max - box.min).cwiseMax(std::numeric_limits<double>::min());
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(m.triangles.size());
+  for (std::size_t f = 0; f < m.triangles.size(); ++f) {
+    const Eigen::Vector3d c = (m.corner(f, 0) + m.corner(f, 1) + m.corner(f, 2)) / 3.0;
+    std::uint64_t code = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double unit = std::clamp((c[k] - box.min[k]) / extent[k], 0.0, 1.0);
+      code |= spread_bits(static_cast<std::uint64_t>(unit * 2097151.0)) << k;
+    }
+    keyed[f] = {code, static_cast<std::uint32_t>(f)};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<std::uint32_t> order(keyed.size());
+  for (std::size_t k = 0; k < keyed.size(); ++k) order[k] = keyed[k].second;
+  return order;
 }
 
 }  // namespace
@@ -197,7 +273,14 @@ struct RayScene::Impl {
   // no change for points near the surface (1 vs 128 vs 1024 samples;
   // bench/ray_scene_bench.cpp).
   std::vector<std::uint32_t> seed_faces;
-  // Per triangle a lower bound on the distance to it (TriangleBound), so
+  // Embree sees the triangles in Morton order of their centroids (its
+  // primitive k is mesh triangle triangle_of[k]), so that the per-primitive
+  // data the point-query callbacks read for one query sit in a few cache
+  // lines instead of a hundred scattered ones: on the horse those loads were
+  // half of all planning time (perf), the file's triangle order being far
+  // from spatial. Every answer is reported in mesh triangle ids.
+  std::vector<std::uint32_t> triangle_of;
+  // Per primitive a lower bound on the distance to it (TriangleBound), so
   // the point-query callbacks skip in a few flops most of the triangles
   // Embree's box culling hands them: a sphere tangent to a fine mesh
   // overlaps the boxes of a hundred or more triangles about the tangent
@@ -220,7 +303,8 @@ namespace {
 
 struct ClosestQuery {
   const TriangleMesh* mesh;
-  const std::vector<TriangleBound>* bounds;
+  const TriangleBound* bounds;        // by Embree primitive
+  const std::uint32_t* triangle_of;  // Embree primitive -> mesh triangle
   Eigen::Vector3d p;
   double pad;
   double max_distance;
@@ -232,8 +316,8 @@ struct ClosestQuery {
 
 bool closest_point_callback(RTCPointQueryFunctionArguments* args) {
   auto& q = *static_cast<ClosestQuery*>(args->userPtr);
-  const std::uint32_t f = args->primID;
-  if (!may_be_within((*q.bounds)[f], q.p, std::min(q.best_d, q.max_distance))) return false;
+  if (!may_be_within(q.bounds[args->primID], q.p, std::min(q.best_d, q.max_distance))) return false;
+  const std::uint32_t f = q.triangle_of[args->primID];
   const TriangleMesh& m = *q.mesh;
   const Eigen::Vector3d c = closest_on_triangle(q.p, m.corner(f, 0), m.corner(f, 1), m.corner(f, 2));
   const double d2 = (c - q.p).squaredNorm();
@@ -254,7 +338,8 @@ bool closest_point_callback(RTCPointQueryFunctionArguments* args) {
 // (the query sphere shrinks to nothing).
 struct WithinQuery {
   const TriangleMesh* mesh;
-  const std::vector<TriangleBound>* bounds;
+  const TriangleBound* bounds;        // by Embree primitive
+  const std::uint32_t* triangle_of;  // Embree primitive -> mesh triangle
   Eigen::Vector3d p;
   double max_distance;
   bool found = false;
@@ -262,8 +347,8 @@ struct WithinQuery {
 
 bool within_callback(RTCPointQueryFunctionArguments* args) {
   auto& q = *static_cast<WithinQuery*>(args->userPtr);
-  const std::uint32_t f = args->primID;
-  if (q.found || !may_be_within((*q.bounds)[f], q.p, q.max_distance)) return false;
+  if (q.found || !may_be_within(q.bounds[args->primID], q.p, q.max_distance)) return false;
+  const std::uint32_t f = q.triangle_of[args->primID];
   const TriangleMesh& m = *q.mesh;
   const Eigen::Vector3d c = closest_on_triangle(q.p, m.corner(f, 0), m.corner(f, 1), m.corner(f, 2));
   // The same comparison as closest(): the rounded distance against the bound.
@@ -365,7 +450,7 @@ std::optional<RayHit> RayScene::Impl::first_hit_unit(const Ray& ray) const {
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(scene, &context, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
-    std::optional<RayHit> hit = refine(ray, rh.hit.primID);
+    std::optional<RayHit> hit = refine(ray, triangle_of[rh.hit.primID]);
     if (hit && hit->t >= ray.tmin && hit->t <= ray.tmax) return hit;
     if (hit && hit->t > ray.tmax) return std::nullopt;
     tnear = std::nextafter(rh.ray.tfar, std::numeric_limits<float>::infinity());
@@ -376,7 +461,7 @@ std::optional<RayHit> RayScene::Impl::first_hit_unit(const Ray& ray) const {
 
 std::optional<ClosestPoint> RayScene::Impl::closest(const Eigen::Vector3d& p, double max_distance,
                                                     std::optional<std::uint32_t> hint) const {
-  ClosestQuery q{&mesh, &bounds, p, float_pad, max_distance};
+  ClosestQuery q{&mesh, bounds.data(), triangle_of.data(), p, float_pad, max_distance};
   RTCPointQuery query;
   query.x = static_cast<float>(p.x());
   query.y = static_cast<float>(p.y());
@@ -416,7 +501,7 @@ std::optional<ClosestPoint> RayScene::Impl::closest(const Eigen::Vector3d& p, do
 }
 
 bool RayScene::Impl::any_within(const Eigen::Vector3d& p, double max_distance) const {
-  WithinQuery q{&mesh, &bounds, p, max_distance};
+  WithinQuery q{&mesh, bounds.data(), triangle_of.data(), p, max_distance};
   RTCPointQuery query;
   query.x = static_cast<float>(p.x());
   query.y = static_cast<float>(p.y());
@@ -463,19 +548,12 @@ RayScene::RayScene(TriangleMesh mesh, BuildQuality quality) : impl_(std::make_un
   for (std::size_t k = 0; k < nseed; ++k)
     s.seed_faces.push_back(static_cast<std::uint32_t>(k * m.triangles.size() / nseed));
 
+  s.triangle_of = morton_order(m, box);
   s.bounds.resize(m.triangles.size());
-  for (std::size_t f = 0; f < m.triangles.size(); ++f) {
+  for (std::size_t k = 0; k < m.triangles.size(); ++k) {
+    const std::uint32_t f = s.triangle_of[k];
     const Eigen::Vector3d a = m.corner(f, 0), b = m.corner(f, 1), c = m.corner(f, 2);
-    TriangleBound& t = s.bounds[f];
-    t.center = (a + b + c) / 3.0;
-    t.radius = std::max({(a - t.center).norm(), (b - t.center).norm(), (c - t.center).norm()}) * (1.0 + 1e-12);
-    const Eigen::Vector3d n = (b - a).cross(c - a);
-    const double area2 = n.norm();
-    t.normal = area2 > 0.0 ? Eigen::Vector3d(n / area2) : Eigen::Vector3d::Zero();
-    // How far rounding (or a sliver's inaccurate normal) puts the corners off
-    // the plane, doubled for the rounding of this very estimate.
-    t.slab = 2.0 * std::max({std::abs(t.normal.dot(a - t.center)), std::abs(t.normal.dot(b - t.center)),
-                             std::abs(t.normal.dot(c - t.center))});
+    s.bounds[k] = build_bound(a, b, c);
   }
 
   s.device = shared_device();
@@ -498,8 +576,8 @@ RayScene::RayScene(TriangleMesh mesh, BuildQuality quality) : impl_(std::make_un
   for (std::size_t i = 0; i < m.vertices.size(); ++i)
     for (int k = 0; k < 3; ++k) vertices[3 * i + static_cast<std::size_t>(k)] = static_cast<float>(m.vertices[i][k]);
   for (int k = 0; k < 3; ++k) vertices[3 * m.vertices.size() + static_cast<std::size_t>(k)] = 0.0f;
-  for (std::size_t f = 0; f < m.triangles.size(); ++f)
-    for (int k = 0; k < 3; ++k) indices[3 * f + static_cast<std::size_t>(k)] = m.triangles[f][static_cast<std::size_t>(k)];
+  for (std::size_t k = 0; k < m.triangles.size(); ++k)
+    for (std::size_t i = 0; i < 3; ++i) indices[3 * k + i] = m.triangles[s.triangle_of[k]][i];
   rtcCommitGeometry(geom);
   rtcAttachGeometry(s.scene, geom);
   rtcReleaseGeometry(geom);

@@ -334,6 +334,65 @@ void expect_closest_points_agree(const TriangleMesh& mesh, int n, double tol, st
   }
 }
 
+// The planner's queries: points a fingertip radius or less above the surface
+// of a fine mesh, where the per-triangle float bounds (ray_scene_embree.cpp)
+// cull hardest, plain, bounded and seeded with a hint (a random triangle
+// near or far: the answer must not depend on it).
+void expect_near_surface_closest_points_agree(const TriangleMesh& mesh, int n, std::uint64_t seed) {
+  const RayScene scene(mesh);
+  const AabbReference reference(mesh);
+  const double diagonal = bounding_box(mesh).diagonal();
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  std::uniform_int_distribution<std::size_t> pick(0, mesh.num_triangles() - 1);
+  const std::array<double, 4> heights{1e-7, 1e-4, 1e-2, 8e-2};  // times the diagonal
+  int outside = 0;
+  for (int i = 0; i < n; ++i) {
+    const std::size_t f = pick(rng);
+    const Eigen::Vector3d area = area_vector(mesh, f);
+    if (!(area.norm() > 0.0)) continue;
+    double a = u01(rng), b = u01(rng);
+    if (a + b > 1) a = 1 - a, b = 1 - b;
+    const Eigen::Vector3d q = mesh.corner(f, 0) + a * (mesh.corner(f, 1) - mesh.corner(f, 0)) +
+                              b * (mesh.corner(f, 2) - mesh.corner(f, 0));
+    const double height = heights[static_cast<std::size_t>(i) % heights.size()] * diagonal * (i % 8 < 4 ? 1 : -1);
+    const Eigen::Vector3d p = q + height * area.normalized() + 1e-3 * diagonal * random_unit(rng);
+    const ClosestPoint slow = reference.closest_point(p);
+    const ClosestPoint plain = scene.closest_point(p);
+    const auto bounded = scene.closest_point_within(p, 2.0 * slow.distance + 1e-12);
+    const auto hinted = scene.closest_point_within(p, 2.0 * slow.distance + 1e-12,
+                                                   static_cast<std::uint32_t>(i % 2 ? f : pick(rng)));
+    ASSERT_TRUE(bounded && hinted) << "point " << i;
+    // Distances agree to the rounding of the coordinates (the points may
+    // differ where two are equally near, on a concave mesh).
+    const double rounding = 64 * std::numeric_limits<double>::epsilon() * p.cwiseAbs().maxCoeff();
+    for (const ClosestPoint& fast : {plain, *bounded, *hinted}) {
+      EXPECT_NEAR(fast.distance, slow.distance, rounding) << "point " << i;
+      EXPECT_NEAR((fast.point - p).norm(), fast.distance, rounding) << "point " << i;
+    }
+    EXPECT_TRUE(scene.any_within(p, slow.distance + rounding)) << "point " << i;
+    if (slow.distance > rounding) {
+      EXPECT_FALSE(scene.any_within(p, slow.distance - rounding)) << "point " << i;
+    }
+    outside += height > 0;
+  }
+  EXPECT_GT(outside, n / 3);
+}
+
+TEST(RaySceneVsCgal, NearSurfaceClosestPointsOnFineMeshes) {
+  expect_near_surface_closest_points_agree(icosphere(0.05, 5), 3000, 11);
+  // Far from the origin the float bounds round by 6e-5, more than the
+  // triangles' size (about 2 mm): they must stay lower bounds.
+  TriangleMesh far = icosphere(0.05, 5);
+  for (Eigen::Vector3d& v : far.vertices) v += Eigen::Vector3d(1000.0, -2000.0, 500.0);
+  expect_near_surface_closest_points_agree(far, 3000, 12);
+}
+
+TEST(RaySceneVsCgal, NearSurfaceClosestPointsOnTheHorse) {
+  INERTIGRASP_SHARED_MESH_OR_SKIP(path, "horse_gatech.ply");
+  expect_near_surface_closest_points_agree(import_mesh(path), 2000, 13);
+}
+
 TEST(RaySceneVsCgal, RandomRaysOnSphere) { expect_rays_agree(icosphere(0.3, 4), 3000, 1e-9, 1); }
 
 TEST(RaySceneVsCgal, RandomRaysOnBoxFarFromOrigin) {

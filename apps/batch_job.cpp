@@ -50,6 +50,7 @@ std::vector<std::pair<std::string, Hdf5Scalar>> option_attributes(const BatchPla
       {"budget", static_cast<I>(s.budget)},
       {"max_grasps", static_cast<I>(s.grasps)},
       {"stop_when_found", I{s.stop_when_found ? 1 : 0}},
+      {"early_link_rejection", I{s.late_collision ? 0 : 1}},
       {"seed", static_cast<I>(s.seed)},
       {"edges", I{result.conventions.cone.edges}},
       {"cone", std::string(wrench::to_string(result.conventions.cone.approximation))},

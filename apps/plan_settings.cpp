@@ -25,6 +25,9 @@ void add_plan_settings_options(CLI::App& cmd, PlanSettings& s) {
   cmd.add_option("--budget", s.budget, "Candidates to evaluate at most (0: the generator's default)")
       ->check(integer_between(0, 100000000));
   cmd.add_flag("--stop-when-found", s.stop_when_found, "Stop at the first --grasps force-closure grasps");
+  cmd.add_flag("--late-collision", s.late_collision,
+               "Search every candidate's contacts before its collision test (same grasps, slower; "
+               "by default a candidate stops once a placed finger's link hits the object)");
   cmd.add_option("--seed", s.seed, "Seed of the random generators")
       ->check(integer_between(0, std::numeric_limits<std::uint64_t>::max()));
   cmd.add_flag("--refine", s.refine, "Refine the best grasps with NLopt (offset, tilts, roll)");
@@ -43,6 +46,7 @@ planner::PlanOptions to_plan_options(const PlanSettings& s) {
   o.budget = s.budget;
   o.max_grasps = s.grasps;
   o.stop_when_found = s.stop_when_found;
+  o.generation.early_link_rejection = !s.late_collision;
   o.closure = s.closure;
   o.metric = s.metric;
   o.report_metrics = s.report_metrics;

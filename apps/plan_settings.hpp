@@ -28,6 +28,7 @@ struct PlanSettings {
   std::size_t grasps = 10;
   std::uint64_t budget = 0;
   bool stop_when_found = false;
+  bool late_collision = false;  ///< --late-collision: no early link rejection
   std::uint64_t seed = 0;
   int threads = 0;  ///< planner threads; 0: all
   bool refine = false;

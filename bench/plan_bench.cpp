@@ -8,9 +8,9 @@
 //   force-closure grasps is found (horse 17, couch 26, spaceship 21, doll
 //   20, cube 30) with the inertia generator; counters: planning ms,
 //   candidates, grasps found (fewer than asked when the sequence runs out).
-// - TableI/<object>/early, Sequence/<object>/inertia-early: the same with
-//   GeneratorOptions::early_link_rejection (same grasps; a candidate stops
-//   as soon as a placed finger's link hits the object).
+// - TableI/<object>/late, Sequence/<object>/inertia-late: the same without
+//   GeneratorOptions::early_link_rejection (on by default: a candidate stops
+//   as soon as a placed finger's link hits the object; same grasps).
 // - FirstGrasp/<object>: time to the first force-closure grasp.
 // - Sequence/<object>/<generator>: the inertia generator's whole sequence
 //   (3000 frames), or 20000 surface-random candidates; items per second =
@@ -129,10 +129,10 @@ void register_all() {
     table.stop_when_found = true;
     benchmark::RegisterBenchmark(("TableI/" + o.label).c_str(), [o, table](benchmark::State& s) { run(s, o, table); })
         ->Unit(benchmark::kMillisecond);
-    PlanOptions table_early = table;  // the same with the early link test (same grasps)
-    table_early.generation.early_link_rejection = true;
-    benchmark::RegisterBenchmark(("TableI/" + o.label + "/early").c_str(),
-                                 [o, table_early](benchmark::State& s) { run(s, o, table_early); })
+    PlanOptions table_late = table;  // the same without the early link test (same grasps)
+    table_late.generation.early_link_rejection = false;
+    benchmark::RegisterBenchmark(("TableI/" + o.label + "/late").c_str(),
+                                 [o, table_late](benchmark::State& s) { run(s, o, table_late); })
         ->Unit(benchmark::kMillisecond);
     PlanOptions first;
     first.max_grasps = 1;
@@ -144,10 +144,10 @@ void register_all() {
     benchmark::RegisterBenchmark(("Sequence/" + o.label + "/inertia").c_str(),
                                  [o, inertia](benchmark::State& s) { run(s, o, inertia); })
         ->Unit(benchmark::kMillisecond);
-    PlanOptions inertia_early;
-    inertia_early.generation.early_link_rejection = true;
-    benchmark::RegisterBenchmark(("Sequence/" + o.label + "/inertia-early").c_str(),
-                                 [o, inertia_early](benchmark::State& s) { run(s, o, inertia_early); })
+    PlanOptions inertia_late;
+    inertia_late.generation.early_link_rejection = false;
+    benchmark::RegisterBenchmark(("Sequence/" + o.label + "/inertia-late").c_str(),
+                                 [o, inertia_late](benchmark::State& s) { run(s, o, inertia_late); })
         ->Unit(benchmark::kMillisecond);
     PlanOptions random;
     random.generator = "surface-random";

@@ -22,6 +22,8 @@
 //     "refine":     [null, {"method": "cobyla", "evaluations": 60, "grasps": 1}],
 //     "seeds":      [0, 1, 2],
 //     "generator_options": { "tilt_steps": 2, ... },  one set, not an axis
+//                          ("early_link_rejection" is false here unless set:
+//                          every candidate's failure reason is recorded)
 //     "compare_closures": ["li-geometric", "lp-margin"] | ["all"],
 //     "compare_metrics":  ["epsilon-l1/fast", ...] | ["all"],
 //     "compare_limits":   {"hull-exact": 4},     per id: evaluate on the first N only

@@ -35,6 +35,11 @@ double seconds_of(Clock::duration d) {
 planner::GeneratorOptions generator_options(const json& j, std::uint64_t seed) {
   planner::GeneratorOptions o;
   o.seed = seed;
+  // A comparison of generators records why each candidate failed: every
+  // candidate gets its full contact search before the collision test (the
+  // early link test only exists for the inertia generator, and would move
+  // some of its failures to "collision"). A config may turn it back on.
+  o.early_link_rejection = false;
   constexpr double kDeg = std::numbers::pi / 180.0;
   if (j.contains("tilt_steps")) o.tilt_steps = j["tilt_steps"].get<int>();
   if (j.contains("tilt_step_deg")) o.tilt_step = j["tilt_step_deg"].get<double>() * kDeg;
@@ -43,6 +48,7 @@ planner::GeneratorOptions generator_options(const json& j, std::uint64_t seed) {
   if (j.contains("offset_step")) o.offset_step = j["offset_step"].get<double>();
   if (j.contains("both_z_signs")) o.both_z_signs = j["both_z_signs"].get<bool>();
   if (j.contains("interior_attempts")) o.interior_attempts = j["interior_attempts"].get<int>();
+  if (j.contains("early_link_rejection")) o.early_link_rejection = j["early_link_rejection"].get<bool>();
   if (j.contains("mu")) o.mu = j["mu"].get<double>();
   if (j.contains("approach_cone_half_angle_deg"))
     o.approach_cone_half_angle = j["approach_cone_half_angle_deg"].get<double>() * kDeg;

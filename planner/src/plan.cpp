@@ -260,7 +260,7 @@ PlanResult Planner::plan(const PlanOptions& options) const {
     return seconds;
   };
 
-  // Early rejection (GeneratorOptions::early_link_rejection, off by
+  // Early rejection (GeneratorOptions::early_link_rejection, on by
   // default; generator.hpp, EarlyReject): a finger's link is the
   // capsule from its fingertip centre along +Z_G (gripper_body.cpp), known
   // as soon as the generator has placed that centre. When it hits the

@@ -211,6 +211,9 @@ void bind_planner(py::module_& m) {
       .field("interior_attempts", &GeneratorOptions::interior_attempts, "borst-random.")
       .field("approach_cone_half_angle", &GeneratorOptions::approach_cone_half_angle, "surface-random.")
       .field("touch_tolerance", &GeneratorOptions::touch_tolerance, "Relative fingertip touch tolerance.")
+      .field("early_link_rejection", &GeneratorOptions::early_link_rejection,
+             "Stop a candidate once a placed finger's link hits the object (same grasps; "
+             "some generation failures count as collisions).")
       .done();
   OptionsClass<CollisionOptions>(m, "CollisionOptions", "Collision filter options (collision.hpp).")
       .field("fingertip_tolerance", &CollisionOptions::fingertip_tolerance, "Metres, in [0, R_f).")

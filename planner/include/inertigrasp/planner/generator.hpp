@@ -77,13 +77,19 @@ struct GeneratorOptions {
   bool both_z_signs = true;   ///< also use -axis as Z (the gripper approaching from the other side)
   /// plan() only, any generator calling the EarlyReject hook (inertia): stop
   /// a candidate as soon as the link of a placed finger hits the object (the
-  /// collision filter would reject it anyway). The grasps found, their order
-  /// and the candidate count are the same; what changes is the split of the
+  /// collision filter would reject it anyway), instead of searching its
+  /// remaining contacts first. The grasps found, their order and the
+  /// candidate count are the same; what changes is the split of the
   /// rejections: a candidate that collides there but whose contact search
   /// would have failed later counts as rejected at collision, not as a
-  /// generation failure (horse, 3000 candidates: 279 of 1191). Not used with
-  /// a table, a non-Embree collision backend or unusable collision options.
-  bool early_link_rejection = false;
+  /// generation failure (horse, 3000 candidates: 279 of 1191). On by default
+  /// since it cuts the horse's Table I planning time by about a third
+  /// (bench/plan_bench.cpp, TableI/horse against TableI/horse/late); false
+  /// gives every candidate its full contact search, and so the
+  /// generation-failure counts of a filter order that collides last. Not
+  /// used with a table, a non-Embree collision backend or unusable collision
+  /// options.
+  bool early_link_rejection = true;
 
   // --- borst-random ---
   int interior_attempts = 64;  ///< bounding-box samples tried for an interior point (1..10000)

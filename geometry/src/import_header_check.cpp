@@ -214,11 +214,13 @@ std::optional<std::string> implausible_header_counts(const std::filesystem::path
 // throws, which Importer::ReadFile catches (it returns no scene), and the
 // importer refuses the file with an InputError. (DeadlyImportError cannot be
 // thrown from here: its base constructor is not exported.) Defined here because this
-// translation unit is always linked with the importer. (In a shared library
-// built with hidden visibility, e.g. the Python module, assimp keeps its own
-// handler.)
+// translation unit is always linked with the importer. Exported even from a
+// shared object built with hidden visibility (the Python module): loaded
+// with RTLD_LOCAL, the module comes before its dependency libassimp in the
+// scope libassimp's PLT entries are bound in, so the module's definition
+// wins there too (tests/python/test_geometry.py checks it).
 namespace Assimp {
-void aiAssertViolation(const char* failed_expression, const char* file, int line) {
+[[gnu::visibility("default")]] void aiAssertViolation(const char* failed_expression, const char* file, int line) {
   const std::string message = std::string("assimp internal check failed: ") + failed_expression + " (" + file + ":" +
                               std::to_string(line) + ")";
   DefaultLogger::get()->error(message.c_str());

@@ -1,6 +1,7 @@
 """GraspObject loading, repair report, mass properties and the read-only,
 owner-keeping mesh views, against closed forms (ALGORITHMS.md section 1)."""
 import gc
+import pathlib
 
 import numpy as np
 import pytest
@@ -109,6 +110,20 @@ def test_bad_input_raises_input_error_with_the_library_message(tmp_path):
         ig.mass_properties([[0, 0, 0], [1, 0, np.nan], [0, 1, 0]], [[0, 1, 2]])
     with pytest.raises(ig.InputError):
         ig.mass_properties(np.zeros((0, 3)), np.zeros((0, 3), dtype=int))
+
+
+def test_a_file_tripping_an_assimp_assert_is_refused_not_aborted(tmp_path):
+    # Debian's assimp aborts the process on a failed internal check; the
+    # library's Assimp::aiAssertViolation (import_header_check.cpp) must
+    # replace it in this module too. The fuzzer's regression input: a flags
+    # byte (bits 0-1 = 3: written as .ply), then the file.
+    regression = (pathlib.Path(__file__).parents[1] / "fuzz" / "regressions" / "mesh_pipeline_fuzz"
+                  / "ply_unknown_list_type_assert.bin").read_bytes()
+    assert regression[0] & 3 == 3
+    ply = tmp_path / "unknown_list_type.ply"
+    ply.write_bytes(regression[1:])
+    with pytest.raises(ig.InputError, match="assimp internal check failed"):
+        ig.GraspObject.load(str(ply))
 
 
 def test_principal_frame_of_a_diagonal_tensor():

@@ -164,6 +164,29 @@ with tempfile.TemporaryDirectory() as tmp:
             check(blocked["grasps"] and blocked["grasps"][0]["X_OG"] != best["X_OG"],
                   "the best grasp did not move with the obstacle")
 
+    # --late-collision: the same grasps, only the split of the rejections
+    # moves (an elongated bar: tilted frames put the first finger's link
+    # through it, so early rejections occur).
+    bar = write(tmp, "bar.off", box_off(0.12, 0.04, 0.03))
+    split = {}
+    for flag in ([], ["--late-collision"]):
+        path = os.path.join(tmp, f"bar{len(flag)}.json")
+        r = run("plan", bar, "--grasps", "0", "--json", path, *flag)
+        check(r.returncode == 0, f"plan {flag} exited {r.returncode}: {r.stderr}")
+        if r.returncode == 0:
+            with open(path) as f:
+                split[len(flag)] = json.load(f)
+    if len(split) == 2:
+        early, late = split[0], split[1]
+        check([g["X_OG"] for g in early["grasps"]] == [g["X_OG"] for g in late["grasps"]] and early["grasps"],
+              "--late-collision changed the grasps")
+        e, l = early["stats"]["rejected"], late["stats"]["rejected"]
+        check(early["stats"]["candidates"] == late["stats"]["candidates"], "--late-collision changed the candidates")
+        check(e["generation"] + e["collision"] == l["generation"] + l["collision"],
+              f"--late-collision: generation + collision differ: {e} vs {l}")
+        check(l["generation"] > e["generation"] and l["collision"] < e["collision"],
+              f"--late-collision moved no rejection from collision to generation: {e} vs {l}")
+
     # A box wider than the 11 cm opening: no grasp, yet a valid JSON, GLB and
     # a picture of the object alone.
     wide = write(tmp, "wide.off", box_off(0.2, 0.2, 0.2))

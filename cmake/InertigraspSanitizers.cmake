@@ -42,6 +42,24 @@ elseif(INERTIGRASP_SANITIZE STREQUAL "address")
 elseif(INERTIGRASP_SANITIZE STREQUAL "thread")
   add_compile_options(-fsanitize=thread ${_inertigrasp_sanitizer_common})
   add_link_options(-fsanitize=thread)
+  # TSan sees TBB's task hand-over only when libtbb, and Embree (which
+  # inlines TBB's task code), are instrumented: scripts/test --sanitize thread
+  # passes -DTBB_DIR / -Dembree_DIR into <build>/_tsan-deps, built by
+  # scripts/tsan-deps (which leaves a stamp per library in the prefix). With
+  # Debian's libraries TBB-parallel code shows false races in our frames.
+  foreach(_inertigrasp_dep IN ITEMS tbb:TBB_DIR embree:embree_DIR)
+    string(REPLACE ":" ";" _inertigrasp_dep "${_inertigrasp_dep}")
+    list(GET _inertigrasp_dep 0 _inertigrasp_dep_name)
+    list(GET _inertigrasp_dep 1 _inertigrasp_dep_var)
+    get_filename_component(_inertigrasp_dep_prefix "${${_inertigrasp_dep_var}}/../../.." ABSOLUTE)
+    if(EXISTS "${_inertigrasp_dep_prefix}/inertigrasp-tsan-${_inertigrasp_dep_name}.stamp")
+      message(STATUS "TSan: instrumented ${_inertigrasp_dep_name} from ${_inertigrasp_dep_prefix}")
+    else()
+      message(WARNING "INERTIGRASP_SANITIZE=thread with an uninstrumented ${_inertigrasp_dep_name} "
+                      "(${_inertigrasp_dep_var}=${${_inertigrasp_dep_var}}): TSan will report false races in "
+                      "TBB-parallel code; use scripts/test --sanitize thread, or the folders scripts/tsan-deps prints")
+    endif()
+  endforeach()
 elseif(INERTIGRASP_SANITIZE)
   message(FATAL_ERROR "INERTIGRASP_SANITIZE='${INERTIGRASP_SANITIZE}': accepted are '', address, thread")
 endif()

@@ -21,6 +21,22 @@ option(INERTIGRASP_FUZZ "Build the libFuzzer targets (clang), everything with AS
 # the compile cost of full debug information.
 set(_inertigrasp_sanitizer_common -fno-omit-frame-pointer -g1)
 
+# clang links the ASan runtime statically into each executable by default,
+# and a shared library (the Python module) gets none: it needs the runtime
+# preloaded into python3 (scripts/test does). The CLI and test programs that
+# such a python3 starts inherit LD_PRELOAD, and a static runtime next to the
+# preloaded one aborts ("linked against incompatible ASan runtimes"). So with
+# clang every executable uses the shared runtime, as gcc's do by default
+# (-shared-libasan), found through an rpath to clang's runtime folder. The
+# libFuzzer executables keep the static one (-static-libsan in
+# tests/fuzz/CMakeLists.txt: libFuzzer's startup order needs it).
+set(_inertigrasp_asan_link -fsanitize=address,undefined)
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND (INERTIGRASP_FUZZ OR INERTIGRASP_SANITIZE STREQUAL "address"))
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} --print-runtime-dir
+                  OUTPUT_VARIABLE _inertigrasp_clang_runtime_dir OUTPUT_STRIP_TRAILING_WHITESPACE)
+  list(APPEND _inertigrasp_asan_link -shared-libasan "-Wl,-rpath,${_inertigrasp_clang_runtime_dir}")
+endif()
+
 if(INERTIGRASP_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "INERTIGRASP_FUZZ needs clang (libFuzzer): configure with CXX=clang++-14 CC=clang-14")
@@ -34,11 +50,11 @@ if(INERTIGRASP_FUZZ)
   # executables link libFuzzer itself (tests/fuzz/CMakeLists.txt).
   add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined
                       ${_inertigrasp_sanitizer_common})
-  add_link_options(-fsanitize=address,undefined)
+  add_link_options(${_inertigrasp_asan_link})
 elseif(INERTIGRASP_SANITIZE STREQUAL "address")
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
                       ${_inertigrasp_sanitizer_common})
-  add_link_options(-fsanitize=address,undefined)
+  add_link_options(${_inertigrasp_asan_link})
 elseif(INERTIGRASP_SANITIZE STREQUAL "thread")
   add_compile_options(-fsanitize=thread ${_inertigrasp_sanitizer_common})
   add_link_options(-fsanitize=thread)

@@ -17,7 +17,10 @@ function(inertigrasp_add_fuzz_target)
   if(INERTIGRASP_FUZZ)
     add_executable(${F_NAME} ${F_NAME}.cpp)
     target_link_libraries(${F_NAME} PRIVATE ${F_LIBS})
-    target_link_options(${F_NAME} PRIVATE -fsanitize=fuzzer)
+    # -static-libsan: libFuzzer needs the static ASan runtime (with the
+    # shared one, cmake/InertigraspSanitizers.cmake, it aborts at startup
+    # with "ASan runtime does not come first in initial library list").
+    target_link_options(${F_NAME} PRIVATE -fsanitize=fuzzer -static-libsan)
     inertigrasp_warnings(${F_NAME})
   endif()
 endfunction()

@@ -58,13 +58,25 @@ double support(const WrenchMatrix& w, const Wrench& u) { return (u.transpose() *
 
 // Random grasps: contacts on the unit sphere, normals inward with noise
 // (so that some grasps are not force closure), mu in [0.1, 1].
+// One draw per statement: the arguments of Vector3d(gauss(rng), ...) are
+// evaluated in an unspecified order (gcc right to left, clang left to
+// right), so the same seed gave clang other grasps, and the agreement test
+// below then drew only 5 interior ones. z, y, x is gcc's order: the sample
+// the tests' counts were written against.
+Eigen::Vector3d gaussian_vector(std::mt19937& rng, std::normal_distribution<double>& gauss) {
+  const double z = gauss(rng);
+  const double y = gauss(rng);
+  const double x = gauss(rng);
+  return {x, y, z};
+}
+
 std::vector<Contact> random_grasp(std::mt19937& rng, int count) {
   std::normal_distribution<double> gauss;
   std::uniform_real_distribution<double> mu(0.1, 1.0);
   std::vector<Contact> contacts;
   for (int i = 0; i < count; ++i) {
-    const Eigen::Vector3d p = Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng)).normalized();
-    const Eigen::Vector3d noise(gauss(rng), gauss(rng), gauss(rng));
+    const Eigen::Vector3d p = gaussian_vector(rng, gauss).normalized();
+    const Eigen::Vector3d noise = gaussian_vector(rng, gauss);
     const Eigen::Vector3d n = (-p + 0.6 * noise).normalized();
     contacts.push_back({p, n, mu(rng), wrench::ContactModel::HardFinger, 0.0});
   }

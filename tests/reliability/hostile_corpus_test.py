@@ -34,8 +34,16 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import hostile_files  # noqa: E402
 
 SKIP = 77                 # CTest SKIP_RETURN_CODE
-WALL_SECONDS = 90         # per file: a hang is a failure, not a stuck suite
+# Sanitizer builds (scripts/test --sanitize address sets both): the tool runs
+# 3-10x slower, so the wall limit is scaled; and ASan reserves terabytes of
+# shadow address space at startup, so an address-space limit would kill every
+# run: the memory bound becomes ASan's own RSS limit instead (2x for ASan's
+# redzones, quarantine and shadow), which ends a runaway run with a report.
+TIME_SCALE = float(os.environ.get("INERTIGRASP_TEST_TIME_SCALE", "1"))
+UNDER_ASAN = os.environ.get("INERTIGRASP_SANITIZER", "") == "address"
+WALL_SECONDS = 90 * TIME_SCALE  # per file: a hang is a failure, not a stuck suite
 ADDRESS_SPACE = 2 << 30   # per file: 2 GiB (the 97k-triangle horse runs in 1 GiB)
+ASAN_RSS_LIMIT_MB = 2 * (ADDRESS_SPACE >> 20)
 CGAL_ARCHIVE = "/usr/share/doc/libcgal-dev/data.tar.gz"
 MESH_SUFFIXES = (".off", ".ply", ".stl", ".obj")
 
@@ -47,8 +55,18 @@ REPAIR_ACTIONS = ("merged_vertices", "degenerate_faces_removed", "duplicate_face
 
 
 def limit_child():
-    resource.setrlimit(resource.RLIMIT_AS, (ADDRESS_SPACE, ADDRESS_SPACE))
+    if not UNDER_ASAN:
+        resource.setrlimit(resource.RLIMIT_AS, (ADDRESS_SPACE, ADDRESS_SPACE))
     resource.setrlimit(resource.RLIMIT_CORE, (0, 0))  # no core files from an expected-to-fail run
+
+
+def child_environment():
+    """The tool's environment: under ASan, the RSS limit added to ASAN_OPTIONS."""
+    env = dict(os.environ)
+    if UNDER_ASAN:
+        options = [o for o in env.get("ASAN_OPTIONS", "").split(":") if o]
+        env["ASAN_OPTIONS"] = ":".join(options + [f"hard_rss_limit_mb={ASAN_RSS_LIMIT_MB}"])
+    return env
 
 
 def shard_of(items, shard):
@@ -157,9 +175,9 @@ def run_one(tool, path, expectation):
     start = time.monotonic()
     try:
         r = subprocess.run(cmd, capture_output=True, text=True, errors="replace", timeout=WALL_SECONDS,
-                           preexec_fn=limit_child)
+                           preexec_fn=limit_child, env=child_environment())
     except subprocess.TimeoutExpired:
-        return "failed", f"hang: no result in {WALL_SECONDS} s", [f"timeout after {WALL_SECONDS} s"]
+        return "failed", f"hang: no result in {WALL_SECONDS:g} s", [f"timeout after {WALL_SECONDS:g} s"]
     seconds = time.monotonic() - start
     problems = []
     name = os.path.basename(path)

@@ -41,8 +41,8 @@ if(INERTIGRASP_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "INERTIGRASP_FUZZ needs clang (libFuzzer): configure with CXX=clang++-14 CC=clang-14")
   endif()
-  # The fuzz build is an ASan+UBSan build too (so scripts/test --sanitize
-  # address can run the whole suite in it: INERTIGRASP_BUILD_DIR=build-fuzz).
+  # The fuzz build is an ASan+UBSan build too: scripts/test --sanitize
+  # address runs the whole suite in it (build-fuzz, its default).
   if(INERTIGRASP_SANITIZE AND NOT INERTIGRASP_SANITIZE STREQUAL "address")
     message(FATAL_ERROR "INERTIGRASP_FUZZ builds with ASan+UBSan: INERTIGRASP_SANITIZE='${INERTIGRASP_SANITIZE}' cannot be added")
   endif()

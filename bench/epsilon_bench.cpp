@@ -6,6 +6,15 @@
 //   build-hull/bench/epsilon_bench --benchmark_min_time=0.2
 // Counters: interior = fraction of the pool that is force closure, iterations
 // and facets = the fast algorithm's work per grasp.
+// The symmetric grasps are the fast algorithm's slow case: on the 3 x 8
+// equator grasp no proper subset of the 24 wrenches certifies Q1 (dropping
+// any one lowers it; tests/quality/epsilon_fast_symmetric_test.cpp), so the
+// incremental hull ends as the full hull (416 simplices on 176 distinct
+// hyperplanes, 72 of them at Q1) after building 685 facets; random insertion
+// orders of the same points build 647-813 (median 703). Instruction counts,
+// which do not depend on the machine's load:
+//   valgrind --tool=callgrind --toggle-collect='*epsilon_l1_fast*' PROGRAM
+// (about 517k instructions per equator call, ~750 per facet built).
 #include <inertigrasp/quality/epsilon.hpp>
 #include <inertigrasp/wrench/primitive_wrenches.hpp>
 
@@ -29,6 +38,16 @@ WrenchMatrix wrenches(const std::vector<Contact>& contacts, int edges) {
   inertigrasp::wrench::WrenchConventions conventions;
   conventions.cone.edges = edges;
   return inertigrasp::wrench::primitive_wrenches(contacts, conventions).wrenches;
+}
+
+// Contacts at the given directions on the unit sphere, inward normals.
+std::vector<Contact> inward(const std::vector<Eigen::Vector3d>& directions, double mu) {
+  std::vector<Contact> contacts;
+  for (const Eigen::Vector3d& d : directions) {
+    const Eigen::Vector3d p = d.normalized();
+    contacts.push_back({p, -p, mu, inertigrasp::wrench::ContactModel::HardFinger, 0.0});
+  }
+  return contacts;
 }
 
 std::vector<Contact> equator_grasp() {
@@ -98,6 +117,19 @@ void BM_EquatorExact(benchmark::State& state) {
 BENCHMARK(BM_EquatorFast)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_EquatorQhull)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_EquatorExact)->Arg(8)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+// More symmetric grasps (degenerate hulls): four contacts at the vertices of
+// a regular tetrahedron (mu 0.4), six at those of an octahedron (mu 0.3).
+void BM_TetrahedralFast(benchmark::State& state) {
+  const auto contacts = inward({{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}}, 0.4);
+  run(state, {wrenches(contacts, static_cast<int>(state.range(0)))}, fast);
+}
+void BM_OctahedralFast(benchmark::State& state) {
+  const auto contacts = inward({{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}, 0.3);
+  run(state, {wrenches(contacts, static_cast<int>(state.range(0)))}, fast);
+}
+BENCHMARK(BM_TetrahedralFast)->Arg(4)->Arg(8)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_OctahedralFast)->Arg(4)->Arg(8)->Unit(benchmark::kMicrosecond);
 
 // Random pools: (contacts, edges).
 void sizes(benchmark::internal::Benchmark* b) {

@@ -79,3 +79,12 @@ elseif(INERTIGRASP_SANITIZE STREQUAL "thread")
 elseif(INERTIGRASP_SANITIZE)
   message(FATAL_ERROR "INERTIGRASP_SANITIZE='${INERTIGRASP_SANITIZE}': accepted are '', address, thread")
 endif()
+
+# CTest TIMEOUTs of the long tests (the hostile corpus shards: 4-5 min each
+# under ASan on an idle 2-core machine, past 10 min on a loaded one) are
+# multiplied by this in sanitizer builds; the normal build keeps its limits.
+if(INERTIGRASP_FUZZ OR INERTIGRASP_SANITIZE)
+  set(INERTIGRASP_TEST_TIMEOUT_SCALE 5)
+else()
+  set(INERTIGRASP_TEST_TIMEOUT_SCALE 1)
+endif()

@@ -14,7 +14,8 @@ foreach(shard IN ITEMS "shared;0/2" "shared;1/2" "cgal;0/4" "cgal;1/4" "cgal;2/4
            COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostile_corpus_test.py $<TARGET_FILE:inertigrasp>
                    --source ${source} --shard ${part} --workdir ${corpus_work}
                    --shared-meshes ${INERTIGRASP_SHARED_MESHES})
-  set_tests_properties(${name} PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+  math(EXPR corpus_timeout "600 * ${INERTIGRASP_TEST_TIMEOUT_SCALE}")  # x5 in sanitizer builds
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${corpus_timeout} SKIP_RETURN_CODE 77)
 endforeach()
 
 # Same seed, same plan: threads, runs, concurrent callers (run under TSan by

@@ -262,51 +262,76 @@ int IncrementalHull::new_facet() {
 }
 
 // Beneath-beyond: add input point k, which lies beyond facet start.
+//
+// Same arithmetic, the same facets in the same slots and the same links as
+// the earlier three-pass version (search, horizon, cone; commit a1854cb), so
+// answers and work counters are bit-for-bit those of it (checked on ~20k
+// grasps); the work is only laid out to do less: the horizon is collected
+// while the visible region is searched (a neighbour's visibility is final
+// once the facet that reaches it has tested it), storage is reserved up
+// front so that the facet array is addressed through one pointer, and each
+// new facet's five ridge keys come from one XOR of its vertices' words.
+// About 3 % fewer instructions (callgrind); the hull size bounds the rest
+// (see bench/epsilon_bench.cpp on the symmetric grasps).
 bool IncrementalHull::add_point(int k, int start, int mark) {
   const double* p = point(k);
-  auto& facets = ws_.facets;
   ws_.visible.clear();
   ws_.horizon.clear();
   ws_.stack.assign(1, start);
-  facets[static_cast<std::size_t>(start)].tested_mark = mark;
-  facets[static_cast<std::size_t>(start)].visible_mark = mark;
-  // The visible region is connected: search it from the start facet.
-  while (!ws_.stack.empty()) {
-    const int f = ws_.stack.back();
-    ws_.stack.pop_back();
-    ws_.visible.push_back(f);
-    for (int s = 0; s < kDim; ++s) {
-      const int g = facets[static_cast<std::size_t>(f)].neighbour[s];
-      Facet& ng = facets[static_cast<std::size_t>(g)];
-      if (ng.tested_mark != mark) {
-        ng.tested_mark = mark;
-        if (dot(ng.normal.data(), p) - ng.offset > visible_tolerance_) {
-          ng.visible_mark = mark;
-          ws_.stack.push_back(g);
+  {
+    Facet* facets = ws_.facets.data();  // no facet is created during the search
+    facets[start].tested_mark = mark;
+    facets[start].visible_mark = mark;
+    // The visible region is connected: search it from the start facet. A
+    // horizon ridge (f, s) is one whose neighbour is not visible; f's
+    // neighbours are all tested before f's ridges are classified, so the
+    // horizon comes out in the order (visible facet in search order, slot).
+    while (!ws_.stack.empty()) {
+      const int f = ws_.stack.back();
+      ws_.stack.pop_back();
+      ws_.visible.push_back(f);
+      for (int s = 0; s < kDim; ++s) {
+        const int g = facets[f].neighbour[s];
+        Facet& ng = facets[g];
+        if (ng.tested_mark != mark) {
+          ng.tested_mark = mark;
+          if (dot(ng.normal.data(), p) - ng.offset > visible_tolerance_) {
+            ng.visible_mark = mark;
+            ws_.stack.push_back(g);
+            continue;
+          }
+        } else if (ng.visible_mark == mark) {
+          continue;
         }
+        ws_.horizon.emplace_back(f, s);
       }
     }
   }
-  for (const int f : ws_.visible)
-    for (int s = 0; s < kDim; ++s)
-      if (facets[static_cast<std::size_t>(facets[static_cast<std::size_t>(f)].neighbour[s])].visible_mark != mark)
-        ws_.horizon.emplace_back(f, s);
   if (ws_.horizon.empty()) return false;
 
-  // Cone every horizon ridge to p.
+  // Cone every horizon ridge to p. Reserve first: new_facet() then never
+  // reallocates and the facet array can be held by pointer.
+  const std::size_t horizon_size = ws_.horizon.size();
+  if (ws_.facets.capacity() < ws_.facets.size() + horizon_size) {
+    ws_.facets.reserve(2 * (ws_.facets.size() + horizon_size));
+    ws_.offsets.reserve(2 * (ws_.facets.size() + horizon_size));
+  }
   std::size_t table_size = 16;
-  while (table_size < 10 * ws_.horizon.size()) table_size *= 2;  // load <= 1/2 for 5 entries per facet
+  while (table_size < 10 * horizon_size) table_size *= 2;  // load <= 1/2 for 5 entries per facet
   if (ws_.table.size() < table_size) ws_.table.resize(table_size);
   table_size = ws_.table.size();  // a power of two: it only ever doubles
   const std::size_t mask = table_size - 1;
+  RidgeEntry* table = ws_.table.data();
+  const std::uint64_t* zobrist = ws_.zobrist.data();
   const int stamp = ++ws_.table_stamp;
   int open_ridges = 0;
   for (const auto& [f, s] : ws_.horizon) {
-    const int id = new_facet();  // may reallocate: index, never hold references across it
-    Facet& nf = facets[static_cast<std::size_t>(id)];
-    const Facet& old = facets[static_cast<std::size_t>(f)];
+    const int id = new_facet();
+    Facet* facets = ws_.facets.data();  // stable: capacity reserved above
+    Facet& nf = facets[id];
+    const Facet& old = facets[f];
     const int kept = old.neighbour[s];
-    Facet& nb = facets[static_cast<std::size_t>(kept)];
+    Facet& nb = facets[kept];
     nf.vertex = old.vertex;
     nf.vertex[s] = k;
     nf.neighbour[s] = kept;
@@ -330,18 +355,21 @@ bool IncrementalHull::add_point(int k, int start, int mark) {
       if (nb.neighbour[t] == f) nb.neighbour[t] = id, linked = true;
     if (!linked) return false;
     // The other five ridges of the new facet all contain p: key each by its
-    // four horizon vertices and pair it with the new facet that shares it.
+    // four horizon vertices (the old facet's ridge s without vertex u) and
+    // pair it with the new facet that shares it.
     std::uint64_t ridge_key = 0;
     int ridge_check = 0;
-    for (int j = 0; j < kDim; ++j)
-      if (j != s) ridge_key ^= ws_.zobrist[static_cast<std::size_t>(nf.vertex[j])], ridge_check += nf.vertex[j];
+    for (int j = 0; j < kDim; ++j) ridge_key ^= zobrist[old.vertex[j]], ridge_check += old.vertex[j];
+    ridge_key ^= zobrist[old.vertex[s]];
+    ridge_check -= old.vertex[s];
     for (int u = 0; u < kDim; ++u) {
       if (u == s) continue;
-      const std::uint64_t key = ridge_key ^ ws_.zobrist[static_cast<std::size_t>(nf.vertex[u])];
-      const int check = ridge_check - nf.vertex[u];
+      const int vu = nf.vertex[u];
+      const std::uint64_t key = ridge_key ^ zobrist[vu];
+      const int check = ridge_check - vu;
       std::size_t h = static_cast<std::size_t>(key >> 20) & mask;  // key is already random
       while (true) {
-        RidgeEntry& e = ws_.table[h];
+        RidgeEntry& e = table[h];
         if (e.stamp != stamp) {
           e = {key, stamp, check, id, u};
           ++open_ridges;
@@ -350,7 +378,7 @@ bool IncrementalHull::add_point(int k, int start, int mark) {
         if (e.key == key && e.check == check) {
           if (e.facet < 0) return false;  // a third facet on one ridge: not a closed horizon
           nf.neighbour[u] = e.facet;
-          facets[static_cast<std::size_t>(e.facet)].neighbour[e.slot] = id;
+          facets[e.facet].neighbour[e.slot] = id;
           e.facet = -1;
           --open_ridges;
           break;
@@ -360,8 +388,9 @@ bool IncrementalHull::add_point(int k, int start, int mark) {
     }
   }
   if (open_ridges != 0) return false;  // a ridge without its partner
+  Facet* facets = ws_.facets.data();
   for (const int f : ws_.visible) {
-    facets[static_cast<std::size_t>(f)].alive = false;
+    facets[f].alive = false;
     ws_.offsets[static_cast<std::size_t>(f)] = std::numeric_limits<double>::infinity();
     ws_.free_slots.push_back(f);
   }

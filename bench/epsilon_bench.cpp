@@ -14,7 +14,7 @@
 // orders of the same points build 647-813 (median 703). Instruction counts,
 // which do not depend on the machine's load:
 //   valgrind --tool=callgrind --toggle-collect='*epsilon_l1_fast*' PROGRAM
-// (about 517k instructions per equator call, ~750 per facet built).
+// (about 500k instructions per equator call, ~730 per facet built).
 #include <inertigrasp/quality/epsilon.hpp>
 #include <inertigrasp/wrench/primitive_wrenches.hpp>
 

@@ -56,14 +56,29 @@ bool starts_with_inventor_header(const std::filesystem::path& path) {
 
 // Some assimp readers do not fail on bad data but log an error and make
 // something up (the OFF reader clamps an out-of-range vertex index to the
-// last vertex). We install, once, a logger with no output of its own whose
-// only stream collects error messages into a per-thread list, so that an
-// import that logged an error can be refused. Nothing is printed.
+// last vertex). We install, once, a logger of our own that prints nothing and
+// collects error messages into a per-thread list, so that an import that
+// logged an error can be refused. Not assimp's DefaultLogger with a stream:
+// DefaultLogger::WriteToStreams copies every message (info and warnings too)
+// into one buffer shared by all threads and hands the streams that buffer,
+// so concurrent imports (batch --in-process --jobs K, or any caller's
+// threads) race on it and may collect another thread's message (TSan:
+// scripts/test --sanitize thread). assimp's Logger::error() passes the
+// message straight to OnError, with no shared state.
 thread_local std::vector<std::string>* t_assimp_errors = nullptr;
 
-class CollectErrors final : public Assimp::LogStream {
+class CollectErrors final : public Assimp::Logger {
  public:
-  void write(const char* message) override {
+  CollectErrors() : Assimp::Logger(Assimp::Logger::NORMAL) {}
+  bool attachStream(Assimp::LogStream*, unsigned int) override { return false; }
+  bool detachStream(Assimp::LogStream*, unsigned int) override { return false; }
+
+ private:
+  void OnDebug(const char*) override {}
+  void OnVerboseDebug(const char*) override {}
+  void OnInfo(const char*) override {}
+  void OnWarn(const char*) override {}
+  void OnError(const char* message) override {
     if (t_assimp_errors == nullptr) return;
     std::string m = message;
     while (!m.empty() && (m.back() == '\n' || m.back() == '\r')) m.pop_back();
@@ -75,8 +90,7 @@ void install_error_collector() {
   static std::once_flag once;
   std::call_once(once, [] {
     if (!Assimp::DefaultLogger::isNullLogger()) return;  // the application has its own logger: leave it
-    Assimp::DefaultLogger::create("", Assimp::Logger::NORMAL, /*defStreams=*/0);
-    Assimp::DefaultLogger::get()->attachStream(new CollectErrors, Assimp::Logger::Err);  // the logger owns it
+    Assimp::DefaultLogger::set(new CollectErrors);       // assimp owns it (DefaultLogger::kill deletes it)
   });
 }
 

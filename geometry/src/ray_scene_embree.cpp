@@ -161,8 +161,9 @@ namespace {
 // A zero-area triangle has n = 0: the bound is the ball bound.
 //
 // Stored in float, 32 bytes, two to a cache line: the callbacks of one query
-// read a hundred of them, and with 64-byte double records those loads (L3 or
-// memory misses) were most of the planner's time (perf, horse). The float
+// read a hundred of them, and with 64-byte double records the stalls on those
+// loads were about half of the horse's planning time (perf; simulated L1
+// read misses of its generation 332k -> 235k with these records). The float
 // rounding is folded into s and r (build_bound), and the float normal's
 // length error (< 1e-6) into the test's margin, so the bound stays a lower
 // bound.
@@ -274,11 +275,9 @@ struct RayScene::Impl {
   // bench/ray_scene_bench.cpp).
   std::vector<std::uint32_t> seed_faces;
   // Embree sees the triangles in Morton order of their centroids (its
-  // primitive k is mesh triangle triangle_of[k]), so that the per-primitive
-  // data the point-query callbacks read for one query sit in a few cache
-  // lines instead of a hundred scattered ones: on the horse those loads were
-  // half of all planning time (perf), the file's triangle order being far
-  // from spatial. Every answer is reported in mesh triangle ids.
+  // primitive k is mesh triangle triangle_of[k]), so that the bounds the
+  // callbacks of one query read lie close together in memory whatever the
+  // file's triangle order. Every answer is reported in mesh triangle ids.
   std::vector<std::uint32_t> triangle_of;
   // Per primitive a lower bound on the distance to it (TriangleBound), so
   // the point-query callbacks skip in a few flops most of the triangles

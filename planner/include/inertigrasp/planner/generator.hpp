@@ -83,7 +83,7 @@ struct GeneratorOptions {
   /// rejections: a candidate that collides there but whose contact search
   /// would have failed later counts as rejected at collision, not as a
   /// generation failure (horse, 3000 candidates: 279 of 1191). On by default
-  /// since it cuts the horse's Table I planning time by about a third
+  /// since it cuts the horse's Table I planning time by about a quarter
   /// (bench/plan_bench.cpp, TableI/horse against TableI/horse/late); false
   /// gives every candidate its full contact search, and so the
   /// generation-failure counts of a filter order that collides last. Not

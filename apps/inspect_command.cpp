@@ -25,6 +25,7 @@ struct InspectArgs {
   std::string method = "mirtich";
   std::string wrap = "when-not-closed";
   bool fill_holes = false;
+  double max_hole_fraction = geometry::RepairOptions{}.max_hole_fraction;
   bool accept_open = false;
   bool skip_self_intersections = false;
   bool json = false;
@@ -41,7 +42,8 @@ geometry::GraspObjectOptions object_options(const InspectArgs& a) {
                                                                  {"when-not-closed", geometry::WrapPolicy::WhenNotClosed},
                                                                  {"always", geometry::WrapPolicy::Always}};
   o.repair.wrap = wraps.at(a.wrap);
-  o.repair.fill_holes = a.fill_holes;
+  o.repair.fill_holes_in_contact_surface = a.fill_holes;
+  o.repair.max_hole_fraction = a.max_hole_fraction;
   o.repair.require_closed = !a.accept_open;
   o.repair.check_self_intersections = !a.skip_self_intersections;
   return o;
@@ -54,18 +56,22 @@ std::string vector_text(const Eigen::Vector3d& v) {
 }
 
 void print_text(const geometry::GraspObject& object) {
+  const geometry::ImportReport& in = object.import_report();
   std::cout << "file: " << object.name() << "\n"
+            << "read by: " << in.reader << " (" << geometry::to_string(in.precision) << ")\n"
             << "triangles: " << object.mesh().num_triangles() << " (imported " << object.imported_triangles()
             << ", scale " << object.scale() << ")\n"
             << "bounding box: " << vector_text(object.bounds().min) << " .. " << vector_text(object.bounds().max)
             << "\n\nrepair report\n"
             << geometry::to_text(object.repair_report()) << "\n";
   if (!object.has_mass_properties()) {
-    std::cout << "mass properties: none (the surface does not bound a volume)\n";
+    std::cout << "mass properties: none (no closed solid)\n";
     return;
   }
   const geometry::MassProperties& m = object.mass();
-  std::cout << std::setprecision(9) << "mass properties (" << geometry::to_string(m.method) << ")\n"
+  std::cout << std::setprecision(9) << "mass properties (" << geometry::to_string(m.method) << ", of the "
+            << geometry::to_string(object.repair_report().solid_source) << " solid"
+            << (object.mass_is_approximate() ? ", APPROXIMATE" : "") << ")\n"
             << "  volume: " << m.volume << "\n  density: " << m.density << "\n  mass: " << m.mass << "\n"
             << "  centre of mass: " << vector_text(m.center_of_mass) << "\n"
             << "  inertia about the CM:\n";
@@ -84,7 +90,13 @@ void print_json(const geometry::GraspObject& object) {
                    {"scale", object.scale()},
                    {"triangles", object.mesh().num_triangles()},
                    {"vertices", object.mesh().num_vertices()},
-                   {"closed", object.repair_report().closed || object.repair_report().wrapped},
+                   // A closed solid exists (the contact surface, its hole-filled
+                   // copy or an envelope); the contact surface may be open.
+                   {"closed", object.repair_report().volume_valid},
+                   {"contact_surface_closed", object.repair_report().closed},
+                   {"solid", geometry::to_string(object.repair_report().solid_source)},
+                   {"mass_approximate", object.repair_report().mass_approximate},
+                   {"import", to_json(object.import_report())},
                    {"bounding_box", {{"min", to_json(object.bounds().min)}, {"max", to_json(object.bounds().max)}}},
                    {"repair", to_json(object.repair_report())},
                    {"seconds", to_json(object.times())}};
@@ -104,7 +116,7 @@ void print_json(const geometry::GraspObject& object) {
 CommandRun add_inspect_command(CLI::App& app) {
   auto args = std::make_shared<InspectArgs>();
   CLI::App* cmd = app.add_subcommand("inspect", "Repair report and mass properties of a mesh");
-  cmd->add_option("MESH", args->file, "Mesh file (any format assimp reads)")->required();
+  cmd->add_option("MESH", args->file, "Mesh file: OFF, OBJ, PLY, STL (double precision) or any format assimp reads")->required();
   cmd->add_option("--scale", args->scale, "Multiply the file's coordinates (e.g. 0.001 for millimetres)")
       ->check(finite_real(RealBound::Positive));
   cmd->add_option("--longest-side", args->longest_side, "Scale so the bounding box's longest side is this length")
@@ -117,7 +129,11 @@ CommandRun add_inspect_command(CLI::App& app) {
       ->check(CLI::IsMember({"mirtich", "tetrahedra"}));
   cmd->add_option("--wrap", args->wrap, "Alpha-wrap a surface that repair cannot close")
       ->check(CLI::IsMember({"never", "when-not-closed", "always"}));
-  cmd->add_flag("--fill-holes", args->fill_holes, "Fill small holes during repair");
+  cmd->add_flag("--fill-holes", args->fill_holes,
+                "Put the patches of small holes into the contact surface too (the solid is hole-filled anyway)");
+  cmd->add_option("--max-hole-fraction", args->max_hole_fraction,
+                  "Fill holes up to this fraction of the object's diagonal to close the solid (default 0.2)")
+      ->check(finite_real(RealBound::NonNegative));
   cmd->add_flag("--accept-open", args->accept_open, "Report an open mesh instead of refusing it (no mass properties)");
   cmd->add_flag("--skip-self-intersections", args->skip_self_intersections,
                 "Do not count self-intersections (faster on large meshes)");

@@ -34,6 +34,8 @@ nlohmann::json to_json(const geometry::RepairReport& r) {
       {"holes_filled", r.holes_filled},
       {"open_boundary_cycles", r.open_boundary_cycles},
       {"hole_faces_added", r.hole_faces_added},
+      {"hole_area_added", r.hole_area_added},
+      {"largest_hole_diagonal", r.largest_hole_diagonal},
       {"faces_reversed_to_bound_volume", r.faces_reversed_to_bound_volume},
       {"orientation_reversed", r.orientation_reversed},
       {"self_intersections_checked", r.self_intersections_checked},
@@ -43,6 +45,11 @@ nlohmann::json to_json(const geometry::RepairReport& r) {
       {"self_intersections_spoil_volume", r.self_intersections_spoil_volume},
       {"closed", r.closed},
       {"outward", r.outward},
+      {"solid_source", geometry::to_string(r.solid_source)},
+      {"solid_triangles", r.solid_triangles},
+      {"mass_approximate", r.mass_approximate},
+      {"volume_uncertainty", r.volume_uncertainty},
+      {"components_reoriented", r.components_reoriented},
       {"wrapped", r.wrapped},
       {"wrap_alpha", r.wrap_alpha},
       {"wrap_offset", r.wrap_offset},
@@ -52,6 +59,19 @@ nlohmann::json to_json(const geometry::RepairReport& r) {
       {"output_vertices", r.output_vertices},
       {"output_triangles", r.output_triangles},
       {"notes", r.notes},
+  };
+}
+
+nlohmann::json to_json(const geometry::ImportReport& r) {
+  return {
+      {"format", r.format},
+      {"reader", r.reader},
+      {"precision", geometry::to_string(r.precision)},
+      {"source_meshes", r.source_meshes},
+      {"mesh_instances", r.mesh_instances},
+      {"dropped_primitives", r.dropped_primitives},
+      {"polygons_fanned", r.polygons_fanned},
+      {"warnings", r.warnings},
   };
 }
 

@@ -11,6 +11,7 @@ namespace inertigrasp::apps {
 [[nodiscard]] nlohmann::json to_json(const Eigen::Vector3d& v);
 [[nodiscard]] nlohmann::json to_json(const Eigen::Matrix3d& m);
 [[nodiscard]] nlohmann::json to_json(const geometry::RepairReport& report);
+[[nodiscard]] nlohmann::json to_json(const geometry::ImportReport& report);
 [[nodiscard]] nlohmann::json to_json(const geometry::MassProperties& mass);
 [[nodiscard]] nlohmann::json to_json(const geometry::PreprocessingTimes& times);
 

@@ -31,6 +31,7 @@ struct PlanArgs {
   std::string file;
   double scale = 1.0;
   std::optional<double> longest_side;
+  double max_hole_fraction = geometry::RepairOptions{}.max_hole_fraction;
   PlanSettings planning;
   std::vector<std::string> obstacles;
   std::vector<std::string> obstacle_poses;
@@ -133,6 +134,15 @@ void print_table(const geometry::GraspObject& object, const planner::PlanResult&
             << s.generation_failures << ", reachability " << s.rejected_reachability << ", collision "
             << s.rejected_collision << ", force closure (" << result.closure << ") " << s.rejected_closure
             << ", quality " << s.rejected_quality << "; ranked by " << result.metric << "\n";
+  if (!result.grasps.empty()) {
+    double worst = 0.0;
+    for (const auto& g : result.grasps) worst = std::max(worst, g.surface_deviation);
+    std::cout << std::scientific << std::setprecision(2) << "contacts on the object's triangles: worst distance "
+              << worst << " m (" << worst / object.bounds().diagonal() << " of the object's size; "
+              << geometry::to_string(object.repair_report().solid_source) << " solid"
+              << (object.mass_is_approximate() ? ", mass properties APPROXIMATE" : "") << ")\n"
+              << std::fixed;
+  }
   if (s.refine_evaluations > 0) {
     std::size_t refined = 0, improved = 0;
     for (const auto& g : result.grasps)
@@ -155,6 +165,7 @@ int run_plan(const PlanArgs& a) {
   geometry::GraspObjectOptions object_options;
   object_options.import.scale = a.scale;
   object_options.longest_side = a.longest_side;
+  object_options.repair.max_hole_fraction = a.max_hole_fraction;
   const auto object = geometry::GraspObject::load(a.file, object_options);
 
   planner::PlanOptions options = to_plan_options(a.planning);
@@ -204,6 +215,9 @@ CommandRun add_plan_command(CLI::App& app) {
   cmd->add_option("--scale", a->scale, "Multiply the file's coordinates")->check(finite_real(RealBound::Positive));
   cmd->add_option("--longest-side", a->longest_side, "Scale so the longest bounding-box side is this (m)")
       ->check(finite_real(RealBound::Positive));
+  cmd->add_option("--max-hole-fraction", a->max_hole_fraction,
+                  "Fill holes up to this fraction of the object's diagonal to close the solid (default 0.2)")
+      ->check(finite_real(RealBound::NonNegative));
   add_plan_settings_options(*cmd, a->planning);
   cmd->add_option("--obstacle", a->obstacles, "Obstacle mesh file (repeatable)");
   cmd->add_option("--obstacle-pose", a->obstacle_poses,

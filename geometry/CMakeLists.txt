@@ -9,7 +9,13 @@ add_library(inertigrasp_geometry
   src/mass_mirtich.cpp
   src/mass_tetrahedra.cpp
   src/principal_frame.cpp
-  # import
+  # import: the library's readers (double precision), assimp for the rest
+  src/import.cpp
+  src/import_off.cpp
+  src/import_obj.cpp
+  src/import_ply.cpp
+  src/import_stl.cpp
+  src/import_polygons.cpp
   src/import_assimp.cpp
   src/import_header_check.cpp
   # repair
@@ -20,6 +26,7 @@ add_library(inertigrasp_geometry
   src/repair_holes.cpp
   src/repair_self_intersections.cpp
   src/repair_alpha_wrap.cpp
+  src/repair_solid_agreement.cpp
   # queries
   src/ray_scene_embree.cpp
   src/aabb_reference_cgal.cpp

@@ -31,19 +31,25 @@ double longest_side_factor(const TriangleMesh& mesh, double length, const std::s
 std::shared_ptr<const GraspObject> GraspObject::load(const std::filesystem::path& file,
                                                      const GraspObjectOptions& options) {
   const auto start = Clock::now();
-  const TriangleMesh mesh = import_mesh(file, options.import);
+  ImportedMesh imported = import_mesh_detailed(file, options.import);
   PreprocessingTimes times;
   times.import = seconds_since(start);
-  return create(mesh, options, file.string(), options.import.scale, times, start);
+  const TriangleMesh mesh = std::move(imported.mesh);
+  return create(mesh, std::move(imported), options, file.string(), options.import.scale, times, start);
 }
 
 std::shared_ptr<const GraspObject> GraspObject::from_mesh(const TriangleMesh& mesh,
                                                           const GraspObjectOptions& options, std::string name) {
-  return create(mesh, options, std::move(name), 1.0, {}, Clock::now());
+  ImportReport in_memory;
+  in_memory.format = "in-memory";
+  in_memory.reader = "in-memory";
+  in_memory.source_meshes = in_memory.mesh_instances = 1;
+  return create(mesh, std::move(in_memory), options, std::move(name), 1.0, {}, Clock::now());
 }
 
-std::shared_ptr<const GraspObject> GraspObject::create(const TriangleMesh& input, const GraspObjectOptions& options,
-                                                       std::string name, double scale, PreprocessingTimes times,
+std::shared_ptr<const GraspObject> GraspObject::create(const TriangleMesh& input, ImportReport import,
+                                                       const GraspObjectOptions& options, std::string name,
+                                                       double scale, PreprocessingTimes times,
                                                        std::chrono::steady_clock::time_point start) {
   const TriangleMesh* to_repair = &input;
   TriangleMesh scaled;
@@ -65,18 +71,20 @@ std::shared_ptr<const GraspObject> GraspObject::create(const TriangleMesh& input
   }
   times.repair = seconds_since(stage);
 
-  auto object = std::make_shared<GraspObject>(Private{}, std::move(name), scale, std::move(repaired), options, times);
+  auto object = std::make_shared<GraspObject>(Private{}, std::move(name), scale, std::move(import), std::move(repaired),
+                                              options, times);
   object->times_.total = seconds_since(start);
   return object;
 }
 
-GraspObject::GraspObject(Private, std::string name, double scale, RepairedMesh repaired,
+GraspObject::GraspObject(Private, std::string name, double scale, ImportReport import, RepairedMesh repaired,
                          const GraspObjectOptions& options, PreprocessingTimes times)
-    : name_(std::move(name)), scale_(scale), repair_(std::move(repaired.report)), times_(times) {
+    : name_(std::move(name)), scale_(scale), import_(std::move(import)), repair_(std::move(repaired.report)),
+      times_(times) {
   auto stage = Clock::now();
   if (repair_.volume_valid) {
     try {
-      mass_ = mass_properties(repaired.mesh, options.mass);
+      mass_ = mass_properties(repaired.solid_mesh(), options.mass);
     } catch (const InputError& e) {
       throw InputError(name_ + ": " + e.what());
     }
@@ -86,6 +94,7 @@ GraspObject::GraspObject(Private, std::string name, double scale, RepairedMesh r
   bounds_ = bounding_box(repaired.mesh);
   stage = Clock::now();
   rays_ = std::make_unique<RayScene>(std::move(repaired.mesh));
+  if (repaired.solid) solid_rays_ = std::make_unique<RayScene>(std::move(*repaired.solid));
   times_.rays = seconds_since(stage);
 
   stage = Clock::now();
@@ -95,9 +104,19 @@ GraspObject::GraspObject(Private, std::string name, double scale, RepairedMesh r
 
 const MassProperties& GraspObject::mass() const {
   if (!mass_)
-    throw InputError(name_ + ": the surface does not bound a volume (open or self-intersecting), so it has no "
-                             "mass properties; repair it with hole filling or alpha wrapping");
+    throw InputError(name_ + ": no closed solid was made (open or self-intersecting, and hole filling and alpha "
+                             "wrapping were off or failed), so it has no mass properties");
   return *mass_;
+}
+
+double GraspObject::reference_distance(const Eigen::Vector3d& p) const {
+  std::call_once(reference_once_, [this] { reference_ = std::make_unique<AabbReference>(mesh()); });
+  return reference_->closest_point(p).distance;
+}
+
+bool GraspObject::contains(const Eigen::Vector3d& p) const {
+  if (!repair_.volume_valid) return false;
+  return solid_rays_ ? solid_rays_->contains(p) : rays_->contains(p);
 }
 
 }  // namespace inertigrasp::geometry

@@ -1,8 +1,7 @@
-// Mesh import through assimp 5.2 (see import.hpp for the contract).
-#include <inertigrasp/geometry/error.hpp>
-#include <inertigrasp/geometry/import.hpp>
-
+// Mesh import through assimp 5.2, for the formats the library's own readers
+// do not handle (see import.hpp for the contract).
 #include "import_header_check.hpp"
+#include "import_internal.hpp"
 
 #include <assimp/DefaultLogger.hpp>
 #include <assimp/Importer.hpp>
@@ -20,39 +19,8 @@
 #include <sstream>
 #include <vector>
 
-namespace inertigrasp::geometry {
+namespace inertigrasp::geometry::import_detail {
 namespace {
-
-// Built by appending: g++ 12 warns (-Wrestrict, a false positive) on "'" + string.
-std::string quoted(const std::filesystem::path& path) {
-  std::string s(1, '\'');
-  s += path.string();
-  s += '\'';
-  return s;
-}
-
-// Polygons larger than this are refused before triangulation (see below).
-constexpr unsigned kMaxPolygonVertices = 4096;
-
-[[noreturn]] void fail(const std::filesystem::path& path, const std::string& what) {
-  throw InputError("mesh file " + quoted(path) + ": " + what);
-}
-
-std::string lower_extension(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  if (!ext.empty() && ext.front() == '.') ext.erase(0, 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
-
-// assimp 5.2 has no Open Inventor reader and reports only "no suitable
-// reader"; say what the file is and what to do instead.
-bool starts_with_inventor_header(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  char head[9] = {};
-  in.read(head, sizeof head);
-  return in.gcount() == sizeof head && std::string(head, sizeof head) == "#Inventor";
-}
 
 // Some assimp readers do not fail on bad data but log an error and make
 // something up (the OFF reader clamps an out-of-range vertex index to the
@@ -111,7 +79,6 @@ Eigen::Matrix4d to_eigen(const aiMatrix4x4& m) {
 struct Collector {
   const aiScene* scene;
   const std::filesystem::path& path;
-  double scale;
   ImportedMesh result;
   std::set<unsigned> contributing_meshes;
 
@@ -124,7 +91,7 @@ struct Collector {
     for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
       const aiVector3D& p = mesh.mVertices[v];
       const Eigen::Vector4d q = X_world_mesh * Eigen::Vector4d(p.x, p.y, p.z, 1.0);
-      result.mesh.vertices.emplace_back(scale * q.head<3>());
+      result.mesh.vertices.emplace_back(q.head<3>());
     }
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
@@ -161,21 +128,11 @@ struct Collector {
 
 }  // namespace
 
-ImportedMesh import_mesh_detailed(const std::filesystem::path& path, const ImportOptions& options) {
-  if (!std::isfinite(options.scale) || !(options.scale > 0.0)) {
-    std::ostringstream msg;
-    msg << "ImportOptions::scale = " << options.scale << " for " << quoted(path) << ": must be finite and > 0";
-    throw InputError(msg.str());
-  }
+ImportedMesh read_with_assimp(const std::filesystem::path& path, const std::string& format,
+                              const ImportOptions& options) {
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) fail(path, "does not exist");
-  if (!std::filesystem::is_regular_file(path, ec)) fail(path, "is not a regular file");
-  if (std::filesystem::file_size(path, ec) == 0) fail(path, "is empty (0 bytes)");
-  if (const auto problem = import_detail::implausible_header_counts(path, std::filesystem::file_size(path, ec)))
-    fail(path, *problem);
-  if (const auto problem = import_detail::negative_off_face_index(path)) fail(path, *problem);
-  if (starts_with_inventor_header(path))
-    fail(path, "is Open Inventor (.iv), which assimp 5.2 cannot read; convert it to OBJ, OFF, PLY or STL first");
+  if (const auto problem = implausible_header_counts(path, std::filesystem::file_size(path, ec))) fail(path, *problem);
+  if (const auto problem = negative_off_face_index(path)) fail(path, *problem);
 
   // One Importer per call: it owns the scene and is not shared between threads.
   install_error_collector();
@@ -191,7 +148,7 @@ ImportedMesh import_mesh_detailed(const std::filesystem::path& path, const Impor
   const auto read_failed = [&] {
     std::string why = importer.GetErrorString();
     if (why.empty()) why = "unknown error";
-    fail(path, "assimp could not read it (format '" + lower_extension(path) + "'): " + why);
+    fail(path, "assimp could not read it (format '" + format + "'): " + why);
   };
   if (scene == nullptr) read_failed();
   for (unsigned m = 0; m < scene->mNumMeshes; ++m)
@@ -215,28 +172,20 @@ ImportedMesh import_mesh_detailed(const std::filesystem::path& path, const Impor
     std::string lower = error;
     std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     if (lower.find("out of range") != std::string::npos || lower.find("index") != std::string::npos)
-      fail(path, "assimp reported a geometry error while reading it (format '" + lower_extension(path) + "'): " + error);
+      fail(path, "assimp reported a geometry error while reading it (format '" + format + "'): " + error);
     warnings.push_back("assimp: " + error);
   }
   if (scene->mRootNode == nullptr || scene->mNumMeshes == 0) fail(path, "contains no meshes (no triangles)");
 
-  Collector collector{scene, path, options.scale, {}, {}};
+  Collector collector{scene, path, {}, {}};
   collector.walk(*scene->mRootNode, Eigen::Matrix4d::Identity());
   ImportedMesh result = std::move(collector.result);
   result.source_meshes = collector.contributing_meshes.size();
-  result.format = lower_extension(path);
+  result.format = format;
+  result.reader = "assimp";
+  result.precision = CoordinatePrecision::ReaderSingle;
   result.warnings = std::move(warnings);
-
-  if (result.mesh.triangles.empty())
-    fail(path, "contains no triangles (" + std::to_string(result.dropped_primitives) + " point/line primitives ignored)");
-  for (std::size_t v = 0; v < result.mesh.vertices.size(); ++v)
-    if (!result.mesh.vertices[v].allFinite())
-      fail(path, "vertex " + std::to_string(v) + " has a non-finite coordinate (NaN or inf) after import");
   return result;
 }
 
-TriangleMesh import_mesh(const std::filesystem::path& path, const ImportOptions& options) {
-  return import_mesh_detailed(path, options).mesh;
-}
-
-}  // namespace inertigrasp::geometry
+}  // namespace inertigrasp::geometry::import_detail

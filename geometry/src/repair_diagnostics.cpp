@@ -97,6 +97,29 @@ SoupDiagnostics diagnose_soup(const TriangleMesh& mesh) {
   return d;
 }
 
+std::vector<std::uint32_t> face_components(const TriangleMesh& mesh) {
+  const std::size_t nf = mesh.triangles.size();
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> edges;  // (edge key, face)
+  edges.reserve(3 * nf);
+  for (std::size_t f = 0; f < nf; ++f)
+    for (std::size_t k = 0; k < 3; ++k) {
+      const Index a = mesh.triangles[f][k], b = mesh.triangles[f][(k + 1) % 3];
+      edges.emplace_back((std::uint64_t{std::min(a, b)} << 32) | std::max(a, b), static_cast<std::uint32_t>(f));
+    }
+  std::sort(edges.begin(), edges.end());
+  UnionFind faces(nf);
+  for (std::size_t i = 1; i < edges.size(); ++i)
+    if (edges[i].first == edges[i - 1].first) faces.unite(edges[i].second, edges[i - 1].second);
+  std::vector<std::uint32_t> id(nf), label(nf, UINT32_MAX);
+  std::uint32_t next = 0;
+  for (std::size_t f = 0; f < nf; ++f) {
+    std::uint32_t& l = label[faces.find(f)];
+    if (l == UINT32_MAX) l = next++;
+    id[f] = l;
+  }
+  return id;
+}
+
 }  // namespace repair_detail
 
 double signed_volume(const TriangleMesh& mesh) {

@@ -96,15 +96,19 @@ HoleFilling fill_small_holes(TriangleMesh& soup, double max_hole_diagonal) {
       hi = hi.cwiseMax(p);
       polyline.emplace_back(p.x(), p.y(), p.z());
     }
-    if ((hi - lo).norm() > max_hole_diagonal) continue;
+    const double diagonal = (hi - lo).norm();
+    if (diagonal > max_hole_diagonal) continue;
     std::vector<CGAL::Triple<int, int, int>> patch;
     PMP::triangulate_hole_polyline(polyline, std::back_inserter(patch));
     if (patch.empty()) continue;
-    for (const auto& t : patch)
+    for (const auto& t : patch) {
       soup.triangles.push_back({loop[static_cast<std::size_t>(t.first)], loop[static_cast<std::size_t>(t.second)],
                                 loop[static_cast<std::size_t>(t.third)]});
+      result.area_added += 0.5 * area_vector(soup, soup.triangles.size() - 1).norm();
+    }
     ++result.filled;
     result.faces_added += patch.size();
+    result.largest_diagonal = std::max(result.largest_diagonal, diagonal);
   }
   return result;
 }

@@ -6,6 +6,7 @@
 #include <inertigrasp/geometry/triangle_mesh.hpp>
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace inertigrasp::geometry::repair_detail {
@@ -42,6 +43,10 @@ struct SoupDiagnostics {
 /// Topological counts on an indexed soup (see repair.hpp for definitions).
 SoupDiagnostics diagnose_soup(const TriangleMesh& mesh);
 
+/// Component id per face, faces joined through edges they share by vertex
+/// index; ids are 0 .. (components - 1) in order of first face.
+std::vector<std::uint32_t> face_components(const TriangleMesh& mesh);
+
 // repair_pmp.cpp --------------------------------------------------------------
 struct OrientedMesh {
   TriangleMesh mesh;
@@ -66,6 +71,8 @@ struct HoleFilling {
   std::size_t holes = 0;
   std::size_t filled = 0;
   std::size_t faces_added = 0;
+  double area_added = 0.0;
+  double largest_diagonal = 0.0;  ///< of the filled holes' bounding boxes
 };
 /// Simple boundary loops of a soup (vertex cycles along edges used by one
 /// face), split where a loop visits a vertex twice.
@@ -84,6 +91,13 @@ struct SelfIntersections {
   double intersecting_area = 0.0;      ///< total area of the faces in counted pairs
 };
 SelfIntersections count_self_intersections(const TriangleMesh& oriented);
+
+// repair_solid_agreement.cpp --------------------------------------------------
+/// Step 6: turns every component of `surface` whose largest faces have the
+/// solid on their front side and not behind them (side probes at distance
+/// `probe` from the face centroids, up to 32 faces, majority) so that its
+/// normals point out of `solid`. Returns how many components were turned.
+std::size_t orient_components_by_solid(TriangleMesh& surface, const TriangleMesh& solid, double probe);
 
 // repair_alpha_wrap.cpp -------------------------------------------------------
 /// CGAL::alpha_wrap_3 of the triangle soup, alpha and offset absolute.

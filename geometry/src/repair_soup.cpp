@@ -3,38 +3,14 @@
 // faces). Exact comparison on purpose: a tolerance would have to be chosen
 // per file and can collapse thin features; the formats that duplicate
 // vertices (STL, per-face OBJ/OFF exports) duplicate them bit for bit.
+#include "position_hash.hpp"
 #include "repair_internal.hpp"
 
 #include <algorithm>
-#include <cstring>
 #include <limits>
 #include <unordered_map>
 
 namespace inertigrasp::geometry::repair_detail {
-namespace {
-
-struct PositionKey {
-  double x, y, z;
-  bool operator==(const PositionKey& o) const { return x == o.x && y == o.y && z == o.z; }
-};
-
-struct PositionHash {
-  std::size_t operator()(const PositionKey& k) const {
-    auto bits = [](double d) {
-      std::uint64_t b;
-      std::memcpy(&b, &d, sizeof b);
-      return b;
-    };
-    std::uint64_t h = bits(k.x) * 0x9E3779B97F4A7C15ull;
-    h ^= bits(k.y) + 0x632BE59BD9B4E019ull + (h << 6) + (h >> 2);
-    h ^= bits(k.z) + 0x85EBCA77C2B2AE63ull + (h << 6) + (h >> 2);
-    return static_cast<std::size_t>(h ^ (h >> 31));
-  }
-};
-
-
-}  // namespace
-
 // Drops vertices no triangle uses and renumbers the rest in first-use order;
 // returns how many were dropped.
 std::size_t compact_vertices(TriangleMesh& mesh) {
@@ -59,7 +35,7 @@ CleanSoup clean_soup(const TriangleMesh& mesh) {
   CleanSoup out;
   // Keep the first vertex at each position, in input order.
   std::vector<Index> remap(mesh.vertices.size());
-  std::unordered_map<PositionKey, Index, PositionHash> first_at;
+  std::unordered_map<detail::PositionKey, Index, detail::PositionHash> first_at;
   first_at.reserve(mesh.vertices.size());
   out.mesh.vertices.reserve(mesh.vertices.size());
   std::vector<bool> referenced(mesh.vertices.size(), false);
@@ -68,8 +44,7 @@ CleanSoup clean_soup(const TriangleMesh& mesh) {
   for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
     if (!referenced[v]) continue;  // counted by compact_vertices below
     const Eigen::Vector3d& p = mesh.vertices[v];
-    const PositionKey key{p.x() + 0.0, p.y() + 0.0, p.z() + 0.0};  // + 0.0 turns -0 into +0
-    const auto [it, inserted] = first_at.try_emplace(key, static_cast<Index>(out.mesh.vertices.size()));
+    const auto [it, inserted] = first_at.try_emplace(detail::PositionKey(p), static_cast<Index>(out.mesh.vertices.size()));
     if (inserted)
       out.mesh.vertices.push_back(p);
     else

@@ -7,7 +7,7 @@
 // inertia generator, so every generator yields the same grasp structure.
 //
 // The point is uniform in the object: the bounding box is sampled
-// uniformly and the first sample that rays().contains() accepts is kept
+// uniformly and the first sample that GraspObject::contains() (the solid) accepts is kept
 // (at most options.interior_attempts tries). The frame is a uniformly
 // random rotation (normalised Gaussian quaternion). Candidate k uses its
 // own RNG seeded from (seed, k).
@@ -35,12 +35,11 @@ class BorstRandomGenerator final : public GraspGenerator {
     const GeneratorOptions& o = setup.options();
     detail::CandidateRng rng(o.seed, k);
     const geometry::Box3& box = setup.object().bounds();
-    const geometry::RayScene& scene = setup.object().rays();
     std::optional<Eigen::Vector3d> inside;
     for (int attempt = 0; attempt < o.interior_attempts && !inside; ++attempt) {
       const Eigen::Vector3d u(rng.uniform(), rng.uniform(), rng.uniform());
       const Eigen::Vector3d p = box.min + u.cwiseProduct(box.extent());
-      if (scene.contains(p)) inside = p;
+      if (setup.object().contains(p)) inside = p;
     }
     if (!inside) return Candidate{std::nullopt, failure::no_interior_point};
     PlacementFrame frame;

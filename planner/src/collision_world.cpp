@@ -72,9 +72,13 @@ double lowest_z(const OrientedBox& b) {
 // One mesh as both backends see it.
 struct Target {
   const detail::FclMesh* fcl;
-  const geometry::RayScene* rays;
-  bool closed;
-  const geometry::Box3* bounds;  ///< the mesh's bounding box
+  const geometry::RayScene* rays;  ///< the surface parts must not cross
+  const geometry::Box3* bounds;    ///< the surface's bounding box
+  /// The closed solid parts must not lie in (the object's solid, a closed
+  /// obstacle's own surface), or null.
+  const geometry::RayScene* inside;
+  const geometry::Box3* inside_bounds;
+  [[nodiscard]] bool closed() const { return inside != nullptr; }
 };
 
 bool intersects(const Target& t, const Sphere& s, CollisionBackend backend, double) {
@@ -100,9 +104,9 @@ std::optional<bool> detail::link_hits_object(const geometry::GraspObject& object
 
 namespace {
 
-// Inside a closed mesh? Never outside its bounding box (no parity rays then).
+// Inside the closed solid? Never outside its bounding box (no parity rays then).
 bool contains(const Target& t, const Eigen::Vector3d& p) {
-  return detail::squared_distance(*t.bounds, p) == 0.0 && t.rays->contains(p);
+  return detail::squared_distance(*t.inside_bounds, p) == 0.0 && t.inside->contains(p);
 }
 
 void check_options(const GripperBody& body, const CollisionOptions& options) {
@@ -151,16 +155,18 @@ struct CollisionWorld::Impl {
   std::vector<std::shared_ptr<const detail::FclMesh>> obstacle_fcl;
   std::vector<std::unique_ptr<geometry::RayScene>> obstacle_rays;
   std::vector<bool> obstacle_closed;
-  geometry::Box3 object_bounds;
+  geometry::Box3 object_bounds, object_solid_bounds;
   std::vector<geometry::Box3> obstacle_bounds;
 
   [[nodiscard]] Target object_target(CollisionBackend backend) const {
     if (backend != CollisionBackend::EmbreeSpheres)
       std::call_once(object_fcl_once, [this] { object_fcl = detail::make_fcl_mesh(object->mesh()); });
-    return {object_fcl.get(), &object->rays(), true, &object_bounds};
+    return {object_fcl.get(), &object->rays(), &object_bounds,
+            object->has_mass_properties() ? &object->solid_rays() : nullptr, &object_solid_bounds};
   }
   [[nodiscard]] Target obstacle_target(std::size_t i) const {
-    return {obstacle_fcl[i].get(), obstacle_rays[i].get(), obstacle_closed[i], &obstacle_bounds[i]};
+    return {obstacle_fcl[i].get(), obstacle_rays[i].get(), &obstacle_bounds[i],
+            obstacle_closed[i] ? obstacle_rays[i].get() : nullptr, &obstacle_bounds[i]};
   }
 };
 
@@ -170,6 +176,7 @@ CollisionWorld::CollisionWorld(std::shared_ptr<const geometry::GraspObject> obje
   validate(environment);
   impl_->object = std::move(object);
   impl_->object_bounds = geometry::bounding_box(impl_->object->mesh());
+  impl_->object_solid_bounds = geometry::bounding_box(impl_->object->solid());
   for (const auto& obstacle : environment.obstacles) {
     geometry::TriangleMesh mesh = mesh_in_object_frame(obstacle);
     impl_->obstacle_fcl.push_back(detail::make_fcl_mesh(mesh));
@@ -236,7 +243,7 @@ CollisionResult CollisionWorld::check(const GripperBody& body, const CollisionOp
       if (intersects(target, s, backend, excess) && add(tip(i), kind, obstacle)) return true;
     }
     if (intersects(target, body.palm, backend, excess) && add(palm, kind, obstacle)) return true;
-    if (options.detect_enclosed && target.closed) {
+    if (options.detect_enclosed && target.closed()) {
       // A connected piece of the body that crosses no triangle is wholly
       // inside or wholly outside, so one point per piece decides. Each
       // fingertip with its link is a piece; it joins the palm when the link
@@ -288,10 +295,10 @@ ClearanceResult CollisionWorld::clearance(const GripperBody& body) const {
     for (std::size_t i = 0; i < body.links.size() && !zero; ++i)
       if ((zero = detail::fcl_intersects(*target.fcl, body.links[i]))) touching(link(i));
     if (!zero && (zero = detail::fcl_intersects(*target.fcl, body.palm))) touching(palm);
-    if (!zero && target.closed) {
+    if (!zero && target.closed()) {
       for (std::size_t i = 0; i < body.fingertips.size() && !zero; ++i)
-        if (!joined[i] && (zero = target.rays->contains(body.fingertips[i].center))) touching(tip(i));
-      if (!zero && (zero = target.rays->contains(body.palm.X_OB.translation()))) touching(palm);
+        if (!joined[i] && (zero = contains(target, body.fingertips[i].center))) touching(tip(i));
+      if (!zero && (zero = contains(target, body.palm.X_OB.translation()))) touching(palm);
     }
     if (zero) continue;
     for (std::size_t i = 0; i < body.fingertips.size(); ++i)

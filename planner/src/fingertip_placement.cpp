@@ -288,16 +288,17 @@ struct ReachBox {
 // With `reach`, the march starts where the path enters it (it cannot touch
 // before: far probes are the costliest queries), the parameter still
 // counted from the start.
-Closing close_from_outside(const OffsetSurface& offset, const Eigen::Vector3d& towards, const Eigen::Vector3d& dir,
-                           double travel, const ReachBox* reach = nullptr) {
+Closing close_from_outside(const geometry::GraspObject& object, const OffsetSurface& offset,
+                           const Eigen::Vector3d& towards, const Eigen::Vector3d& dir, double travel,
+                           const ReachBox* reach = nullptr) {
   const Eigen::Vector3d start = towards + travel * dir;
   // Up to R_f past the target: a target on the surface itself (P1 when a
   // first fingertip is pushed out) must still be seen, rounding or not.
   const std::optional<geometry::RayHit> hit =
       offset.scene().first_hit(geometry::Ray{start, -dir, 0.0, travel + offset.radius()});
   // No surface between start and target: both outside (the path misses the
-  // object) or both inside (the object is wider than the reach).
-  if (!hit) return {{}, offset.scene().contains(start) ? failure::opening_too_large : failure::closing_ray_missed};
+  // object) or both inside the solid (the object is wider than the reach).
+  if (!hit) return {{}, object.contains(start) ? failure::opening_too_large : failure::closing_ray_missed};
   if (hit->normal.dot(-dir) > 0.0) return {{}, failure::opening_too_large};  // the start is inside
   double skipped = 0.0;
   if (reach) {
@@ -374,7 +375,7 @@ class Placer {
     const Eigen::Vector3d Xg = Yg.cross(Z).normalized();
     // Step 5: the thumb closes along X_G towards mid(P1', P2').
     const Eigen::Vector3d mid = 0.5 * (p1c + p2c);
-    const Closing thumb = close_from_outside(offset_, mid, Xg, gripper_.max_opening, &reach_);
+    const Closing thumb = close_from_outside(setup_.object(), offset_, mid, Xg, gripper_.max_opening, &reach_);
     if (!thumb.failure.empty()) return fail(thumb.failure);
     const double opening = gripper_.max_opening - thumb.touch.parameter;
     if (opening < gripper_.min_opening) return fail(failure::opening_too_small);
@@ -392,7 +393,7 @@ class Placer {
     const auto& [p1c, c1] = *first;
     if (const EarlyVerdict v = early(0, p1c, Z); v != EarlyVerdict::None) return stopped(v);
     const Eigen::Vector3d Xg = -X;
-    const Closing jaw = close_from_outside(offset_, p1c, Xg, gripper_.max_opening, &reach_);
+    const Closing jaw = close_from_outside(setup_.object(), offset_, p1c, Xg, gripper_.max_opening, &reach_);
     if (!jaw.failure.empty()) return fail(jaw.failure);
     const double opening = gripper_.max_opening - jaw.touch.parameter;
     if (opening < gripper_.min_opening) return fail(failure::opening_too_small);
@@ -406,7 +407,7 @@ class Placer {
     for (int i = 0; i < 3; ++i) {
       const double angle = 2.0 * std::numbers::pi * i / 3.0;
       const Eigen::Vector3d dir = std::cos(angle) * X + std::sin(angle) * Y;
-      const Closing finger = close_from_outside(offset_, frame.origin, dir, reach, &reach_);
+      const Closing finger = close_from_outside(setup_.object(), offset_, frame.origin, dir, reach, &reach_);
       if (!finger.failure.empty()) return fail(finger.failure);
       tips.emplace_back(finger.touch.center, finger.touch.closest);
       if (const EarlyVerdict v = early(static_cast<std::size_t>(i), finger.touch.center, Z); v != EarlyVerdict::None)
@@ -454,7 +455,7 @@ class Placer {
     const geometry::ClosestPoint closest =
         *scene_.closest_point_within(center, std::numeric_limits<double>::infinity(), hit.triangle);
     if (closest.distance >= Rf - offset_.tolerance()) return std::pair{center, closest};
-    const Closing pushed = close_from_outside(offset_, hit.point, hit.normal, 2.0 * Rf);
+    const Closing pushed = close_from_outside(setup_.object(), offset_, hit.point, hit.normal, 2.0 * Rf);
     if (!pushed.failure.empty()) return std::nullopt;
     return std::pair{pushed.touch.center, pushed.touch.closest};
   }

@@ -472,6 +472,12 @@ PlanResult Planner::plan(const PlanOptions& options) const {
     stats.refine_seconds = seconds_since(refine_start);
   }
   stats.planning_seconds = seconds_since(start);
+
+  const auto verify_start = Clock::now();
+  for (PlannedGrasp& planned : result.grasps)
+    for (const wrench::Contact& c : planned.grasp.contacts)
+      planned.surface_deviation = std::max(planned.surface_deviation, object.reference_distance(c.position));
+  stats.verification_seconds = seconds_since(verify_start);
   return result;
 }
 

@@ -63,13 +63,25 @@ void bind_geometry(py::module_& m) {
                         {{to_string(MassMethod::Mirtich), MassMethod::Mirtich},
                          {to_string(MassMethod::SignedTetrahedra), MassMethod::SignedTetrahedra}});
 
-  OptionsClass<ImportOptions>(m, "ImportOptions", "How a mesh file is read (assimp): scale and vertex joining.")
+  bind_enum<MeshReader>(m, "MeshReader", "Which reader parses a mesh file (import.hpp).",
+                        {{"automatic", MeshReader::Automatic}, {"assimp", MeshReader::Assimp}});
+  bind_enum<SolidSource>(m, "SolidSource", "Where the closed solid came from (repair.hpp).",
+                         {{to_string(SolidSource::ContactSurface), SolidSource::ContactSurface},
+                          {to_string(SolidSource::HoleFilled), SolidSource::HoleFilled},
+                          {to_string(SolidSource::AlphaWrap), SolidSource::AlphaWrap},
+                          {to_string(SolidSource::None), SolidSource::None}});
+
+  OptionsClass<ImportOptions>(m, "ImportOptions", "How a mesh file is read: scale, vertex joining, reader.")
       .field("scale", &ImportOptions::scale, "Multiplies every coordinate (finite, > 0).")
       .field("join_identical_vertices", &ImportOptions::join_identical_vertices,
-             "assimp's JoinIdenticalVertices (off in GraspObjectOptions: repair welds exactly).")
+             "One vertex per distinct position (off in GraspObjectOptions: repair welds exactly).")
+      .field("reader", &ImportOptions::reader,
+             "MeshReader ('automatic': the library's double-precision readers for OFF/OBJ/PLY/STL; 'assimp').")
       .done();
   OptionsClass<RepairOptions>(m, "RepairOptions", "Mesh repair before mass properties (repair.hpp).")
-      .field("fill_holes", &RepairOptions::fill_holes, "Fill small holes.")
+      .field("fill_holes", &RepairOptions::fill_holes, "Close an open contact surface into the solid by filling small holes.")
+      .field("fill_holes_in_contact_surface", &RepairOptions::fill_holes_in_contact_surface,
+             "Put the hole patches into the contact surface too.")
       .field("max_hole_fraction", &RepairOptions::max_hole_fraction,
              "Largest hole filled, as a fraction of the bounding-box diagonal.")
       .field("check_self_intersections", &RepairOptions::check_self_intersections,
@@ -112,6 +124,21 @@ void bind_geometry(py::module_& m) {
       .field("features", &GraspObjectOptions::features, "FeatureOptions.")
       .done();
 
+  bind_enum<CoordinatePrecision>(m, "CoordinatePrecision", "What a file's coordinates went through (import.hpp).",
+                                 {{to_string(CoordinatePrecision::Double), CoordinatePrecision::Double},
+                                  {to_string(CoordinatePrecision::FileSingle), CoordinatePrecision::FileSingle},
+                                  {to_string(CoordinatePrecision::ReaderSingle), CoordinatePrecision::ReaderSingle}});
+  RecordClass<ImportReport>(m, "ImportReport", "What was read and how (import.hpp).")
+      .field("format", &ImportReport::format, "The file's extension, lower case.")
+      .field("reader", &ImportReport::reader, "'inertigrasp-off', '-obj', '-ply', '-stl', 'assimp' or 'in-memory'.")
+      .field("precision", &ImportReport::precision, "CoordinatePrecision of the coordinates.")
+      .field("source_meshes", &ImportReport::source_meshes, "Meshes of the scene that contributed triangles.")
+      .field("mesh_instances", &ImportReport::mesh_instances, "Node references to those meshes.")
+      .field("dropped_primitives", &ImportReport::dropped_primitives, "Points and lines ignored.")
+      .field("polygons_fanned", &ImportReport::polygons_fanned, "Polygons without an ear, triangulated as fans.")
+      .field("warnings", &ImportReport::warnings, "What the reader noticed that does not change the geometry.")
+      .done();
+
   RecordClass<RepairReport>(m, "RepairReport", "What repair found and did (repair.hpp); str() gives the text report.")
       .field("input_vertices", &RepairReport::input_vertices, "Vertices of the input as given.")
       .field("input_triangles", &RepairReport::input_triangles, "Triangles of the input as given.")
@@ -142,16 +169,24 @@ void bind_geometry(py::module_& m) {
       .field("self_intersections_between_components", &RepairReport::self_intersections_between_components, "Of those, pairs from two different shells.")
       .field("self_intersecting_area_fraction", &RepairReport::self_intersecting_area_fraction, "Area of the faces involved / surface area.")
       .field("self_intersections_spoil_volume", &RepairReport::self_intersections_spoil_volume, "The self-intersections make the volume unreliable.")
-      .field("closed", &RepairReport::closed, "The repaired mesh (before any wrap) has no boundary edges.")
-      .field("outward", &RepairReport::outward, "Closed and its signed volume is > 0.")
-      .field("wrapped", &RepairReport::wrapped, "The output is the alpha-wrap envelope.")
-      .field("wrap_is_thin_shell", &RepairReport::wrap_is_thin_shell, "The envelope enclosed sheets, not a solid (volume not valid).")
+      .field("hole_area_added", &RepairReport::hole_area_added, "Area of the hole patches.")
+      .field("largest_hole_diagonal", &RepairReport::largest_hole_diagonal, "Bounding-box diagonal of the largest filled hole.")
+      .field("closed", &RepairReport::closed, "The contact surface has no boundary edges.")
+      .field("outward", &RepairReport::outward, "The contact surface is closed and its signed volume is > 0.")
+      .field("solid_source", &RepairReport::solid_source, "SolidSource: where the closed solid came from.")
+      .field("solid_triangles", &RepairReport::solid_triangles, "Triangles of the solid.")
+      .field("mass_approximate", &RepairReport::mass_approximate, "The solid is an envelope, not the object's own surface.")
+      .field("volume_uncertainty", &RepairReport::volume_uncertainty, "Bound on the envelope's volume excess (absolute).")
+      .field("components_reoriented", &RepairReport::components_reoriented,
+             "Contact-surface components turned to face out of the solid.")
+      .field("wrapped", &RepairReport::wrapped, "The solid is the alpha-wrap envelope.")
+      .field("wrap_is_thin_shell", &RepairReport::wrap_is_thin_shell, "The envelope encloses sheets (a sheet object's solid).")
       .field("wrap_alpha", &RepairReport::wrap_alpha, "Absolute alpha used (0 when not wrapped).")
       .field("wrap_offset", &RepairReport::wrap_offset, "Absolute offset used (0 when not wrapped).")
-      .field("volume_valid", &RepairReport::volume_valid, "The output bounds a volume.")
-      .field("signed_volume_after", &RepairReport::signed_volume_after, "Signed volume of the output mesh.")
-      .field("output_vertices", &RepairReport::output_vertices, "Vertices of the output.")
-      .field("output_triangles", &RepairReport::output_triangles, "Triangles of the output.")
+      .field("volume_valid", &RepairReport::volume_valid, "A closed solid exists (mass properties).")
+      .field("signed_volume_after", &RepairReport::signed_volume_after, "Signed volume of the solid.")
+      .field("output_vertices", &RepairReport::output_vertices, "Vertices of the contact surface.")
+      .field("output_triangles", &RepairReport::output_triangles, "Triangles of the contact surface.")
       .field("notes", &RepairReport::notes, "One line per defect found or action taken.")
       .done()
       .def("__str__", [](const RepairReport& r) { return to_text(r); });
@@ -238,7 +273,8 @@ void bind_geometry(py::module_& m) {
         return import_mesh(path, options);
       },
       py::arg("path"), py::arg("scale") = 1.0, py::arg("join_identical_vertices") = true,
-      "Reads a mesh file through assimp (OBJ, STL, PLY, OFF, glTF, ...), unrepaired. InputError naming the file.");
+      "Reads a mesh file (OFF, OBJ, PLY, STL in double precision; glTF, 3DS, DAE, ... through assimp), unrepaired. "
+      "InputError naming the file.");
   m.def(
       "repair_mesh",
       [](const py::object& vertices, const py::object& triangles, const py::object& options, const py::kwargs& kw) {
@@ -248,10 +284,13 @@ void bind_geometry(py::module_& m) {
           py::gil_scoped_release release;
           return repair_mesh(mesh, o);
         }();
-        return py::make_tuple(std::move(repaired.mesh), std::move(repaired.report));
+        TriangleMesh solid = repaired.solid_mesh();
+        return py::make_tuple(std::move(repaired.mesh), std::move(repaired.report), std::move(solid));
       },
       py::arg("vertices"), py::arg("triangles"), py::arg("options") = py::none(),
-      "Repairs a mesh (repair.hpp): returns (TriangleMesh, RepairReport). Keyword arguments set RepairOptions fields.");
+      "Repairs a mesh (repair.hpp): returns (contact surface, RepairReport, solid) as (TriangleMesh, RepairReport, "
+      "TriangleMesh); the solid is the contact surface when that is closed. Keyword arguments set RepairOptions "
+      "fields.");
   m.def(
       "mass_properties",
       [](const py::object& vertices, const py::object& triangles, const py::object& options, const py::kwargs& kw) {
@@ -266,8 +305,9 @@ void bind_geometry(py::module_& m) {
 
   py::class_<GraspObject, std::shared_ptr<GraspObject>>(
       m, "GraspObject",
-      "An object ready for planning, immutable: the repaired (or wrapped) surface, its mass properties, "
-      "ray scene and features. Build it with GraspObject.load(file) or GraspObject.from_mesh(...).")
+      "An object ready for planning, immutable: the contact surface (the object's own triangles) with its ray "
+      "scene and features, and the closed solid with its mass properties. Build it with GraspObject.load(file) "
+      "or GraspObject.from_mesh(...).")
       .def_static(
           "load",
           [](const std::string& file, const py::object& options, const py::kwargs& kw) {
@@ -300,21 +340,36 @@ void bind_geometry(py::module_& m) {
           "The same from N x 3 vertices and M x 3 triangles (copied); `name` stands in for the file name.")
       .def_property_readonly("name", &GraspObject::name, "The file (or given name).")
       .def_property_readonly("mesh", &GraspObject::mesh, py::return_value_policy::reference_internal,
-                             "The repaired surface (TriangleMesh; keeps this object alive).")
+                             "The contact surface (TriangleMesh; keeps this object alive).")
+      .def_property_readonly("solid", &GraspObject::solid, py::return_value_policy::reference_internal,
+                             "The closed solid (the contact surface when that is closed).")
+      .def_property_readonly("mass_is_approximate", &GraspObject::mass_is_approximate,
+                             "The solid is an envelope: repair_report.volume_uncertainty bounds the volume error.")
+      .def(
+          "contains",
+          [](const GraspObject& o, const py::object& points) {
+            const std::vector<Eigen::Vector3d> p = points_from_array(points, "points");
+            std::vector<bool> inside(p.size());
+            for (std::size_t i = 0; i < p.size(); ++i) inside[i] = o.contains(p[i]);
+            return inside;
+          },
+          py::arg("points"), "Inside tests of N x 3 points against the solid (a list of bools).")
       .def_property_readonly(
           "vertices",
           [](const py::object& self) { return vertices_view(self.cast<const GraspObject&>().mesh(), self); },
-          "Repaired vertices, N x 3 float64 read-only view (base: this object).")
+          "Contact-surface vertices, N x 3 float64 read-only view (base: this object).")
       .def_property_readonly(
           "triangles",
           [](const py::object& self) { return triangles_view(self.cast<const GraspObject&>().mesh(), self); },
-          "Repaired triangles, M x 3 uint32 read-only view (base: this object).")
+          "Contact-surface triangles, M x 3 uint32 read-only view (base: this object).")
       .def_property_readonly("repair_report", &GraspObject::repair_report, py::return_value_policy::reference_internal,
                              "RepairReport of the preprocessing.")
+      .def_property_readonly("import_report", &GraspObject::import_report,
+                             py::return_value_policy::reference_internal, "ImportReport: reader and precision.")
       .def_property_readonly("has_mass_properties", &GraspObject::has_mass_properties,
                              "False only when the options accepted an open mesh.")
       .def_property_readonly("mass", &GraspObject::mass, py::return_value_policy::reference_internal,
-                             "MassProperties (InputError when the surface bounds no volume).")
+                             "MassProperties of the solid (InputError when there is none).")
       .def_property_readonly(
           "X_OP", [](const GraspObject& o) { return principal_pose(o.mass()); },
           "4 x 4 pose of the principal frame (CM, principal axes) in the object frame.")

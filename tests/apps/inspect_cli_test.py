@@ -63,7 +63,10 @@ with tempfile.TemporaryDirectory() as tmp:
                     "principal_moments", "principal_axes"):
             check(key in j, f"JSON lacks key {key}")
         check(j["triangles"] == 12, f"triangles {j['triangles']}")
-        check(j["closed"] is True, "box not closed")
+        check(j["closed"] is True and j["contact_surface_closed"] is True, "box not closed")
+        check(j["solid"] == "contact-surface" and j["mass_approximate"] is False, f"solid {j.get('solid')}")
+        check(j["import"]["reader"] == "inertigrasp-off" and j["import"]["precision"] == "double",
+              f"import {j.get('import')}")
         check(math.isclose(j["volume"], 6.0, rel_tol=1e-12), f"volume {j['volume']}")
         check(math.isclose(j["mass"], 12.0, rel_tol=1e-12), f"mass {j['mass']}")
         check(all(math.isclose(a, b, rel_tol=1e-12) for a, b in zip(j["center_of_mass"], [0.5, 1.0, 1.5])),
@@ -73,6 +76,27 @@ with tempfile.TemporaryDirectory() as tmp:
               f"principal moments {j['principal_moments']}")
         check(math.isclose(j["inertia"][0][0], 13.0, rel_tol=1e-12), f"Ixx {j['inertia'][0][0]}")
         check(abs(j["inertia"][0][1]) < 1e-12, f"Ixy {j['inertia'][0][1]}")
+
+    # The same box without its top (two triangles): the contact surface stays
+    # open, the solid is the box with the hole filled (the hole is 0.73 of
+    # the diagonal: filled only with a larger --max-hole-fraction), else an
+    # approximate envelope.
+    open_top = write(tmp, "open_top.off", BOX_OFF.replace("8 12 0", "8 10 0").replace("3 4 5 6\n3 5 7 6\n", ""))
+    filled = run("inspect", open_top, "--json", "--max-hole-fraction", "0.8")
+    check(filled.returncode == 0, f"inspect open_top exited {filled.returncode}: {filled.stderr}")
+    if filled.returncode == 0:
+        j = json.loads(filled.stdout)
+        check(j["solid"] == "hole-filled" and j["closed"] is True and j["contact_surface_closed"] is False,
+              f"open top: solid {j['solid']}, closed {j['closed']}, contact surface closed {j['contact_surface_closed']}")
+        check(j["triangles"] == 10 and j["repair"]["solid_triangles"] == 12, f"open top triangles {j['triangles']}")
+        check(math.isclose(j["volume"], 6.0, rel_tol=1e-12), f"open top volume {j['volume']}")
+    wrapped = run("inspect", open_top, "--json")
+    if wrapped.returncode == 0:
+        j = json.loads(wrapped.stdout)
+        check(j["solid"] == "alpha-wrap" and j["mass_approximate"] is True, f"open top by default: {j['solid']}")
+        check(j["repair"]["volume_uncertainty"] > 0, "an envelope without an uncertainty")
+    else:
+        failures.append(f"inspect open_top (default) exited {wrapped.returncode}: {wrapped.stderr}")
 
     scaled = run("inspect", box, "--json", "--scale", "0.5")
     if scaled.returncode == 0:

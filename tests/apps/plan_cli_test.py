@@ -128,7 +128,12 @@ with tempfile.TemporaryDirectory() as tmp:
         scores = [g["score"] for g in grasps]
         check(scores == sorted(scores, reverse=True), f"grasps not sorted best first: {scores}")
         refined = 0
+        check(obj["solid"] == "contact-surface" and obj["mass_approximate"] is False, f"solid {obj.get('solid')}")
+        check(obj["import"]["reader"] == "inertigrasp-off" and obj["import"]["precision"] == "double",
+              f"import {obj.get('import')}")
+        check("contacts on the object's triangles: worst distance" in r.stdout, f"no deviation line: {r.stdout}")
         for i, g in enumerate(grasps):
+            check(0 <= g["surface_deviation"] < 1e-12, f"grasp {i} surface_deviation {g.get('surface_deviation')}")
             check(is_matrix4(g["X_OG"]) and g["X_OG"][3] == [0, 0, 0, 1], f"grasp {i} X_OG {g['X_OG']}")
             check(len(g["contacts"]) == 3, f"grasp {i}: {len(g['contacts'])} contacts")
             for c in g["contacts"]:

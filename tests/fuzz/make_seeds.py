@@ -22,7 +22,7 @@ TETRA_T = [(0, 2, 1), (0, 1, 3), (0, 3, 2), (1, 2, 3)]
 OCTA_V = [(1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, -1, 0), (0, 0, 1), (0, 0, -1)]
 OCTA_T = [(0, 2, 4), (2, 1, 4), (1, 3, 4), (3, 0, 4), (2, 0, 5), (1, 2, 5), (3, 1, 5), (0, 3, 5)]
 
-# flags byte of mesh_pipeline_fuzz: bits 0-1 format, 2 join, 3 fill holes,
+# flags byte of mesh_pipeline_fuzz: bits 0-1 format, 2 assimp (joining), 3 fill holes,
 # 4-5 wrap policy, 6 self-intersections, 7 allow inverted.
 OFF, OBJ, STL, PLY = 0, 1, 2, 3
 JOIN, FILL, SELF = 4, 8, 64

@@ -1,11 +1,11 @@
 // Fuzz target: mesh bytes -> import -> repair -> mass properties (issue 8).
 //
 // Input: one flags byte, then the file's bytes.
-//   flags bits 0-1: the extension the bytes are written under (assimp picks
-//                   its reader from it, and from the content): off, obj,
-//                   stl, ply;
-//   bit 2: ImportOptions::join_identical_vertices;
-//   bit 3: RepairOptions::fill_holes;
+//   flags bits 0-1: the extension the bytes are written under (the reader
+//                   is picked from it): off, obj, stl, ply;
+//   bit 2: the reader: assimp (with its JoinIdenticalVertices) when set, the
+//          library's own (the file's indexing kept) when clear;
+//   bit 3: RepairOptions::fill_holes (closing the solid);
 //   bits 4-5: wrap policy: WhenNotClosed, Never (require_closed), Never
 //             (accept open meshes), Always;
 //   bit 6: check self-intersections;
@@ -17,10 +17,10 @@
 // nothing else is ever thrown (a CGAL precondition, std::bad_alloc or a
 // crash inside assimp are all failures). Invariants on success:
 //  - an imported mesh is non-empty, finite, with valid indices;
-//  - a repair that says volume_valid gives a valid mesh with positive
-//    signed volume whose mass properties (both methods; an InputError is
-//    allowed) are finite, agree on the volume (1e-9 relative), with
-//    ascending principal moments;
+//  - a repair gives a valid contact surface; one that says volume_valid
+//    gives a valid solid with positive signed volume whose mass properties
+//    (both methods; an InputError is allowed) are finite, agree on the
+//    volume (1e-9 relative), with ascending principal moments;
 //  - mass properties of the raw import either throw InputError or are finite
 //    with a positive volume.
 #include "fuzz_check.hpp"
@@ -96,6 +96,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::uint8_t flags = data[0];
   geometry::ImportOptions import_options;
   import_options.join_identical_vertices = flags & 4;
+  import_options.reader = (flags & 4) ? geometry::MeshReader::Assimp : geometry::MeshReader::Automatic;
   geometry::RepairOptions repair_options;
   repair_options.fill_holes = flags & 8;
   switch ((flags >> 4) & 3) {
@@ -141,9 +142,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const geometry::RepairReport& report = repaired->report;
   FUZZ_CHECK(report.output_triangles == repaired->mesh.num_triangles(),
              "report says " << report.output_triangles << " triangles, mesh has " << repaired->mesh.num_triangles());
+  check_mesh_is_valid(repaired->mesh, "repair (contact surface)");
   if (!report.volume_valid) return 0;
-  check_mesh_is_valid(repaired->mesh, "repair");
+  const geometry::TriangleMesh& solid = repaired->solid_mesh();
+  check_mesh_is_valid(solid, "repair (solid)");
   FUZZ_CHECK(report.signed_volume_after > 0.0, "volume_valid with signed volume " << report.signed_volume_after);
+  FUZZ_CHECK(geometry::signed_volume(solid) > 0.0, "volume_valid with a solid of signed volume "
+                                                       << geometry::signed_volume(solid));
 
   // mass_properties() may still refuse a valid solid with an InputError
   // (volume below 1e-12 bbox_diagonal^3, coordinates near the double range):
@@ -152,9 +157,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   reference.allow_inverted = false;
   std::optional<geometry::MassProperties> mirtich, tetrahedra;
   try {
-    mirtich = geometry::mass_properties(repaired->mesh, reference);
+    mirtich = geometry::mass_properties(solid, reference);
     reference.method = geometry::MassMethod::SignedTetrahedra;
-    tetrahedra = geometry::mass_properties(repaired->mesh, reference);
+    tetrahedra = geometry::mass_properties(solid, reference);
   } catch (const InputError&) {
     return 0;
   }

@@ -4,6 +4,7 @@ inertigrasp_add_test(NAME ray_scene_test SOURCES ray_scene_test.cpp LIBS inertig
 inertigrasp_add_test(NAME mass_properties_test SOURCES mass_properties_test.cpp LIBS inertigrasp::geometry)
 inertigrasp_add_test(NAME principal_frame_test SOURCES principal_frame_test.cpp LIBS inertigrasp::geometry)
 inertigrasp_add_test(NAME import_test SOURCES import_test.cpp LIBS inertigrasp::geometry)
+inertigrasp_add_test(NAME import_precision_test SOURCES import_precision_test.cpp LIBS inertigrasp::geometry)
 inertigrasp_add_test(NAME repair_test SOURCES repair_test.cpp LIBS inertigrasp::geometry)
 inertigrasp_add_test(NAME grasp_object_test SOURCES grasp_object_test.cpp LIBS inertigrasp::geometry)
 inertigrasp_add_test(NAME features_test SOURCES features_test.cpp LIBS inertigrasp::geometry)

@@ -67,6 +67,54 @@ TEST(GraspObject, OpenMeshRefusedOrFlaggedAsTheCallerChooses) {
   EXPECT_THROW((void)flagged->mass(), InputError);
 }
 
+// Two surfaces (docs/geometry.md): a prism with one small side quad
+// missing plans on its own triangles and weighs as the closed prism.
+TEST(GraspObject, SmallHoleClosesTheSolidButNotTheContactSurface) {
+  const TriangleMesh closed = test::prism_mesh(32, 1.0, 1.0, 8);
+  TriangleMesh holed = closed;
+  holed.triangles.erase(holed.triangles.begin() + 2 * (4 * 32), holed.triangles.begin() + 2 * (4 * 32) + 2);
+  const auto whole = GraspObject::from_mesh(closed, {}, "prism");
+  const auto object = GraspObject::from_mesh(holed, {}, "holed prism");
+  EXPECT_EQ(object->repair_report().solid_source, SolidSource::HoleFilled);
+  EXPECT_FALSE(object->solid_is_contact_surface());
+  EXPECT_FALSE(object->mass_is_approximate());
+  EXPECT_EQ(object->mesh().num_triangles(), closed.num_triangles() - 2);
+  EXPECT_EQ(object->solid().num_triangles(), closed.num_triangles());
+  EXPECT_EQ(object->import_report().reader, "in-memory");
+  // The hole's planar quad is refilled exactly: the same mass properties.
+  EXPECT_NEAR(object->mass().volume, whole->mass().volume, 1e-12 * whole->mass().volume);
+  EXPECT_LT((object->mass().inertia - whole->mass().inertia).norm(), 1e-12 * whole->mass().inertia.norm());
+  // Inside tests use the solid, so the hole does not open it ...
+  EXPECT_TRUE(object->contains({0.0, 0.0, 0.06}));
+  EXPECT_TRUE(object->contains({0.97, 0.05, 0.06}));  // just inside the hole
+  EXPECT_FALSE(object->contains({1.5, 0.0, 0.0}));
+  // ... while a ray out through the hole meets nothing of the object's own.
+  const Eigen::Vector3d through_hole(std::cos(0.1), std::sin(0.1), 0.0);
+  EXPECT_FALSE(object->rays().first_hit({{0.0, 0.0, 0.06}, through_hole}).has_value());
+  EXPECT_TRUE(object->solid_rays().first_hit({{0.0, 0.0, 0.06}, through_hole}).has_value());
+  EXPECT_TRUE(whole->solid_is_contact_surface());
+  EXPECT_EQ(&whole->solid(), &whole->mesh());
+}
+
+// Overlapping shells: the solid is an envelope and says so.
+TEST(GraspObject, OverlappingShellsGetAnApproximateSolid) {
+  TriangleMesh two = test::box_mesh({0, 0, 0}, {2, 1, 1});
+  const TriangleMesh other = test::box_mesh({1, 0.25, 0.25}, {3, 0.75, 0.75});
+  const auto base = static_cast<Index>(two.vertices.size());
+  two.vertices.insert(two.vertices.end(), other.vertices.begin(), other.vertices.end());
+  for (Triangle t : other.triangles) two.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  const auto object = GraspObject::from_mesh(two, {}, "two boxes");
+  EXPECT_EQ(object->repair_report().solid_source, SolidSource::AlphaWrap);
+  EXPECT_TRUE(object->mass_is_approximate());
+  EXPECT_EQ(object->mesh().num_triangles(), 24u);  // both boxes' own triangles
+  // The union is 2 + 2 x 0.25 - 0.25 (the overlap) = 2.25; the envelope
+  // exceeds it by at most its uncertainty.
+  const double uncertainty = object->repair_report().volume_uncertainty;
+  EXPECT_GT(uncertainty, 0.0);
+  EXPECT_GT(object->mass().volume, 2.25 - 0.01);
+  EXPECT_LT(object->mass().volume, 2.25 + 1.5 * uncertainty);
+}
+
 TEST(GraspObject, MissingFileNamesTheFile) {
   try {
     (void)GraspObject::load("/nonexistent/thing.obj");
@@ -105,7 +153,7 @@ TEST(GraspObject, SharedCorpusMassMethodsAgree) {
     MassOptions tetrahedra;
     tetrahedra.method = MassMethod::SignedTetrahedra;
     const MassProperties a = object->mass();
-    const MassProperties b = mass_properties(object->mesh(), tetrahedra);
+    const MassProperties b = mass_properties(object->solid(), tetrahedra);
     const double size = object->bounds().diagonal();
     EXPECT_NEAR(a.volume, b.volume, 1e-9 * a.volume);
     EXPECT_LT((a.center_of_mass - b.center_of_mass).norm(), 1e-9 * size);

@@ -289,16 +289,19 @@ TEST_F(ImportTest, MissingEmptyAndGarbageFilesAreRefused) {
   std::mt19937 rng(7);
   std::string garbage(4096, '\0');
   for (char& c : garbage) c = static_cast<char>(rng());
-  expect_input_error_naming(write("garbage.bin", garbage), "assimp");
-  expect_input_error_naming(write("garbage.ply", "ply\n" + garbage), "assimp");
+  expect_input_error_naming(write("garbage.bin", garbage), "assimp");  // no reader of ours: assimp says why
+  expect_input_error_naming(write("garbage.ply", "ply\n" + garbage), "PLY header");
+  expect_input_error_naming(write("garbage.stl", garbage), "truncated or corrupt");
+  expect_input_error_naming(write("garbage.off", garbage), "OFF keyword");
+  expect_input_error_naming(write("garbage.obj", "v 1 2 3\n" + garbage), "line ");
 }
 
 TEST_F(ImportTest, TruncatedBinaryStlIsRefused) {
   std::string stl = tet_binary_stl(/*declared_facets=*/40);  // claims 40 facets, holds 4
-  expect_input_error_naming(write("truncated.stl", stl), "assimp");
+  expect_input_error_naming(write("truncated.stl", stl), "declares 40 facets");
   std::string cut = tet_binary_stl();
   cut.resize(cut.size() - 30);  // last facet cut short
-  expect_input_error_naming(write("cut.stl", cut), "assimp");
+  expect_input_error_naming(write("cut.stl", cut), "truncated or corrupt");
 }
 
 TEST_F(ImportTest, NonFiniteCoordinatesAreRefused) {
@@ -351,4 +354,30 @@ TEST(ImportShared, EveryOtherFileImports) {
     EXPECT_GT(in.mesh.num_triangles(), 0u) << path;
     EXPECT_TRUE(ig::all_finite(in.mesh)) << path;
   }
+}
+
+// The library's readers against assimp on every shared file both read: the
+// same triangles (count, bounding box, signed volume) to assimp's single
+// precision. Polygons may be split along other diagonals, which changes
+// neither the count nor the volume.
+TEST(ImportShared, OwnReadersAgreeWithAssimp) {
+  if (!inertigrasp::test::have_shared_meshes()) GTEST_SKIP() << "no shared meshes";
+  int compared = 0;
+  for (const fs::path& path : inertigrasp::test::all_shared_meshes()) {
+    if (path.extension() == ".iv") continue;
+    const ig::ImportedMesh own = ig::import_mesh_detailed(path, {});
+    if (own.reader == "assimp") continue;
+    ig::ImportOptions via_assimp;
+    via_assimp.reader = ig::MeshReader::Assimp;
+    const ig::ImportedMesh theirs = ig::import_mesh_detailed(path, via_assimp);
+    EXPECT_EQ(own.mesh.num_triangles(), theirs.mesh.num_triangles()) << path;
+    const ig::Box3 a = ig::bounding_box(own.mesh), b = ig::bounding_box(theirs.mesh);
+    const double size = a.diagonal();
+    EXPECT_LT((a.min - b.min).norm(), 1e-6 * size) << path;
+    EXPECT_LT((a.max - b.max).norm(), 1e-6 * size) << path;
+    const double va = ig::signed_volume(own.mesh), vb = ig::signed_volume(theirs.mesh);
+    EXPECT_NEAR(va, vb, 1e-5 * std::pow(size, 3)) << path;
+    ++compared;
+  }
+  EXPECT_GE(compared, 20);
 }

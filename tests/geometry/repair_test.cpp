@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numbers>
 #include <string>
 
@@ -143,43 +144,71 @@ TEST(Repair, OpenBoxIsRefusedAcceptedFlaggedFilledOrWrapped) {
   fill.max_hole_fraction = 0.01;  // hole diagonal sqrt(2) vs box sqrt(3): too big
   EXPECT_THROW((void)ig::repair_mesh(open, fill), inertigrasp::InputError);
   fill.max_hole_fraction = 0.9;
+  // The solid is the box with its hole filled; the contact surface keeps
+  // the file's ten triangles (a patch is not the object's surface).
   const ig::RepairedMesh filled = ig::repair_mesh(open, fill);
   EXPECT_EQ(filled.report.holes_filled, 1u);
   EXPECT_EQ(filled.report.hole_faces_added, 2u);
-  EXPECT_TRUE(filled.report.closed);
+  EXPECT_NEAR(filled.report.hole_area_added, 1.0, 1e-14);
+  EXPECT_NEAR(filled.report.largest_hole_diagonal, std::sqrt(2.0), 1e-14);
+  EXPECT_EQ(filled.report.solid_source, ig::SolidSource::HoleFilled);
+  EXPECT_FALSE(filled.report.closed);
+  EXPECT_FALSE(filled.report.mass_approximate);
   EXPECT_TRUE(filled.report.volume_valid);
+  EXPECT_EQ(filled.mesh.num_triangles(), 10u);
+  ASSERT_TRUE(filled.solid.has_value());
+  EXPECT_EQ(filled.solid->num_triangles(), 12u);
   EXPECT_NEAR(filled.report.signed_volume_after, 1.0, 1e-14);  // the planar square is refilled exactly
+  EXPECT_NEAR(ig::signed_volume(*filled.solid), 1.0, 1e-14);
+  // The contact surface faces out of the solid: its faces are the cube's own.
+  for (std::size_t f = 0; f < filled.mesh.num_triangles(); ++f) {
+    const Eigen::Vector3d centroid =
+        (filled.mesh.corner(f, 0) + filled.mesh.corner(f, 1) + filled.mesh.corner(f, 2)) / 3.0;
+    EXPECT_GT(ig::unit_normal(filled.mesh, f).dot(centroid - Eigen::Vector3d::Constant(0.5)), 0.0) << f;
+  }
+  // With the patches in the contact surface too, it is the solid.
+  fill.fill_holes_in_contact_surface = true;
+  const ig::RepairedMesh patched = ig::repair_mesh(open, fill);
+  EXPECT_EQ(patched.report.solid_source, ig::SolidSource::ContactSurface);
+  EXPECT_TRUE(patched.report.closed);
+  EXPECT_FALSE(patched.solid.has_value());
+  EXPECT_EQ(patched.mesh.num_triangles(), 12u);
 
   // Default policy (WhenNotClosed) with the default alpha (diagonal / 50):
-  // the wrap enters through the hole and wraps the five sheets from both
-  // sides, a thin shell whose volume is not the box's: refused.
-  try {
-    (void)ig::repair_mesh(open);
-    ADD_FAILURE() << "thin-shell wrap accepted";
-  } catch (const inertigrasp::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("thin shell"), std::string::npos) << e.what();
-  }
-  RepairOptions lenient;
-  lenient.require_closed = false;
-  const ig::RepairedMesh shell = ig::repair_mesh(open, lenient);
+  // the hole is too big to fill (82 % of the diagonal), the wrap enters
+  // through it and wraps the five sheets from both sides: a thin shell, kept
+  // as the solid of a sheet object with all of its volume uncertain. The
+  // contact surface is still the five sheets.
+  const ig::RepairedMesh shell = ig::repair_mesh(open);
   EXPECT_TRUE(shell.report.wrapped);
   EXPECT_TRUE(shell.report.wrap_is_thin_shell);
-  EXPECT_FALSE(shell.report.volume_valid);
+  EXPECT_TRUE(shell.report.volume_valid);
+  EXPECT_TRUE(shell.report.mass_approximate);
+  EXPECT_EQ(shell.report.solid_source, ig::SolidSource::AlphaWrap);
   EXPECT_LT(shell.report.signed_volume_after, 0.1);  // about area x 2 offset = 5 x 2 x 0.0029
+  EXPECT_DOUBLE_EQ(shell.report.volume_uncertainty, shell.report.signed_volume_after);
+  EXPECT_EQ(shell.mesh.num_triangles(), 10u);
+  EXPECT_NE(ig::to_text(shell.report).find("THIN SHELL"), std::string::npos);
 
   // An alpha wider than the hole keeps the wrap outside: a solid envelope
-  // about offset outside the cube (plus chord slack).
+  // about offset outside the cube (plus chord slack), its excess bounded by
+  // offset x area.
   RepairOptions wide;
   wide.wrap_alpha = 1.0;
+  wide.fill_holes = false;
   const ig::RepairedMesh wrapped = ig::repair_mesh(open, wide);
   EXPECT_TRUE(wrapped.report.wrapped);
   EXPECT_FALSE(wrapped.report.wrap_is_thin_shell);
   EXPECT_TRUE(wrapped.report.volume_valid);
-  EXPECT_FALSE(wrapped.report.closed);  // the repaired mesh was not; the envelope is
+  EXPECT_TRUE(wrapped.report.mass_approximate);
+  EXPECT_FALSE(wrapped.report.closed);  // the contact surface is not; the envelope is
+  EXPECT_EQ(wrapped.mesh.num_triangles(), 10u);
   const double d = wrapped.report.wrap_offset;
   EXPECT_NEAR(d, std::sqrt(3.0) / 600.0, 1e-15);
   EXPECT_GT(wrapped.report.signed_volume_after, 0.97);
   EXPECT_LT(wrapped.report.signed_volume_after, std::pow(1.0 + 2.0 * d, 3) * 1.01);
+  EXPECT_GT(wrapped.report.volume_uncertainty, 5.9 * d);  // offset x the envelope's area (about 6)
+  EXPECT_LT(wrapped.report.volume_uncertainty, 6.5 * d);
 }
 
 TEST(Repair, BackToBackFinIsRemovedBothFaces) {
@@ -232,9 +261,12 @@ TEST(Repair, PinchedHoleIsSplitIntoSimpleLoopsBeforeFilling) {
   EXPECT_EQ(r.report.holes, 2u);
   EXPECT_EQ(r.report.holes_filled, 2u);
   EXPECT_EQ(r.report.hole_faces_added, 4u);
-  EXPECT_TRUE(r.report.closed);
+  EXPECT_EQ(r.report.solid_source, ig::SolidSource::HoleFilled);
+  EXPECT_FALSE(r.report.closed);  // the contact surface keeps its holes
   EXPECT_EQ(r.report.self_intersections, 0u);
   EXPECT_NEAR(r.report.signed_volume_after, 4.0, 1e-13);
+  ASSERT_TRUE(r.solid.has_value());
+  EXPECT_NEAR(ig::signed_volume(*r.solid), 4.0, 1e-13);
 }
 
 TEST(Repair, NestedCubesBoundTheShellBetweenThem) {
@@ -388,11 +420,10 @@ TEST(RepairShared, WusonInwardWithBoundaryIsRefusedOrWrapped) {
 
 TEST(RepairShared, SphereWithHoleIsClosedByHoleFilling) {
   INERTIGRASP_SHARED_MESH_OR_SKIP(path, "sphereWithHole.stl");
-  EXPECT_THROW((void)repair_shared(path, never_wrap()), inertigrasp::InputError);
-  RepairOptions o = never_wrap();
-  o.fill_holes = true;
-  o.max_hole_fraction = 0.5;
-  const ig::RepairedMesh r = repair_shared(path, o);
+  RepairOptions unfilled = never_wrap();
+  unfilled.fill_holes = false;
+  EXPECT_THROW((void)repair_shared(path, unfilled), inertigrasp::InputError);
+  const ig::RepairedMesh r = repair_shared(path, never_wrap());  // the default: holes up to 0.2 of the size
   EXPECT_EQ(r.report.boundary_edges, 9u);
   EXPECT_EQ(r.report.non_manifold_vertices, 2u);
   // MANIFEST's one hole: a 9-edge rim that touches itself at the two pinched
@@ -401,7 +432,8 @@ TEST(RepairShared, SphereWithHoleIsClosedByHoleFilling) {
   EXPECT_EQ(r.report.holes_filled, 3u);
   EXPECT_EQ(r.report.hole_faces_added, 3u);
   EXPECT_EQ(r.report.self_intersections, 0u);
-  EXPECT_TRUE(r.report.closed);
+  EXPECT_EQ(r.report.solid_source, ig::SolidSource::HoleFilled);
+  EXPECT_FALSE(r.report.closed);  // the contact surface keeps the hole
   EXPECT_TRUE(r.report.volume_valid) << ig::to_text(r.report);
   // A coarse polyhedral sphere of diameter 3 (bbox 3 x 3 x 3): inscribed, so a
   // little less than 4/3 pi 1.5^3.
@@ -467,35 +499,48 @@ TEST(RepairShared, ManifestCountsOfDirtyMeshes) {
   }
 }
 
-TEST(RepairShared, EveryFileRepairsOrIsRefusedAndWrapsByDefault) {
+TEST(RepairShared, EveryFileGetsASolidByDefault) {
   if (!inertigrasp::test::have_shared_meshes()) GTEST_SKIP() << "no shared meshes";
-  std::vector<std::string> thin_shells;
+  std::map<std::string, std::string> sources;
   for (const std::filesystem::path& path : inertigrasp::test::all_shared_meshes()) {
     if (path.extension() == ".iv") continue;
     const ig::TriangleMesh mesh = ig::import_mesh(path);
-    // Without wrapping: a closed outward solid, or refused saying why.
+    const std::string name = path.filename().string();
+    // Without wrapping: a closed outward solid (the surface, or the surface
+    // with its small holes filled), or refused saying why.
     try {
       const ig::RepairedMesh strict = ig::repair_mesh(mesh, never_wrap());
-      EXPECT_TRUE(strict.report.closed && strict.report.outward && strict.report.volume_valid) << path;
-      EXPECT_GT(strict.report.signed_volume_after, 0.0) << path;
+      EXPECT_TRUE(strict.report.volume_valid) << name;
+      EXPECT_NE(strict.report.solid_source, ig::SolidSource::AlphaWrap) << name;
+      EXPECT_GT(ig::signed_volume(strict.solid_mesh()), 0.0) << name;
     } catch (const inertigrasp::InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("does not bound a volume"), std::string::npos) << path << ": " << e.what();
+      EXPECT_NE(std::string(e.what()).find("no closed solid could be made"), std::string::npos) << name << ": " << e.what();
     }
-    // Default policy: valid (repaired or wrapped), or refused because the
-    // wrap could only make a thin shell of an open surface.
-    try {
-      const ig::RepairedMesh r = ig::repair_mesh(mesh);
-      EXPECT_TRUE(r.report.volume_valid) << path;
-      EXPECT_GT(r.report.signed_volume_after, 0.0) << path;
-    } catch (const inertigrasp::InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("thin shell"), std::string::npos) << path << ": " << e.what();
-      thin_shells.push_back(path.filename().string());
-    }
+    // Default policy: every file gets a solid, and the contact surface is
+    // its own triangles (never more than the file had, after cleaning).
+    const ig::RepairedMesh r = ig::repair_mesh(mesh);
+    EXPECT_TRUE(r.report.volume_valid) << name;
+    EXPECT_GT(ig::signed_volume(r.solid_mesh()), 0.0) << name;
+    EXPECT_LE(r.mesh.num_triangles(), mesh.num_triangles()) << name;
+    EXPECT_EQ(r.report.mass_approximate, r.report.solid_source == ig::SolidSource::AlphaWrap) << name;
+    sources[name] = ig::to_string(r.report.solid_source);
   }
-  // The two meshes with large open holes (MANIFEST: a sphere with a hole, a
-  // scan with holes in its base) are exactly the ones refused.
-  const std::vector<std::string> expected{"sphereWithHole.stl", "stanford-bunny_scan.obj"};
-  EXPECT_EQ(thin_shells, expected);
+  // Which solid each kind of file gets (MANIFEST.tsv says why): clean closed
+  // files their own surface; a sphere with one hole and a scan with holes in
+  // its base their hole-filled surface; broken or overlapping pieces an
+  // envelope.
+  const std::map<std::string, std::string> hole_filled_or_wrapped = {
+      {"boeing.off", "contact-surface"},        {"dragon_vrip_res4.ply", "alpha-wrap"},
+      {"gl117_fighter_gl-29.3ds", "alpha-wrap"}, {"mannequin_sh3d.obj", "alpha-wrap"},
+      {"sofa2_sh3d.obj", "alpha-wrap"},          {"sofa_sh3d.obj", "alpha-wrap"},
+      {"sphereWithHole.stl", "hole-filled"},     {"spider_binary.stl", "alpha-wrap"},
+      {"stanford-bunny_scan.obj", "hole-filled"}, {"teapot_newell.obj", "alpha-wrap"},
+      {"wuson.off", "alpha-wrap"},               {"ycb_025_mug_vhacd.stl", "alpha-wrap"},
+  };
+  for (const auto& [name, source] : sources) {
+    const auto expected = hole_filled_or_wrapped.find(name);
+    EXPECT_EQ(source, expected == hole_filled_or_wrapped.end() ? "contact-surface" : expected->second) << name;
+  }
 }
 
 TEST(RepairShared, ScanWithHolesIsClosedByHoleFilling) {
@@ -513,8 +558,10 @@ TEST(RepairShared, ScanWithHolesIsClosedByHoleFilling) {
 }
 
 TEST(RepairShared, RepairedAndWrappedMeshesAreFixedPoints) {
-  // Repairing an output again must find nothing: closed, consistently
-  // oriented, outward, no welds, same volume.
+  // Repairing a solid again must find nothing: closed, consistently
+  // oriented, outward, no welds, same volume; repairing a contact surface
+  // again gives it back (the vertices split at non-manifold spots are welded
+  // and split again).
   int checked = 0;
   for (const char* name : {"boeing.off", "horse_gatech.ply", "wuson.off", "ycb_005_tomato_soup_can_google16k.obj",
                            "dragon_vrip_res4.ply"}) {
@@ -523,7 +570,10 @@ TEST(RepairShared, RepairedAndWrappedMeshesAreFixedPoints) {
     const ig::RepairedMesh once = repair_shared(path);
     ASSERT_TRUE(once.report.volume_valid) << name;
     RepairOptions again = never_wrap();
-    const ig::RepairReport twice = ig::repair_mesh(once.mesh, again).report;
+    const ig::RepairReport twice = ig::repair_mesh(once.solid_mesh(), again).report;
+    const ig::RepairedMesh surface_again = ig::repair_mesh(once.mesh, RepairOptions{});
+    EXPECT_EQ(surface_again.mesh.num_triangles(), once.mesh.num_triangles()) << name;
+    EXPECT_EQ(surface_again.report.misoriented_edges, 0u) << name;
     EXPECT_EQ(twice.merged_vertices, 0u) << name;
     EXPECT_EQ(twice.boundary_edges, 0u) << name;
     EXPECT_EQ(twice.non_manifold_edges, 0u) << name;

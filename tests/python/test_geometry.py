@@ -123,7 +123,33 @@ def test_a_file_tripping_an_assimp_assert_is_refused_not_aborted(tmp_path):
     ply = tmp_path / "unknown_list_type.ply"
     ply.write_bytes(regression[1:])
     with pytest.raises(ig.InputError, match="assimp internal check failed"):
+        ig.GraspObject.load(str(ply), import_options={"reader": "assimp"})
+    # The library's own PLY reader refuses it by itself.
+    with pytest.raises(ig.InputError, match="unknown list types"):
         ig.GraspObject.load(str(ply))
+
+
+def test_open_mesh_has_a_contact_surface_and_a_solid():
+    # The box of conftest without two triangles of one face: planned on its
+    # ten triangles, weighed as the hole-filled box (docs/geometry.md).
+    vertices, triangles = box_arrays()
+    whole = ig.GraspObject.from_mesh(vertices, triangles)
+    holed = ig.GraspObject.from_mesh(vertices, triangles[2:], repair={"max_hole_fraction": 0.9})
+    assert holed.repair_report.solid_source == ig.SolidSource("hole-filled")
+    assert holed.mesh.num_triangles == 10 and holed.solid.num_triangles == 12
+    assert not holed.mass_is_approximate
+    assert holed.mass.volume == pytest.approx(whole.mass.volume, rel=1e-12)
+    assert holed.contains(np.array([BOX_CENTER, np.array(BOX_CENTER) + 10 * np.array(BOX_SIZE)])) == [True, False]
+    assert holed.import_report.reader == "in-memory"
+    wrapped = ig.GraspObject.from_mesh(vertices, triangles[2:])
+    assert wrapped.mass_is_approximate and wrapped.repair_report.volume_uncertainty > 0
+
+
+def test_file_reader_and_precision_are_reported(box_off):
+    report = ig.GraspObject.load(str(box_off)).import_report
+    assert report.reader == "inertigrasp-off" and report.precision == ig.CoordinatePrecision("double")
+    assert ig.GraspObject.load(str(box_off), import_options={"reader": "assimp"}).import_report.precision == \
+        ig.CoordinatePrecision("float32-reader")
 
 
 def test_principal_frame_of_a_diagonal_tensor():

@@ -8,7 +8,10 @@ Each file must end either with exit 0 and a valid plan JSON on stdout, or
 with exit 2 and exactly one stderr line `inertigrasp: <message>` that names
 the file. Generated files whose outcome is known (a closed cube written
 inverted, at 1e-9 or 1e12 scale, with duplicate or zero-area faces, ...)
-also have their mass properties checked against the closed form.
+also have their mass properties checked against the closed form. Every
+contact of every accepted plan is measured against the file's own triangles
+by surface_check.py (its own readers, brute-force distances): at most 1e-9
+of the object's size off.
 
     hostile_corpus_test.py TOOL --source shared|cgal|generated [--shard K/N] --workdir DIR
 
@@ -30,8 +33,11 @@ import sys
 import tarfile
 import time
 
+import numpy as np
+
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import hostile_files  # noqa: E402
+import surface_check  # noqa: E402
 
 SKIP = 77                 # CTest SKIP_RETURN_CODE
 # Sanitizer builds (scripts/test --sanitize address sets both): the tool runs
@@ -140,6 +146,43 @@ def check_plan(plan):
     return problems
 
 
+# Contacts may lie at most this fraction of the object's size off the file's
+# own triangles (docs/geometry.md, "Two surfaces").
+SURFACE_TOLERANCE = 1e-9
+CHECKED = collections.Counter()  # files and contacts measured, and the worst relative deviation
+
+
+def check_contacts(path, plan):
+    """Problems with contacts that are not on the file's triangles (measured
+    by surface_check, independent of the tool), after the plan's scale."""
+    grasps = plan.get("grasps", [])
+    points = [c["position"] for g in grasps for c in g["contacts"]]
+    if not points:
+        return []
+    read = surface_check.read_polygons(path)
+    if read is None:  # a format only assimp reads: its coordinates are the library's
+        CHECKED["files without an independent reader"] += 1
+        return []
+    vertices, polygons = read
+    vertices = vertices * plan["object"]["scale"]
+    used = sorted({i for f in polygons for i in f})
+    size = float(np.linalg.norm(vertices[used].max(axis=0) - vertices[used].min(axis=0)))
+    d, non_planar = surface_check.distances(points, vertices, polygons)
+    CHECKED["files"] += 1
+    CHECKED["contacts"] += len(points)
+    CHECKED["non-planar polygons"] += non_planar
+    worst = float(d.max()) / size
+    CHECKED["worst"] = max(CHECKED["worst"], worst)
+    problems = []
+    if worst > SURFACE_TOLERANCE:
+        problems.append(f"a contact lies {worst:.2e} of the object's size off the file's triangles "
+                        f"({int((d > SURFACE_TOLERANCE * size).sum())} of {len(points)} contacts)")
+    reported = max(g.get("surface_deviation", 0.0) for g in grasps) / size
+    if reported > SURFACE_TOLERANCE:
+        problems.append(f"the plan reports a surface deviation of {reported:.2e} of the object's size")
+    return problems
+
+
 def classify(plan):
     r = plan["object"]["repair"]
     if r.get("wrapped"):
@@ -190,6 +233,8 @@ def run_one(tool, path, expectation):
         except json.JSONDecodeError as e:
             return "failed", "bad JSON", [f"exit 0 but stdout is not JSON ({e}): {r.stdout[:200]!r}"]
         problems += check_plan(plan)
+        if not problems:
+            problems += check_contacts(path, plan)
         outcome = classify(plan) if not problems else "failed"
         detail = f"{plan['object'].get('facets')} facets, {len(plan.get('grasps', []))} grasps, {seconds:.2f} s"
         if expectation is not None:
@@ -262,6 +307,13 @@ def main():
     print("  slowest: " + ", ".join(f"{name} {seconds:.1f} s" for seconds, name in sorted(times, reverse=True)[:3]))
     if reasons:
         print("  refused because: " + ", ".join(f"{c} {r}" for r, c in sorted(reasons.items())))
+    if CHECKED["files"]:
+        print(f"  contacts on the files' own triangles: {CHECKED['contacts']} contacts of {CHECKED['files']} files, "
+              f"worst {CHECKED['worst']:.1e} of the object's size (tolerance {SURFACE_TOLERANCE:g})"
+              + (f"; {CHECKED['non-planar polygons']} non-planar polygons measured to their slab"
+                 if CHECKED["non-planar polygons"] else "")
+              + (f"; {CHECKED['files without an independent reader']} files only assimp reads, not measured"
+                 if CHECKED["files without an independent reader"] else ""))
     if failures:
         print("FAILURES:\n" + "\n".join(failures))
         return 1

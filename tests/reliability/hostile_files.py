@@ -33,8 +33,9 @@ assert abs(signed_volume(CUBE_VERTICES, CUBE_FACES) - 1.0) < 1e-12
 
 
 class Expectation:
-    def __init__(self, kind, volume=None, center=None, why="", says=None):
+    def __init__(self, kind, volume=None, center=None, why="", says=None, volume_rel_tol=1e-6):
         self.kind, self.volume, self.center, self.why, self.says = kind, volume, center, why, says
+        self.volume_rel_tol = volume_rel_tol
 
     def check_accepted(self, plan):
         if self.kind == "refuse":
@@ -42,7 +43,7 @@ class Expectation:
         problems = []
         obj = plan["object"]
         if self.volume is not None:
-            if not math.isclose(obj["mass"], self.volume, rel_tol=1e-6):
+            if not math.isclose(obj["mass"], self.volume, rel_tol=self.volume_rel_tol):
                 problems.append(f"volume {obj['mass']!r}, closed form {self.volume!r} ({self.why})")
         if self.center is not None:
             c = obj["center_of_mass"]
@@ -224,10 +225,15 @@ def write_all(folder):
     v, f = box((offset, -offset, offset), (1, 1, 1))
     c = [0.12 * (offset + 0.5), 0.12 * (-offset + 0.5), 0.12 * (offset + 0.5)]
     put("cube_offset_1e6.off", off_text(v, f), Expectation("accept", LONGEST_SIDE ** 3, c, "unit cube 1e6 away"))
-    # assimp stores coordinates as float (24-bit mantissa): 1e12 + 1 rounds
-    # to 1e12, so this cube arrives as one point and must be refused cleanly.
+    # 1e12 + 1 is exact in double (53-bit mantissa), so the library's OFF
+    # reader keeps this cube whole (through assimp's float, 1e12 + 1 rounds
+    # to 1e12 and the cube collapsed to a point). Scaled to 0.12 it sits at
+    # 1.2e11, where doubles are 1.5e-5 apart: the volume is right to about
+    # 3 x 1.5e-5 / 0.12 of itself.
     v, f = box((1e12, -1e12, 1e12), (1, 1, 1))
-    put("cube_offset_1e12.off", off_text(v, f), Expectation("refuse", why="float import collapses it to a point"))
+    c = [0.12 * (1e12 + 0.5), 0.12 * (-1e12 + 0.5), 0.12 * (1e12 + 0.5)]
+    put("cube_offset_1e12.off", off_text(v, f),
+        Expectation("accept", LONGEST_SIDE ** 3, c, "unit cube 1e12 away, read in double", volume_rel_tol=4e-4))
     put("duplicate_faces.off", off_text(cube_v, cube_f + cube_f), cube("every face twice"))
     put("zero_area_faces.off", off_text(cube_v + [(0.5, 0.0, 0.0)], cube_f + [(0, 1, 1), (0, 8, 1), (2, 2, 2)]),
         cube("a repeated-index, a collinear and a one-point face"))

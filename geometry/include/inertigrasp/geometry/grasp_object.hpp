@@ -1,14 +1,20 @@
 // The GraspObject: everything the planner needs to know about one object,
-// built once and then immutable (STYLE.md, the Model/Data split): the
-// repaired, outward surface, its mass properties (seed paper, section III.2),
-// the Embree ray scene, and the feature edges and planar facet regions
-// (section V.B). It is shared between threads and plan() calls through
-// std::shared_ptr<const GraspObject>; anything mutable lives elsewhere.
+// built once and then immutable (the Model/Data split, docs/design.md): the
+// contact surface (the object's own triangles, cleaned and oriented) with
+// its Embree ray scene, feature edges and planar facet regions (seed paper,
+// section V.B), and the closed solid with its mass properties (section
+// III.2) and inside test. It is shared between threads and plan() calls
+// through std::shared_ptr<const GraspObject>; anything mutable lives
+// elsewhere.
 //
-// When repair wraps a mesh (alpha wrapping, see repair.hpp), the wrap is the
-// object: its surface is what the fingers touch and what bounds the mass.
+// The two surfaces (repair.hpp, docs/geometry.md): fingers touch the contact
+// surface, which may be open; the solid bounds the volume. They are one mesh
+// for a clean closed file; for an open or broken one the solid is the
+// hole-filled surface or an alpha-wrap envelope, whose mass properties are
+// then flagged approximate.
 #pragma once
 
+#include <inertigrasp/geometry/aabb_reference.hpp>
 #include <inertigrasp/geometry/features.hpp>
 #include <inertigrasp/geometry/import.hpp>
 #include <inertigrasp/geometry/mass_properties.hpp>
@@ -19,6 +25,7 @@
 #include <chrono>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 
@@ -61,15 +68,37 @@ class GraspObject {
                                                                    std::string name);
 
   [[nodiscard]] const std::string& name() const { return name_; }
-  /// The repaired (or wrapped) surface; triangles counter-clockwise from outside.
+  /// The contact surface: the object's own triangles, counter-clockwise seen
+  /// from outside (from outside the solid, for open sheets). May be open.
   [[nodiscard]] const TriangleMesh& mesh() const { return rays_->mesh(); }
+  /// The closed solid (mesh() itself when that is closed). Meaningful only
+  /// with has_mass_properties().
+  [[nodiscard]] const TriangleMesh& solid() const { return solid_rays_ ? solid_rays_->mesh() : mesh(); }
+  /// True when the solid is the contact surface itself (one mesh).
+  [[nodiscard]] bool solid_is_contact_surface() const { return solid_rays_ == nullptr; }
   [[nodiscard]] const RepairReport& repair_report() const { return repair_; }
+  [[nodiscard]] const ImportReport& import_report() const { return import_; }
   /// Invalid (volume_valid false in the report) only when the options
   /// accepted an open mesh; then mass() throws.
   [[nodiscard]] bool has_mass_properties() const { return mass_.has_value(); }
-  /// Throws InputError when the surface does not bound a volume.
+  /// Throws InputError when there is no closed solid.
   [[nodiscard]] const MassProperties& mass() const;
+  /// The solid is an envelope (repair_report().volume_uncertainty bounds the
+  /// volume error), not the object's own closed surface.
+  [[nodiscard]] bool mass_is_approximate() const { return repair_.mass_approximate; }
+  /// Ray and closest-point queries on the contact surface.
   [[nodiscard]] const RayScene& rays() const { return *rays_; }
+  /// Ray queries on the solid (rays() itself when the solid is the contact
+  /// surface); for inside tests.
+  [[nodiscard]] const RayScene& solid_rays() const { return solid_rays_ ? *solid_rays_ : *rays_; }
+  /// Inside test against the solid (RayScene::contains on it); false
+  /// everywhere when there is none.
+  [[nodiscard]] bool contains(const Eigen::Vector3d& p) const;
+  /// Distance from p to the contact surface by CGAL's AABB tree
+  /// (aabb_reference.hpp), independent of the Embree scene that rays() and
+  /// the planner use: for checking results, not for planning. The tree is
+  /// built on the first call (thread-safe).
+  [[nodiscard]] double reference_distance(const Eigen::Vector3d& p) const;
   [[nodiscard]] const SurfaceFeatures& features() const { return *features_; }
   [[nodiscard]] const Box3& bounds() const { return bounds_; }
   /// File units to object units: import.scale times the longest_side factor.
@@ -78,19 +107,24 @@ class GraspObject {
   [[nodiscard]] std::size_t imported_triangles() const { return repair_.input_triangles; }
   [[nodiscard]] const PreprocessingTimes& times() const { return times_; }
 
-  GraspObject(Private, std::string name, double scale, RepairedMesh repaired, const GraspObjectOptions& options,
-              PreprocessingTimes times);
+  GraspObject(Private, std::string name, double scale, ImportReport import, RepairedMesh repaired,
+              const GraspObjectOptions& options, PreprocessingTimes times);
 
  private:
-  static std::shared_ptr<const GraspObject> create(const TriangleMesh& mesh, const GraspObjectOptions& options,
-                                                   std::string name, double scale, PreprocessingTimes times,
+  static std::shared_ptr<const GraspObject> create(const TriangleMesh& mesh, ImportReport import,
+                                                   const GraspObjectOptions& options, std::string name, double scale,
+                                                   PreprocessingTimes times,
                                                    std::chrono::steady_clock::time_point start);
 
   std::string name_;
   double scale_ = 1.0;
+  ImportReport import_;
   RepairReport repair_;
   std::optional<MassProperties> mass_;
   std::unique_ptr<RayScene> rays_;
+  std::unique_ptr<RayScene> solid_rays_;  ///< only when the solid is not the contact surface
+  mutable std::once_flag reference_once_;
+  mutable std::unique_ptr<AabbReference> reference_;
   std::unique_ptr<SurfaceFeatures> features_;
   Box3 bounds_;
   PreprocessingTimes times_;

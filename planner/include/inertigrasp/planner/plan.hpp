@@ -101,6 +101,10 @@ struct PlannedGrasp {
   std::map<std::string, bool> closure;    ///< force-closure decisions
   /// Set when the grasp went through refinement (refined or kept).
   std::optional<RefinementReport> refinement;
+  /// Largest distance (metres) from the grasp's contacts to the object's
+  /// contact surface, by an independent closest-point query
+  /// (GraspObject::reference_distance): measured, not assumed.
+  double surface_deviation = 0.0;
 };
 
 /// Counts and CPU seconds per stage (summed over threads).
@@ -120,6 +124,9 @@ struct PlanStats {
   double refine_seconds = 0.0;      ///< wall clock of the refinement step (part of planning_seconds)
   std::uint64_t refine_evaluations = 0;  ///< objective evaluations over all refined grasps
   double planning_seconds = 0.0;  ///< wall clock of plan(), setup excluded
+  /// Wall clock of measuring the surface deviation of the kept grasps (after
+  /// planning_seconds; the reference tree is built on the object's first use).
+  double verification_seconds = 0.0;
 };
 
 struct PlanResult {

@@ -30,7 +30,7 @@ target_link_libraries(collision_bench PRIVATE inertigrasp::planner inertigrasp_t
 inertigrasp_warnings(collision_bench)
 # Import and repair (geometry/import.hpp, repair.hpp) on the shared meshes.
 add_executable(import_repair_bench import_repair_bench.cpp)
-target_link_libraries(import_repair_bench PRIVATE inertigrasp::geometry inertigrasp_test_support benchmark::benchmark)
+target_link_libraries(import_repair_bench PRIVATE inertigrasp::geometry inertigrasp_test_support benchmark::benchmark TBB::tbb)
 inertigrasp_warnings(import_repair_bench)
 # Grasp generators: candidates per second per generator.
 add_executable(generator_bench generator_bench.cpp)

@@ -6,15 +6,19 @@
 //   boeing.off, 2.6k triangles, duplicated positions and flipped faces: the
 //     full CGAL orientation path;
 //   bunny_decimated.off, 7k triangles: alpha-wrap cost at the default alpha.
-// Budget (brief): import + repair of the horse under 0.5 s together with the
-// ray BVH and mass properties.
-//   build-repair/bench/import_repair_bench [--benchmark_min_time=1]
+//   Preprocess/horse: the whole GraspObject::load of the horse (import,
+//     repair with the self-intersection count, mass properties, ray scene,
+//     features) on one thread, with the stages as counters (milliseconds);
+//     goal: at most 0.5 s (docs/performance.md).
+//   build/bench/import_repair_bench [--benchmark_min_time=1]
 #include "shared_meshes.hpp"
 
+#include <inertigrasp/geometry/grasp_object.hpp>
 #include <inertigrasp/geometry/import.hpp>
 #include <inertigrasp/geometry/repair.hpp>
 
 #include <benchmark/benchmark.h>
+#include <tbb/global_control.h>
 
 #include <map>
 #include <string>
@@ -68,10 +72,32 @@ void BM_WrapBunny(benchmark::State& state) {
   RepairOptions options;
   options.wrap = WrapPolicy::Always;
   std::size_t triangles = 0;
-  for (auto _ : state) triangles = repair_mesh(*mesh, options).mesh.num_triangles();
+  for (auto _ : state) triangles = repair_mesh(*mesh, options).solid_mesh().num_triangles();
   state.counters["envelope_triangles"] = static_cast<double>(triangles);
 }
 BENCHMARK(BM_WrapBunny)->Unit(benchmark::kMillisecond);
+
+void BM_PreprocessHorse(benchmark::State& state) {
+  const auto path = inertigrasp::test::shared_mesh("horse_gatech.ply");
+  if (path.empty()) return state.SkipWithError("horse_gatech.ply not in ../shared/meshes");
+  const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
+  PreprocessingTimes sum;
+  for (auto _ : state) {
+    const PreprocessingTimes t = GraspObject::load(path)->times();
+    sum.import += t.import;
+    sum.repair += t.repair;
+    sum.mass += t.mass;
+    sum.rays += t.rays;
+    sum.features += t.features;
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["import_ms"] = 1e3 * sum.import / n;
+  state.counters["repair_ms"] = 1e3 * sum.repair / n;
+  state.counters["mass_ms"] = 1e3 * sum.mass / n;
+  state.counters["rays_ms"] = 1e3 * sum.rays / n;
+  state.counters["features_ms"] = 1e3 * sum.features / n;
+}
+BENCHMARK(BM_PreprocessHorse)->Name("Preprocess/horse")->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

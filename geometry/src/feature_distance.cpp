@@ -6,9 +6,17 @@
 
 #include <algorithm>
 #include <limits>
+#include <mutex>
+#include <optional>
 #include <string>
 
 namespace inertigrasp::geometry {
+namespace {
+// A region with at most this many borders is searched by a plain loop over
+// them, which beats a filtered BVH query (that visits every other region's
+// borders nearby: measured 5.6 us a query on the horse).
+constexpr std::uint32_t kDirectBorders = 64;
+}  // namespace
 
 struct SurfaceFeatures::Impl {
   FeatureOptions options;
@@ -16,11 +24,17 @@ struct SurfaceFeatures::Impl {
   std::vector<FeatureEdge> feature_edges;
   FacetRegions regions;
   SegmentIndex feature_index;
-  SegmentIndex border_index;
-  // Border edges of each region (compressed rows). Most regions of a scanned
-  // mesh are a few triangles: a loop over their own borders beats a filtered
-  // BVH query, which visits every other region's borders nearby (measured
-  // 5.6 us a query on the horse).
+  // Built on first use: only a global query or a region with more than
+  // kDirectBorders borders needs it, and a scanned mesh, whose region
+  // borders are most of its edges (an index as large as the mesh), rarely
+  // has either.
+  mutable std::once_flag border_index_once;
+  mutable std::optional<SegmentIndex> border_index_storage;
+  [[nodiscard]] const SegmentIndex& border_index() const {
+    std::call_once(border_index_once, [this] { border_index_storage.emplace(segments_of(regions.borders)); });
+    return *border_index_storage;
+  }
+  // Border edges of each region (compressed rows).
   std::vector<std::uint32_t> region_border_start, region_border_ids;
 
   Impl(const TriangleMesh& mesh, const FeatureOptions& opts, MeshEdges e, std::vector<FeatureEdge> fe,
@@ -29,8 +43,7 @@ struct SurfaceFeatures::Impl {
         edges(std::move(e)),
         feature_edges(std::move(fe)),
         regions(std::move(fr)),
-        feature_index(segments_of(feature_edges)),
-        border_index(segments_of(regions.borders)) {
+        feature_index(segments_of(feature_edges)) {
     (void)mesh;
     region_border_start.assign(regions.regions.size() + 1, 0);
     for (const RegionBorder& b : regions.borders)
@@ -103,14 +116,14 @@ double SurfaceFeatures::distance_to_feature_edge(const Eigen::Vector3d& p) const
 
 std::optional<SegmentIndex::Nearest> SurfaceFeatures::nearest_region_border(const Eigen::Vector3d& p,
                                                                             std::optional<std::uint32_t> region) const {
-  if (!region) return impl_->border_index.nearest(p);
+  if (!region) return impl_->border_index().nearest(p);
   if (*region >= impl_->regions.regions.size())
     throw InputError("SurfaceFeatures::nearest_region_border: region " + std::to_string(*region) +
                      " out of range (there are " + std::to_string(impl_->regions.regions.size()) + " regions)");
   const auto& borders = impl_->regions.borders;
   const std::uint32_t r = *region;
   const std::uint32_t begin = impl_->region_border_start[r], end = impl_->region_border_start[r + 1];
-  if (end - begin <= 64) {
+  if (end - begin <= kDirectBorders) {
     if (!p.allFinite())
       throw InputError("SurfaceFeatures::nearest_region_border: query point has a non-finite coordinate (NaN or inf)");
     std::optional<SegmentIndex::Nearest> best;
@@ -126,7 +139,7 @@ std::optional<SegmentIndex::Nearest> SurfaceFeatures::nearest_region_border(cons
     }
     return best;
   }
-  return impl_->border_index.nearest(
+  return impl_->border_index().nearest(
       p, [&borders, r](std::size_t s) { return borders[s].regions[0] == r || borders[s].regions[1] == r; });
 }
 

@@ -4,6 +4,8 @@
 #include <inertigrasp/geometry/error.hpp>
 #include <inertigrasp/geometry/features.hpp>
 
+#include "edge_sort.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -38,9 +40,10 @@ MeshEdges mesh_edges(const TriangleMesh& mesh) {
       half[3 * f + k] = {key, static_cast<std::uint32_t>(f), k};
     }
   }
-  std::sort(half.begin(), half.end(), [](const HalfEdge& x, const HalfEdge& y) {
-    return x.key != y.key ? x.key < y.key : (x.face != y.face ? x.face < y.face : x.corner < y.corner);
-  });
+  // Generated in (face, corner) order, so the stable sort by edge keeps the
+  // order (edge, face, corner).
+  detail::sort_by_edge(half, mesh.vertices.size(), [](const HalfEdge& h) { return h.key >> 32; },
+                       [](const HalfEdge& h) { return h.key & 0xFFFFFFFFu; });
   MeshEdges out;
   out.face_edges.resize(nf);
   out.faces.reserve(half.size());

@@ -1,6 +1,7 @@
 // Step 2 of repair_mesh(): topological counts on an indexed triangle soup, and
 // the signed volume. Plain C++ on purpose: these run on the welded soup, before
 // CGAL's orient_polygon_soup splits the very defects they count.
+#include "edge_sort.hpp"
 #include "repair_internal.hpp"
 
 #include <inertigrasp/geometry/repair.hpp>
@@ -57,8 +58,8 @@ SoupDiagnostics diagnose_soup(const TriangleMesh& mesh) {
     const double longest2 = std::max({(q - p).squaredNorm(), (r - q).squaredNorm(), (p - r).squaredNorm()});
     if ((q - p).cross(r - p).norm() <= 1e-12 * longest2) ++d.zero_area_faces;
   }
-  std::sort(uses.begin(), uses.end(),
-            [](const EdgeUse& a, const EdgeUse& b) { return a.lo != b.lo ? a.lo < b.lo : a.hi < b.hi; });
+  detail::sort_by_edge(uses, mesh.vertices.size(), [](const EdgeUse& u) { return u.lo; },
+                       [](const EdgeUse& u) { return u.hi; });
 
   UnionFind faces(nf);
   UnionFind corners(3 * nf);  // corners joined when their faces share an edge at that vertex
@@ -106,7 +107,8 @@ std::vector<std::uint32_t> face_components(const TriangleMesh& mesh) {
       const Index a = mesh.triangles[f][k], b = mesh.triangles[f][(k + 1) % 3];
       edges.emplace_back((std::uint64_t{std::min(a, b)} << 32) | std::max(a, b), static_cast<std::uint32_t>(f));
     }
-  std::sort(edges.begin(), edges.end());
+  detail::sort_by_edge(edges, mesh.vertices.size(), [](const auto& e) { return e.first >> 32; },
+                       [](const auto& e) { return e.first & 0xFFFFFFFFu; });
   UnionFind faces(nf);
   for (std::size_t i = 1; i < edges.size(); ++i)
     if (edges[i].first == edges[i - 1].first) faces.unite(edges[i].second, edges[i - 1].second);

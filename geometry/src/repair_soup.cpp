@@ -3,6 +3,7 @@
 // faces). Exact comparison on purpose: a tolerance would have to be chosen
 // per file and can collapse thin features; the formats that duplicate
 // vertices (STL, per-face OBJ/OFF exports) duplicate them bit for bit.
+#include "edge_sort.hpp"
 #include "position_hash.hpp"
 #include "repair_internal.hpp"
 
@@ -86,7 +87,8 @@ std::size_t open_or_non_manifold_edges(const TriangleMesh& mesh) {
 DuplicateRemoval remove_duplicate_faces(TriangleMesh& mesh) {
   DuplicateRemoval result;
   // Sort (vertex set, face) so that faces on the same vertex set are
-  // adjacent: cheaper than a hash map of groups on 100k faces.
+  // adjacent: cheaper than a hash map of groups on 100k faces. Keyed in face
+  // order, so the stable sort keeps faces in order within a set.
   struct Keyed {
     Triangle sorted;
     std::uint32_t face;
@@ -96,8 +98,8 @@ DuplicateRemoval remove_duplicate_faces(TriangleMesh& mesh) {
     keyed[f] = {mesh.triangles[f], static_cast<std::uint32_t>(f)};
     std::sort(keyed[f].sorted.begin(), keyed[f].sorted.end());
   }
-  std::sort(keyed.begin(), keyed.end(),
-            [](const Keyed& a, const Keyed& b) { return a.sorted != b.sorted ? a.sorted < b.sorted : a.face < b.face; });
+  detail::sort_by_edge(keyed, mesh.vertices.size(), [](const Keyed& k) { return k.sorted[0]; },
+                       [](const Keyed& k) { return (std::uint64_t{k.sorted[1]} << 32) | k.sorted[2]; });
   std::vector<std::pair<Triangle, std::vector<std::uint32_t>>> groups;  // only the duplicated vertex sets
   std::vector<bool> singleton(mesh.triangles.size(), false);
   for (std::size_t i = 0; i < keyed.size();) {

@@ -31,6 +31,12 @@ set_target_properties(GLPK::glpk PROPERTIES
 find_package(fcl 0.7 REQUIRED)       # target fcl
 find_package(NLopt 2.7 REQUIRED)     # NLopt::nlopt
 
+# The robot arm (robot/CMakeLists.txt wraps KDL and OMPL, which export no target).
+find_package(urdfdom REQUIRED)         # urdfdom::urdfdom_model; its errors go through console_bridge
+find_package(console_bridge REQUIRED)  # console_bridge::console_bridge
+find_package(orocos_kdl 1.5 REQUIRED)  # orocos_kdl_LIBRARIES
+find_package(ompl 1.5 REQUIRED)        # OMPL_INCLUDE_DIRS, OMPL_LIBRARIES
+
 # The PNG encoder of `inertigrasp plan --png` (apps/png_writer.cpp).
 find_package(ZLIB REQUIRED)          # ZLIB::ZLIB
 

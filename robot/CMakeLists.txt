@@ -39,6 +39,12 @@ add_library(inertigrasp_robot
   src/sampling.cpp
   # kinematics
   src/kinematics.cpp
+  # inverse kinematics
+  src/ik_common.cpp
+  src/ik_lm.cpp
+  src/ik_analytic.cpp
+  src/ik_kdl.cpp
+  src/ik_registry.cpp
   # collision
   src/collision_shapes.cpp
   src/fcl_geometry.cpp

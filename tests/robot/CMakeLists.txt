@@ -14,3 +14,4 @@ inertigrasp_add_test(NAME urdf_loader_test SOURCES urdf_loader_test.cpp LIBS ine
 inertigrasp_add_test(NAME builtin_robots_test SOURCES builtin_robots_test.cpp LIBS inertigrasp::robot)
 # kinematics
 inertigrasp_add_test(NAME kinematics_test SOURCES kinematics_test.cpp LIBS inertigrasp::robot inertigrasp_kdl_parser)
+inertigrasp_add_test(NAME inverse_kinematics_test SOURCES inverse_kinematics_test.cpp LIBS inertigrasp::robot)

@@ -1,0 +1,95 @@
+// The "kdl-lma" solver: KDL 1.5's ChainIkSolverPos_LMA on a KDL chain built
+// from the model's chain (a fixed segment per F_k, a joint segment per
+// movable joint), with equal weights on position and rotation, under the
+// same restarts as "lm". KDL solvers keep state, so each solve builds its
+// own; the chain itself is shared read-only.
+#include "ik_common.hpp"
+#include "ik_solvers.hpp"
+#include "sampling.hpp"
+
+#include <kdl/chain.hpp>
+#include <kdl/chainiksolverpos_lma.hpp>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <sstream>
+
+namespace inertigrasp::robot::detail {
+
+namespace {
+
+KDL::Frame to_kdl(const Eigen::Isometry3d& X) {
+  const Eigen::Matrix3d& R = X.linear();
+  return KDL::Frame(KDL::Rotation(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)),
+                    KDL::Vector(X.translation().x(), X.translation().y(), X.translation().z()));
+}
+
+KDL::Chain to_kdl(const Chain& chain) {
+  KDL::Chain result;
+  for (const ChainStep& step : chain.steps) {
+    result.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), to_kdl(step.fixed)));
+    const KDL::Vector axis(step.axis.x(), step.axis.y(), step.axis.z());
+    result.addSegment(KDL::Segment(
+        KDL::Joint(KDL::Vector::Zero(), axis, step.prismatic ? KDL::Joint::TransAxis : KDL::Joint::RotAxis), KDL::Frame::Identity()));
+  }
+  result.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), to_kdl(chain.tail)));
+  return result;
+}
+
+// LMA ignores limits: shift revolute joints by whole turns into them when
+// that fits (the collector then refuses whatever still does not).
+void shift_into_limits(const RobotModel& model, Eigen::VectorXd& q) {
+  constexpr double turn = 2.0 * std::numbers::pi;
+  for (int i = 0; i < model.dof(); ++i) {
+    const Joint& joint = model.joints()[static_cast<std::size_t>(model.chain_joints()[static_cast<std::size_t>(i)])];
+    if (joint.type != JointType::Revolute) continue;
+    if (q[i] > joint.upper) q[i] -= turn * std::ceil((q[i] - joint.upper) / turn);
+    if (q[i] < joint.lower) q[i] += turn * std::ceil((joint.lower - q[i]) / turn);
+  }
+}
+
+class KdlLmaSolver final : public IkSolver {
+ public:
+  explicit KdlLmaSolver(const RobotModel& model) : IkSolver(model), chain_(to_kdl(model.impl().chain)) {}
+  [[nodiscard]] std::string_view id() const override { return "kdl-lma"; }
+
+  [[nodiscard]] IkResult solve(const Eigen::Isometry3d& X_BT, const IkOptions& options) const override {
+    validate_ik_request(model(), X_BT, options);
+    SolutionCollector collector(model(), X_BT, options);
+    if (auto reason = beyond_reach(model(), X_BT)) return collector.finish(IkStatus::Unreachable, *reason, 0, 0);
+    Eigen::Matrix<double, 6, 1> weights = Eigen::Matrix<double, 6, 1>::Ones();
+    KDL::ChainIkSolverPos_LMA solver(chain_, weights, 1e-11, options.max_iterations, 1e-15);
+    const KDL::Frame target = to_kdl(X_BT);
+    std::mt19937_64 random(options.random_seed);
+    const auto n = static_cast<unsigned>(model().dof());
+    KDL::JntArray start(n), out(n);
+    int attempts = 0;
+    int iterations = 0;
+    while (attempts < options.max_attempts && !collector.full()) {
+      const Eigen::VectorXd q0 = attempts == 0 && options.seed ? *options.seed : random_configuration(model(), random);
+      ++attempts;
+      start.data = q0;
+      // Whatever KDL returns (converged or not) goes to the collector, whose
+      // FK check decides.
+      (void)solver.CartToJnt(start, target, out);
+      iterations += solver.lastNrOfIter;
+      Eigen::VectorXd q = out.data;
+      shift_into_limits(model(), q);
+      (void)collector.offer(std::move(q));
+    }
+    std::ostringstream reason;
+    reason << "no solution found from " << attempts << " starts (" << collector.rejected_out_of_limits()
+           << " outside the joint limits, " << collector.rejected_inaccurate() << " failed the FK check)";
+    return collector.finish(IkStatus::NotFound, reason.str(), attempts, iterations);
+  }
+
+ private:
+  KDL::Chain chain_;
+};
+
+}  // namespace
+
+std::unique_ptr<IkSolver> make_kdl_lma_solver(const RobotModel& model) { return std::make_unique<KdlLmaSolver>(model); }
+
+}  // namespace inertigrasp::robot::detail

@@ -10,7 +10,7 @@ set_target_properties(inertigrasp_kdl_parser PROPERTIES
   INTERFACE_LINK_LIBRARIES "inertigrasp_kdl;urdfdom::urdfdom_model")
 
 # model
-inertigrasp_add_test(NAME urdf_loader_test SOURCES urdf_loader_test.cpp LIBS inertigrasp::robot)
+inertigrasp_add_test(NAME urdf_loader_test SOURCES urdf_loader_test.cpp LIBS inertigrasp::robot console_bridge::console_bridge)
 inertigrasp_add_test(NAME builtin_robots_test SOURCES builtin_robots_test.cpp LIBS inertigrasp::robot)
 # kinematics
 inertigrasp_add_test(NAME kinematics_test SOURCES kinematics_test.cpp LIBS inertigrasp::robot inertigrasp_kdl_parser)

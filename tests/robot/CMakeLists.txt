@@ -15,3 +15,5 @@ inertigrasp_add_test(NAME builtin_robots_test SOURCES builtin_robots_test.cpp LI
 # kinematics
 inertigrasp_add_test(NAME kinematics_test SOURCES kinematics_test.cpp LIBS inertigrasp::robot inertigrasp_kdl_parser)
 inertigrasp_add_test(NAME inverse_kinematics_test SOURCES inverse_kinematics_test.cpp LIBS inertigrasp::robot)
+# collision
+inertigrasp_add_test(NAME self_collision_test SOURCES self_collision_test.cpp LIBS inertigrasp::robot)

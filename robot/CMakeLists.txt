@@ -51,6 +51,9 @@ add_library(inertigrasp_robot
   src/self_collision.cpp
   src/allowed_collisions.cpp
   src/configuration_check.cpp
+  # motion
+  src/motion_planner.cpp
+  src/straight_line.cpp
 )
 add_library(inertigrasp::robot ALIAS inertigrasp_robot)
 target_include_directories(inertigrasp_robot PUBLIC

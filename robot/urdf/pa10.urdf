@@ -76,8 +76,8 @@
   <link name="wrist_link">
     <!-- the forearm's upper tube, and the wrist-pitch housing along y around the wrist centre -->
     <collision>
-      <origin xyz="0 0 0.075"/>
-      <geometry><cylinder radius="0.05" length="0.15"/></geometry>
+      <origin xyz="0 0 0.07"/>
+      <geometry><cylinder radius="0.05" length="0.14"/></geometry>
     </collision>
     <collision>
       <origin xyz="0 0 0.23" rpy="1.5707963267948966 0 0"/>

@@ -88,8 +88,8 @@
   </joint>
   <link name="wrist_link">
     <collision>
-      <origin xyz="0 0 0.075"/>
-      <geometry><cylinder radius="0.05" length="0.15"/></geometry>
+      <origin xyz="0 0 0.07"/>
+      <geometry><cylinder radius="0.05" length="0.14"/></geometry>
     </collision>
     <collision>
       <origin xyz="0 0 0.23" rpy="1.5707963267948966 0 0"/>

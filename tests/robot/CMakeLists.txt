@@ -17,3 +17,6 @@ inertigrasp_add_test(NAME kinematics_test SOURCES kinematics_test.cpp LIBS inert
 inertigrasp_add_test(NAME inverse_kinematics_test SOURCES inverse_kinematics_test.cpp LIBS inertigrasp::robot)
 # collision
 inertigrasp_add_test(NAME self_collision_test SOURCES self_collision_test.cpp LIBS inertigrasp::robot)
+# motion
+inertigrasp_add_test(NAME motion_planner_test SOURCES motion_planner_test.cpp LIBS inertigrasp::robot)
+inertigrasp_add_test(NAME straight_line_test SOURCES straight_line_test.cpp LIBS inertigrasp::robot)

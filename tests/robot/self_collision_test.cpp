@@ -14,6 +14,7 @@
 #include <inertigrasp/robot/builtin_robots.hpp>
 #include <inertigrasp/robot/collision_shapes.hpp>
 #include <inertigrasp/robot/configuration_check.hpp>
+#include <inertigrasp/robot/kinematics.hpp>
 #include <inertigrasp/robot/self_collision.hpp>
 
 #include <gtest/gtest.h>
@@ -167,7 +168,11 @@ TEST(SelfCollision, AgreesWithSurfaceSamplingOnBuiltins) {
     int reported_pairs = 0;
     std::map<std::string, int> per_pair;
     for (int s = 0; s < 150; ++s) {
-      const Eigen::VectorXd q = test::random_configuration(model, random);
+      // Half uniform, half folded back so that the flange is within 0.4 m
+      // of the base's origin (where links meet the base).
+      Eigen::VectorXd q = test::random_configuration(model, random);
+      for (int tries = 0; s % 2 == 1 && tries < 5000 && tool_pose(model, q).translation().norm() > 0.4; ++tries)
+        q = test::random_configuration(model, random);
       forward_kinematics(model, q, data);
       const SelfCollisionResult result = check_self_collision(model, data, /*first_hit_only=*/false);
       std::vector<PosedShape> posed;
@@ -186,7 +191,7 @@ TEST(SelfCollision, AgreesWithSurfaceSamplingOnBuiltins) {
       // The first-hit answer agrees with the full list.
       EXPECT_EQ(check_self_collision(model, data).collision_free(), result.collision_free());
     }
-    std::printf("%s: %d of 150 random configurations in self-collision, %d pairs\n", name.c_str(), colliding_configurations,
+    std::printf("%s: %d of 150 sampled configurations in self-collision, %d pairs\n", name.c_str(), colliding_configurations,
                 reported_pairs);
     for (const auto& [pair, count] : per_pair) std::printf("  %s: %d\n", pair.c_str(), count);
     EXPECT_GT(colliding_configurations, 0) << name << ": the sample tests nothing";

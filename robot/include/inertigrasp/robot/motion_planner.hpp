@@ -10,16 +10,21 @@
 //    the caller's environment check) and says which fails;
 // 2. RRTConnect on a RealVectorStateSpace bounded by the limits (continuous
 //    joints in [-pi, pi]: start and goal are wrapped there first, so a path
-//    never crosses the +-pi seam), states checked as in 1, motions checked
-//    by OMPL's DiscreteMotionValidator at steps of at most `resolution`
-//    (Euclidean, so no joint moves more than that between checks), stopped
-//    at `time_budget` seconds (status Timeout, with the tree sizes);
-// 3. shortening: rounds of OMPL's PathSimplifier (shortcutPath,
-//    reduceVertices, collapseCloseVertices) until a round changes nothing or
+//    never crosses the +-pi seam), states checked as in 1, motions walked
+//    as check_joint_path walks them (max-norm steps of at most
+//    `resolution`), stopped at `time_budget` seconds (status Timeout, with
+//    the tree sizes);
+// 3. shortening: the path interpolated to at least 32 states, then rounds
+//    of OMPL's PathSimplifier (shortcutPath, reduceVertices,
+//    collapseCloseVertices) until a round changes nothing or
 //    `simplification_rounds` is reached; no B-spline smoothing;
 // 4. the returned waypoints are re-checked by check_joint_path at
-//    `resolution` (max-norm), independently of OMPL's checks; a failure
-//    there is reported (ValidationFailed), never returned as a solution.
+//    `resolution`. Pieces of checked segments that shortening cut out have
+//    steps of their own, which can land on an obstacle the planner's steps
+//    straddled: then the shortened path is dropped for RRTConnect's own
+//    (MotionPlanResult::simplification_reverted says why), which is
+//    re-checked too; a path that fails is never returned
+//    (ValidationFailed).
 //
 // Determinism and threads: OMPL draws random numbers from RNG objects that
 // are seeded from one process-wide seed generator, and ompl::RNG::setSeed
@@ -74,6 +79,9 @@ struct MotionPlanResult {
   std::size_t states_checked = 0;        ///< by the final re-check
   double length_before_simplification = 0.0;  ///< joint-space Euclidean length
   double length = 0.0;
+  /// Non-empty when the shortened path failed the re-check and RRTConnect's
+  /// own path was returned instead: why.
+  std::string simplification_reverted;
   [[nodiscard]] bool solved() const { return status == MotionPlanStatus::Solved; }
 };
 

@@ -7,7 +7,7 @@
 // one thread. The counters come from one more, untimed pass over all 2000
 // poses with the same options: success (fraction solved), worst_position_m
 // and worst_orientation_rad (FK of every returned solution against its
-// target), attempts per pose, solutions per solved pose.
+// target), attempts and iterations per pose, solutions per solved pose.
 //
 //   build/bench/ik_bench --benchmark_min_time=1
 //   (goals for the 6-axis arm: success >= 0.995, >= 5000 solves/s, errors < 1e-6)
@@ -60,12 +60,13 @@ void solve(benchmark::State& state, const std::string& robot, const std::string&
   state.SetItemsProcessed(solves);
 
   // Accuracy, untimed: every pose once, same options and seeds.
-  std::int64_t solved = 0, attempts = 0, solutions = 0;
+  std::int64_t solved = 0, attempts = 0, iterations = 0, solutions = 0;
   double worst_position = 0.0, worst_orientation = 0.0;
   for (std::size_t i = 0; i < targets.size(); ++i) {
     options.random_seed = i;
     const IkResult result = solver->solve(targets[i], options);
     attempts += result.attempts;
+    iterations += result.iterations;
     if (!result.solved()) continue;
     ++solved;
     for (const IkSolution& solution : result.solutions) {
@@ -80,6 +81,7 @@ void solve(benchmark::State& state, const std::string& robot, const std::string&
   state.counters["worst_position_m"] = worst_position;
   state.counters["worst_orientation_rad"] = worst_orientation;
   state.counters["attempts"] = static_cast<double>(attempts) / poses;
+  state.counters["iterations"] = static_cast<double>(iterations) / poses;
   state.counters["solutions"] = static_cast<double>(solutions) / static_cast<double>(std::max<std::int64_t>(solved, 1));
 }
 

@@ -65,7 +65,7 @@ Eigen::Matrix<double, 6, 1> pose_residual(const Eigen::Isometry3d& target, const
 }
 
 DescentResult lm_descent(const RobotModel& model, const Eigen::Isometry3d& target, Eigen::VectorXd& q, int max_iterations,
-                         double tolerance) {
+                         double tolerance, bool clamp_to_limits) {
   const RobotModelImpl& impl = model.impl();
   const Chain& chain = impl.chain;
   const int n = chain.dof();
@@ -87,8 +87,9 @@ DescentResult lm_descent(const RobotModel& model, const Eigen::Isometry3d& targe
     A.diagonal().array() += scale * (error + 1e-9);
     const Eigen::Matrix<double, 6, 1> y = A.llt().solve(e);
     trial = q + J.transpose() * y;
-    for (int i = 0; i < n; ++i)
-      if (!impl.continuous[static_cast<std::size_t>(i)]) trial[i] = std::clamp(trial[i], impl.lower[i], impl.upper[i]);
+    if (clamp_to_limits)
+      for (int i = 0; i < n; ++i)
+        if (!impl.continuous[static_cast<std::size_t>(i)]) trial[i] = std::clamp(trial[i], impl.lower[i], impl.upper[i]);
     chain.tool_and_jacobian(trial.data(), X_trial, J_trial);
     const Eigen::Matrix<double, 6, 1> e_trial = pose_residual(target, X_trial);
     const double error_trial = e_trial.squaredNorm();
@@ -108,6 +109,22 @@ DescentResult lm_descent(const RobotModel& model, const Eigen::Isometry3d& targe
     }
   }
   return result;
+}
+
+void shift_into_limits(const RobotModel& model, Eigen::VectorXd& q) {
+  constexpr double turn = 2.0 * std::numbers::pi;
+  for (int i = 0; i < model.dof(); ++i) {
+    const Joint& joint = model.joints()[static_cast<std::size_t>(model.chain_joints()[static_cast<std::size_t>(i)])];
+    if (joint.type != JointType::Revolute) continue;
+    if (q[i] > joint.upper) q[i] -= turn * std::ceil((q[i] - joint.upper) / turn);
+    if (q[i] < joint.lower) q[i] += turn * std::ceil((joint.lower - q[i]) / turn);
+  }
+}
+
+void clamp_into_limits(const RobotModel& model, Eigen::VectorXd& q) {
+  for (int i = 0; i < model.dof(); ++i)
+    if (!model.continuous()[static_cast<std::size_t>(i)])
+      q[i] = std::clamp(q[i], model.lower_limits()[i], model.upper_limits()[i]);
 }
 
 void wrap_continuous(const RobotModel& model, Eigen::VectorXd& q) {

@@ -36,11 +36,17 @@ struct DescentResult {
 /// Levenberg-Marquardt from q (updated in place): steps solve
 /// (J J^T + lambda I) y = e, dq = J^T y with lambda = s (|e|^2 + 1e-9), s
 /// raised tenfold on a step that does not lower |e| and lowered on one that
-/// does; every step is clamped into [lower, upper] (continuous joints are
-/// not clamped). Converged when |position error| and |rotation error| are
-/// both below `tolerance`.
+/// does; with clamp_to_limits every step is clamped into [lower, upper]
+/// (continuous joints never are). Converged when |position error| and
+/// |rotation error| are both below `tolerance`.
 [[nodiscard]] DescentResult lm_descent(const RobotModel& model, const Eigen::Isometry3d& target, Eigen::VectorXd& q,
-                                       int max_iterations, double tolerance = 1e-11);
+                                       int max_iterations, double tolerance = 1e-11, bool clamp_to_limits = true);
+
+/// Revolute joints shifted by whole turns into their limits where that fits.
+void shift_into_limits(const RobotModel& model, Eigen::VectorXd& q);
+
+/// Every joint but the continuous ones clamped into its limits.
+void clamp_into_limits(const RobotModel& model, Eigen::VectorXd& q);
 
 /// Continuous joints wrapped into (-pi, pi].
 void wrap_continuous(const RobotModel& model, Eigen::VectorXd& q);

@@ -10,8 +10,6 @@
 #include <kdl/chain.hpp>
 #include <kdl/chainiksolverpos_lma.hpp>
 
-#include <cmath>
-#include <numbers>
 #include <random>
 #include <sstream>
 
@@ -35,18 +33,6 @@ KDL::Chain to_kdl(const Chain& chain) {
   }
   result.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), to_kdl(chain.tail)));
   return result;
-}
-
-// LMA ignores limits: shift revolute joints by whole turns into them when
-// that fits (the collector then refuses whatever still does not).
-void shift_into_limits(const RobotModel& model, Eigen::VectorXd& q) {
-  constexpr double turn = 2.0 * std::numbers::pi;
-  for (int i = 0; i < model.dof(); ++i) {
-    const Joint& joint = model.joints()[static_cast<std::size_t>(model.chain_joints()[static_cast<std::size_t>(i)])];
-    if (joint.type != JointType::Revolute) continue;
-    if (q[i] > joint.upper) q[i] -= turn * std::ceil((q[i] - joint.upper) / turn);
-    if (q[i] < joint.lower) q[i] += turn * std::ceil((joint.lower - q[i]) / turn);
-  }
 }
 
 class KdlLmaSolver final : public IkSolver {
@@ -75,7 +61,7 @@ class KdlLmaSolver final : public IkSolver {
       (void)solver.CartToJnt(start, target, out);
       iterations += solver.lastNrOfIter;
       Eigen::VectorXd q = out.data;
-      shift_into_limits(model(), q);
+      shift_into_limits(model(), q);  // LMA ignores limits
       (void)collector.offer(std::move(q));
     }
     std::ostringstream reason;

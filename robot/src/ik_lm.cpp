@@ -27,10 +27,21 @@ class LmSolver final : public IkSolver {
     while (attempts < options.max_attempts && !collector.full()) {
       Eigen::VectorXd q = attempts == 0 && options.seed ? *options.seed : random_configuration(model(), random);
       ++attempts;
-      const DescentResult descent = lm_descent(model(), X_BT, q, options.max_iterations);
+      // Unconstrained first: clamping every step stalls the descents that
+      // must pass a limit (or wrap a turn) on the way, which costs restarts.
+      const DescentResult descent = lm_descent(model(), X_BT, q, options.max_iterations, 1e-11, false);
       iterations += descent.iterations;
       if (!descent.converged) continue;
       ++converged;
+      shift_into_limits(model(), q);
+      if (!model().within_limits(q)) {
+        // A solution outside the limits: continue from its clamped copy with
+        // the limits enforced (solutions near a limit are found this way).
+        clamp_into_limits(model(), q);
+        const DescentResult inside = lm_descent(model(), X_BT, q, options.max_iterations, 1e-11, true);
+        iterations += inside.iterations;
+        if (!inside.converged) continue;
+      }
       (void)collector.offer(std::move(q));
     }
     std::ostringstream reason;

@@ -121,7 +121,7 @@ TEST(InverseKinematics, UnreachablePosesHaveReasons) {
   const RobotModel pa10 = builtin_robot("pa10");
   Eigen::Isometry3d far = Eigen::Isometry3d::Identity();
   far.translation() = Eigen::Vector3d(1.5, 0.2, 0.8);
-  for (const std::string& id : {"analytic", "lm", "kdl-lma"}) {
+  for (const char* id : {"analytic", "lm", "kdl-lma"}) {
     const IkResult result = make_ik_solver(pa10, id)->solve(far);
     EXPECT_EQ(result.status, IkStatus::Unreachable) << id;
     EXPECT_NE(result.reason.find("beyond the arm's reach"), std::string::npos) << result.reason;
@@ -157,7 +157,7 @@ TEST(InverseKinematics, JointLimitsRespected) {
   EXPECT_FALSE(make_ik_solver(narrow, "kdl-lma")->solve(target).solved());
   // Every solution of every solver within the limits (round_trips checks it).
   std::mt19937_64 random(12);
-  for (const std::string& id : {"analytic", "lm", "kdl-lma"}) {
+  for (const char* id : {"analytic", "lm", "kdl-lma"}) {
     const auto solver = make_ik_solver(narrow, id);
     IkOptions options;
     options.max_solutions = 8;
@@ -174,7 +174,7 @@ TEST(InverseKinematics, JointLimitsRespected) {
 }
 
 TEST(InverseKinematics, RedundantArmsGiveSeveralDistinctSolutions) {
-  for (const std::string& name : {"pa10-7", "panda"}) {
+  for (const char* name : {"pa10-7", "panda"}) {
     const RobotModel model = builtin_robot(name);
     const auto solver = make_ik_solver(model, "auto");
     IkOptions options;
@@ -219,9 +219,9 @@ TEST(InverseKinematics, RefusesBadInput) {
   IkOptions options;
   options.max_solutions = 0;
   EXPECT_THROW((void)solver->solve(Eigen::Isometry3d::Identity(), options), InputError);
-  options = {};
-  options.seed = Eigen::VectorXd::Zero(3);
-  EXPECT_THROW((void)solver->solve(Eigen::Isometry3d::Identity(), options), InputError);
+  IkOptions short_seed;
+  short_seed.seed = Eigen::VectorXd::Zero(3);
+  EXPECT_THROW((void)solver->solve(Eigen::Isometry3d::Identity(), short_seed), InputError);
   EXPECT_THROW((void)make_ik_solver(pa10, "ikfast"), InputError);
   try {
     (void)make_ik_solver(builtin_robot("panda"), "analytic");

@@ -180,8 +180,12 @@ TEST(SelfCollision, AgreesWithSurfaceSamplingOnBuiltins) {
       for (const LinkPair& pair : checked_link_pairs(model)) {
         const bool reported = std::find(result.pairs.begin(), result.pairs.end(), pair) != result.pairs.end();
         const Verdict verdict = oracle_links(model, posed, pair.link_a, pair.link_b);
-        if (verdict.deep) EXPECT_TRUE(reported) << name << " sample " << s << ": missed " << result.describe(model);
-        if (reported) EXPECT_TRUE(verdict.near) << name << " sample " << s << ": spurious";
+        if (verdict.deep) {
+          EXPECT_TRUE(reported) << name << " sample " << s << ": missed " << result.describe(model);
+        }
+        if (reported) {
+          EXPECT_TRUE(verdict.near) << name << " sample " << s << ": spurious";
+        }
         reported_pairs += reported;
         if (reported)
           ++per_pair[model.links()[static_cast<std::size_t>(pair.link_a)].name + " - " +
@@ -224,8 +228,12 @@ TEST(SelfCollision, AgreesWithSurfaceSamplingNearContact) {
       for (const LinkPair& pair : checked_link_pairs(model)) {
         const bool hit = std::find(result.pairs.begin(), result.pairs.end(), pair) != result.pairs.end();
         const Verdict verdict = oracle_links(model, posed, pair.link_a, pair.link_b);
-        if (verdict.deep) EXPECT_TRUE(hit) << q.transpose();
-        if (hit) EXPECT_TRUE(verdict.near) << q.transpose();
+        if (verdict.deep) {
+          EXPECT_TRUE(hit) << q.transpose();
+        }
+        if (hit) {
+          EXPECT_TRUE(verdict.near) << q.transpose();
+        }
         reported += hit;
       }
     }

@@ -67,7 +67,9 @@ TEST(StraightLine, Pa10DownwardApproachStaysOnTheLine) {
     const Eigen::Vector3d expected = (1 - s) * approach.pre.translation() + s * approach.grasp.translation();
     EXPECT_LT((X.translation() - expected).norm(), 1e-8) << k;
     EXPECT_LT((X.linear() - approach.grasp.linear()).norm(), 1e-8) << k;
-    if (k > 0) EXPECT_LE((result.waypoints[k] - result.waypoints[k - 1]).cwiseAbs().maxCoeff(), 0.1);
+    if (k > 0) {
+      EXPECT_LE((result.waypoints[k] - result.waypoints[k - 1]).cwiseAbs().maxCoeff(), 0.1);
+    }
   }
   // Between waypoints the tool leaves the line by less than the bound; the
   // result says by how much, the test measures it again, more finely.
@@ -88,7 +90,7 @@ TEST(StraightLine, Pa10DownwardApproachStaysOnTheLine) {
 }
 
 TEST(StraightLine, RedundantArmsAndRotation) {
-  for (const std::string& name : {"pa10-7", "panda"}) {
+  for (const char* name : {"pa10-7", "panda"}) {
     const RobotModel model = builtin_robot(name);
     const Eigen::VectorXd home = builtin_robot_home(name);
     const Eigen::Isometry3d start = tool_pose(model, home);

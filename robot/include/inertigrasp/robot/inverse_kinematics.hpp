@@ -13,9 +13,11 @@
 //   solved with that joint locked at sampled values (the redundancy). Each
 //   branch is polished by a few Newton steps.
 // - "lm": Levenberg-Marquardt on the pose error (position and rotation
-//   vector, equal weights, damping = squared error + 1e-9), joint limits
-//   enforced by clamping each step, from the seed and then from random
-//   configurations; any chain.
+//   vector, equal weights, damping = squared error + 1e-9), from the seed
+//   and then from random configurations; any chain. Each descent runs
+//   free of the limits, then revolute joints are shifted by whole turns
+//   into them, and a solution still outside continues from its clamped
+//   copy with every step clamped into the limits.
 // - "kdl-lma": KDL's ChainIkSolverPos_LMA under the same restarts, limits
 //   checked afterwards (revolute joints shifted by 2 pi into them when that
 //   fits); for comparison.

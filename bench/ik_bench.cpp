@@ -11,14 +11,22 @@
 //
 //   build/bench/ik_bench --benchmark_min_time=1
 //   (goals for the 6-axis arm: success >= 0.995, >= 5000 solves/s, errors < 1e-6)
+//
+// Also what the other per-configuration queries of the module cost, for
+// callers that run them in loops: forward kinematics of every link, a
+// self-collision check (counter: the fraction of the uniformly sampled
+// configurations in self-collision), and one joint-space plan around a
+// box in joint space (motion_planner_test's problem).
 #include <inertigrasp/robot/builtin_robots.hpp>
 #include <inertigrasp/robot/inverse_kinematics.hpp>
 #include <inertigrasp/robot/kinematics.hpp>
+#include <inertigrasp/robot/motion_planner.hpp>
 #include <inertigrasp/robot/self_collision.hpp>
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <string>
 #include <vector>
@@ -94,6 +102,77 @@ BENCHMARK_CAPTURE(solve, pa10-7/lm, "pa10-7", "lm", 1);
 BENCHMARK_CAPTURE(solve, pa10-7/kdl-lma, "pa10-7", "kdl-lma", 1);
 BENCHMARK_CAPTURE(solve, panda/lm, "panda", "lm", 1);
 BENCHMARK_CAPTURE(solve, panda/kdl-lma, "panda", "kdl-lma", 1);
+
+std::vector<Eigen::VectorXd> uniform_configurations(const RobotModel& model) {
+  std::mt19937_64 random(99);
+  std::vector<Eigen::VectorXd> configurations;
+  for (int k = 0; k < kPoses; ++k) {
+    Eigen::VectorXd q(model.dof());
+    for (int i = 0; i < model.dof(); ++i)
+      q[i] = model.lower_limits()[i] +
+             (model.upper_limits()[i] - model.lower_limits()[i]) * std::uniform_real_distribution<double>(0.0, 1.0)(random);
+    configurations.push_back(q);
+  }
+  return configurations;
+}
+
+void forward(benchmark::State& state, const std::string& robot) {
+  const RobotModel model = builtin_robot(robot);
+  const auto configurations = uniform_configurations(model);
+  KinematicsData data(model);
+  std::size_t next = 0;
+  for (auto _ : state) {
+    forward_kinematics(model, configurations[next], data);
+    benchmark::DoNotOptimize(data.X_BL.back());
+    next = (next + 1) % configurations.size();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void self_collision(benchmark::State& state, const std::string& robot) {
+  const RobotModel model = builtin_robot(robot);
+  const auto configurations = uniform_configurations(model);
+  KinematicsData data(model);
+  std::size_t next = 0;
+  for (auto _ : state) {
+    forward_kinematics(model, configurations[next], data);
+    benchmark::DoNotOptimize(check_self_collision(model, data));
+    next = (next + 1) % configurations.size();
+  }
+  state.SetItemsProcessed(state.iterations());
+  int colliding = 0;
+  for (const auto& q : configurations) colliding += !self_collision_free(model, q);
+  state.counters["in_collision"] = static_cast<double>(colliding) / static_cast<double>(configurations.size());
+}
+
+void plan_around_box(benchmark::State& state) {
+  const RobotModel model = builtin_robot("pa10");
+  Eigen::VectorXd start = builtin_robot_home("pa10");
+  Eigen::VectorXd goal = start;
+  start[0] = -1.0;
+  goal[0] = 1.0;
+  const EnvironmentCheck outside_box = [](const Eigen::VectorXd& q) {
+    return !(std::abs(q[0]) < 0.4 && q[1] > -0.5 && q[1] < 1.2);
+  };
+  MotionPlanOptions options;
+  std::int64_t solved = 0;
+  double waypoints = 0.0;
+  for (auto _ : state) {
+    options.seed = static_cast<std::uint32_t>(state.iterations() % 1000 + 1);
+    const MotionPlanResult result = plan_joint_motion(model, start, goal, outside_box, options);
+    solved += result.solved();
+    waypoints += static_cast<double>(result.waypoints.size());
+  }
+  state.counters["success"] = static_cast<double>(solved) / static_cast<double>(state.iterations());
+  state.counters["waypoints"] = waypoints / static_cast<double>(state.iterations());
+}
+
+BENCHMARK_CAPTURE(forward, pa10, "pa10");
+BENCHMARK_CAPTURE(forward, panda, "panda");
+BENCHMARK_CAPTURE(self_collision, pa10, "pa10");
+BENCHMARK_CAPTURE(self_collision, pa10-7, "pa10-7");
+BENCHMARK_CAPTURE(self_collision, panda, "panda");
+BENCHMARK(plan_around_box)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace inertigrasp::robot

@@ -15,6 +15,7 @@
 #include <sstream>
 #include <numbers>
 #include <random>
+#include <thread>
 
 namespace inertigrasp::robot {
 namespace {
@@ -208,6 +209,35 @@ TEST(InverseKinematics, SeedComesFirstAndResultsAreDeterministic) {
   ASSERT_EQ(a.solutions.size(), b.solutions.size());
   for (std::size_t i = 0; i < a.solutions.size(); ++i) EXPECT_EQ(a.solutions[i].q, b.solutions[i].q);
   EXPECT_EQ(a.iterations, b.iterations);
+}
+
+// One solver shared by two threads gives what it gives serially.
+TEST(InverseKinematics, SolversAreSharedAcrossThreads) {
+  for (const char* name : {"pa10", "panda"}) {
+    const RobotModel model = builtin_robot(name);
+    std::mt19937_64 random(21);
+    std::vector<Eigen::Isometry3d> targets;
+    for (int s = 0; s < 20; ++s) targets.push_back(tool_pose(model, test::random_configuration(model, random)));
+    for (const std::string& id : ik_solver_ids()) {
+      if (ik_solver_unavailable_reason(model, id)) continue;
+      const auto solver = make_ik_solver(model, id);
+      IkOptions options;
+      options.max_solutions = 3;
+      const auto run = [&](std::size_t from, std::size_t step, std::vector<IkResult>& out) {
+        for (std::size_t i = from; i < targets.size(); i += step) out[i] = solver->solve(targets[i], options);
+      };
+      std::vector<IkResult> serial(targets.size()), parallel(targets.size());
+      run(0, 1, serial);
+      std::thread other([&] { run(1, 2, parallel); });
+      run(0, 2, parallel);
+      other.join();
+      for (std::size_t i = 0; i < targets.size(); ++i) {
+        ASSERT_EQ(serial[i].solutions.size(), parallel[i].solutions.size()) << name << " " << id;
+        for (std::size_t k = 0; k < serial[i].solutions.size(); ++k)
+          EXPECT_EQ(serial[i].solutions[k].q, parallel[i].solutions[k].q) << name << " " << id;
+      }
+    }
+  }
 }
 
 TEST(InverseKinematics, RefusesBadInput) {

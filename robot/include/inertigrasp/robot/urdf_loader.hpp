@@ -19,8 +19,8 @@
 // non-finite number, limits with lower > upper, a zero joint axis, a
 // non-positive shape size, a planar, floating or mimic joint, a mesh file
 // that is missing or unreadable, a package:// URI, a tool link that does not
-// exist or is not below the base, no tool link named when the tree has
-// several leaves, a chain with no movable joint.
+// exist or is the root, no tool link named when the tree has several leaves
+// (the chain is ambiguous), a chain with no movable joint.
 //
 // urdfdom reports errors through console_bridge's process-wide log; the
 // loader swaps in its own handler while it parses (under a lock of its own)

@@ -54,6 +54,7 @@ add_library(inertigrasp_robot
   # motion
   src/motion_planner.cpp
   src/straight_line.cpp
+  src/grasp_execution.cpp
 )
 add_library(inertigrasp::robot ALIAS inertigrasp_robot)
 target_include_directories(inertigrasp_robot PUBLIC

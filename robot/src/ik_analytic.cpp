@@ -245,6 +245,9 @@ class AnalyticSolver final : public IkSolver {
     int shoulder_failures = 0;
     int candidates = 0;
     const int lock_attempts = locked_ >= 0 ? options.max_attempts : 1;
+    // With a seed every branch of a lock value is offered, so that the
+    // nearest ones are kept (finish() sorts, then truncates).
+    const bool stop_early = !options.seed;
     while (attempts < lock_attempts && !collector.full()) {
       double value = 0.0;
       if (locked_ >= 0) {
@@ -265,9 +268,9 @@ class AnalyticSolver final : public IkSolver {
           // full accuracy (the locked joint moves a little too).
           iterations += lm_descent(model(), X_BT, copy, 8, 1e-13).iterations;
           (void)collector.offer(std::move(copy));
-          if (collector.full()) break;
+          if (stop_early && collector.full()) break;
         }
-        if (collector.full()) break;
+        if (stop_early && collector.full()) break;
       }
     }
     std::ostringstream reason;

@@ -20,3 +20,4 @@ inertigrasp_add_test(NAME self_collision_test SOURCES self_collision_test.cpp LI
 # motion
 inertigrasp_add_test(NAME motion_planner_test SOURCES motion_planner_test.cpp LIBS inertigrasp::robot)
 inertigrasp_add_test(NAME straight_line_test SOURCES straight_line_test.cpp LIBS inertigrasp::robot)
+inertigrasp_add_test(NAME grasp_execution_test SOURCES grasp_execution_test.cpp LIBS inertigrasp::robot)

@@ -200,6 +200,24 @@ TEST(InverseKinematics, SeedComesFirstAndResultsAreDeterministic) {
   ASSERT_TRUE(near.solved());
   EXPECT_LT((near.solutions.front().q - q).cwiseAbs().maxCoeff(), 0.05);
 
+  // The closed form keeps the branch nearest the seed.
+  const RobotModel pa10 = builtin_robot("pa10");
+  const auto analytic = make_ik_solver(pa10, "analytic");
+  std::mt19937_64 random(31);
+  for (int s = 0; s < 100; ++s) {
+    const Eigen::Isometry3d target = tool_pose(pa10, test::random_configuration(pa10, random));
+    IkOptions all;
+    all.max_solutions = 64;
+    IkOptions nearest;
+    nearest.seed = test::random_configuration(pa10, random);
+    const IkResult every = analytic->solve(target, all);
+    const IkResult one = analytic->solve(target, nearest);
+    ASSERT_TRUE(one.solved());
+    double best = 1e9;
+    for (const IkSolution& solution : every.solutions) best = std::min(best, (solution.q - *nearest.seed).cwiseAbs().maxCoeff());
+    EXPECT_NEAR((one.solutions.front().q - *nearest.seed).cwiseAbs().maxCoeff(), best, 1e-9);
+  }
+
   IkOptions random_starts;
   random_starts.max_solutions = 4;
   random_starts.random_seed = 77;

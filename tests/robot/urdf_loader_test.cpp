@@ -5,6 +5,7 @@
 #include "robot_test_support.hpp"
 
 #include <inertigrasp/geometry/error.hpp>
+#include <inertigrasp/robot/builtin_robots.hpp>
 #include <inertigrasp/robot/collision_shapes.hpp>
 #include <inertigrasp/robot/urdf_loader.hpp>
 
@@ -13,6 +14,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <random>
 
 namespace inertigrasp::robot {
 namespace {
@@ -217,6 +219,41 @@ TEST(UrdfLoader, Files) {
   options = test::fast_load();
   options.allowed_link_pairs = {{"l1", "ghost"}};
   expect_error(arm(), "allowed link pair names link 'ghost', which does not exist", options);
+}
+
+// Mutated built-in descriptions (a byte deleted, replaced or duplicated):
+// each either loads or gives an InputError naming the source; nothing else
+// escapes and nothing crashes.
+TEST(UrdfLoader, MutatedDescriptionsLoadOrRefuse) {
+  const std::string original(builtin_robot_urdf("panda"));
+  std::mt19937_64 random(3);
+  const std::string alphabet = "<>/=\" -.e0123456789abcdefghijklmnopqrstuvwxyz";
+  int loaded = 0, refused = 0;
+  const std::string printed = inertigrasp::test::captured_stderr([&] {
+    for (int m = 0; m < 600; ++m) {
+      std::string text = original;
+      for (int edits = 1 + static_cast<int>(random() % 3); edits > 0; --edits) {
+        const std::size_t at = random() % text.size();
+        switch (random() % 3) {
+          case 0: text.erase(at, 1); break;
+          case 1: text[at] = alphabet[random() % alphabet.size()]; break;
+          default: text.insert(at, 1, text[at]); break;
+        }
+      }
+      try {
+        const RobotModel model = parse_robot_urdf(text, "mutant.urdf", test::fast_load());
+        ++loaded;
+        EXPECT_GE(model.dof(), 1);
+      } catch (const InputError& e) {
+        ++refused;
+        EXPECT_EQ(std::string(e.what()).rfind("mutant.urdf: ", 0), 0u) << e.what();
+        EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+      }
+    }
+  });
+  EXPECT_EQ(printed, "");
+  EXPECT_EQ(loaded + refused, 600);
+  std::printf("mutants: %d loaded, %d refused\n", loaded, refused);
 }
 
 TEST(UrdfLoader, ConsoleBridgeHandlerIsRestored) {

@@ -50,7 +50,8 @@ namespace inertigrasp::robot {
 struct IkOptions {
   /// First attempt starts here (lm, kdl-lma; the locked joint's first value
   /// for analytic on 7 joints); solutions are sorted by their distance to
-  /// it (max-norm). Must have dof() finite entries.
+  /// it (max-norm), and analytic keeps the nearest of all branches it
+  /// computed. Must have dof() finite entries.
   std::optional<Eigen::VectorXd> seed;
   /// Stop once this many distinct solutions are found (>= 1).
   int max_solutions = 1;

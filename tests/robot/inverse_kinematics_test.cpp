@@ -227,6 +227,23 @@ TEST(InverseKinematics, SeedComesFirstAndResultsAreDeterministic) {
   ASSERT_EQ(a.solutions.size(), b.solutions.size());
   for (std::size_t i = 0; i < a.solutions.size(); ++i) EXPECT_EQ(a.solutions[i].q, b.solutions[i].q);
   EXPECT_EQ(a.iterations, b.iterations);
+  // The locked joint's sampled values too: 60 solutions need more than the
+  // branches at the first lock value (0).
+  const RobotModel pa10_7 = builtin_robot("pa10-7");
+  const auto srs = make_ik_solver(pa10_7, "analytic");
+  const Eigen::Isometry3d srs_target = tool_pose(pa10_7, builtin_robot_home("pa10-7"));
+  IkOptions many;
+  many.max_solutions = 60;
+  many.random_seed = 5;
+  const IkResult c = srs->solve(srs_target, many);
+  const IkResult d = srs->solve(srs_target, many);
+  ASSERT_EQ(c.solutions.size(), 60u);
+  EXPECT_GT(c.attempts, 1);
+  ASSERT_EQ(c.solutions.size(), d.solutions.size());
+  for (std::size_t i = 0; i < c.solutions.size(); ++i) EXPECT_EQ(c.solutions[i].q, d.solutions[i].q);
+  many.random_seed = 6;
+  const IkResult e = srs->solve(srs_target, many);
+  EXPECT_NE(e.solutions.back().q, c.solutions.back().q);
 }
 
 // One solver shared by two threads gives what it gives serially.

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <mutex>
 #include <numbers>
 #include <sstream>
@@ -241,7 +242,7 @@ MotionPlanResult plan_joint_motion(const RobotModel& model, const Eigen::VectorX
   const auto simplification_start = std::chrono::steady_clock::now();
   std::vector<Eigen::VectorXd> waypoints = raw;
   if (options.simplification_rounds > 0) {
-    SeededSimplifier simplifier(si, seed + 1);
+    SeededSimplifier simplifier(si, seed == UINT32_MAX ? 1u : seed + 1u);  // its own stream, never seed 0
     // Shortcuts start and end anywhere on the path, so give them states to
     // choose from; reduceVertices removes the ones left over.
     path.interpolate(std::max<unsigned>(32u, static_cast<unsigned>(path.getStateCount())));

@@ -90,7 +90,8 @@ add_executable(candidate_log_bench harness/candidate_log_bench.cpp)
 target_compile_definitions(candidate_log_bench PRIVATE INERTIGRASP_SHARED_MESHES="${INERTIGRASP_SHARED_MESHES}")
 target_link_libraries(candidate_log_bench PRIVATE inertigrasp::planner benchmark::benchmark)
 inertigrasp_warnings(candidate_log_bench)
-# Inverse kinematics: solves per second, success and errors per solver and arm.
+# The robot module: IK solves per second, success and errors per solver and
+# arm; what FK, self-collision checks and a joint-space plan cost.
 add_executable(ik_bench ik_bench.cpp)
 target_link_libraries(ik_bench PRIVATE inertigrasp::robot benchmark::benchmark)
 inertigrasp_warnings(ik_bench)

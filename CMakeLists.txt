@@ -35,6 +35,7 @@ add_subdirectory(wrench)
 add_subdirectory(closure)
 add_subdirectory(quality)
 add_subdirectory(planner)
+add_subdirectory(simulation)  # executes the planner's grasps in MuJoCo
 add_subdirectory(apps)
 add_subdirectory(python)
 

@@ -39,3 +39,13 @@ find_package(HDF5 REQUIRED COMPONENTS C)  # HDF5::HDF5 (Debian: libhdf5-dev, ser
 
 # The results database of the benchmark harness (bench/harness/).
 find_package(SQLite3 REQUIRED)     # SQLite::SQLite3
+
+# Physics simulation of planned grasps (simulation/): MuJoCo 2.2's C API
+# (Debian: libmujoco-dev) and Bullet's HACD convex decomposition (Debian:
+# libbullet-extras-dev), which ships no CMake config.
+find_package(mujoco 2.2 REQUIRED)  # mujoco::mujoco
+find_path(HACD_INCLUDE_DIR hacdHACD.h PATH_SUFFIXES bullet/HACD REQUIRED)
+find_library(HACD_LIBRARY HACD REQUIRED)
+add_library(HACD::HACD UNKNOWN IMPORTED)
+set_target_properties(HACD::HACD PROPERTIES
+  IMPORTED_LOCATION "${HACD_LIBRARY}" INTERFACE_INCLUDE_DIRECTORIES "${HACD_INCLUDE_DIR}")

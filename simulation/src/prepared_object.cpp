@@ -1,0 +1,57 @@
+// PreparedObject (prepared_object.hpp): decomposition, Hausdorff distance
+// and mass properties of one object's closed solid.
+#include <inertigrasp/geometry/error.hpp>
+#include <inertigrasp/simulation/prepared_object.hpp>
+
+#include <cmath>
+#include <string>
+
+namespace inertigrasp::simulation {
+namespace {
+
+/// The one place that knows which of the GraspObject's meshes is the closed
+/// solid the simulation weighs and decomposes.
+const geometry::TriangleMesh& closed_solid(const geometry::GraspObject& object) { return object.mesh(); }
+
+void check_positive(const std::optional<double>& value, const char* what) {
+  if (value && !(std::isfinite(*value) && *value > 0.0))
+    throw InputError(std::string(what) + " " + std::to_string(*value) + " (accepted: a finite number > 0)");
+}
+
+}  // namespace
+
+PreparedObject::PreparedObject(Private, std::string name, geometry::MassProperties mass,
+                               ConvexDecomposition decomposition, std::optional<HausdorffResult> hausdorff,
+                               double size, ObjectPhysicsOptions options)
+    : name_(std::move(name)),
+      mass_(std::move(mass)),
+      decomposition_(std::move(decomposition)),
+      hausdorff_(std::move(hausdorff)),
+      size_(size),
+      options_(std::move(options)) {}
+
+std::shared_ptr<const PreparedObject> PreparedObject::prepare(const geometry::GraspObject& object,
+                                                             const ObjectPhysicsOptions& options) {
+  return from_solid(closed_solid(object), object.name(), options);
+}
+
+std::shared_ptr<const PreparedObject> PreparedObject::from_solid(const geometry::TriangleMesh& solid,
+                                                                std::string name,
+                                                                const ObjectPhysicsOptions& options) {
+  if (options.density && options.mass)
+    throw InputError("object physics: give a density or a mass, not both");
+  check_positive(options.density, "object density");
+  check_positive(options.mass, "object mass");
+  geometry::MassOptions mass_options;
+  mass_options.density = options.mass ? std::nullopt : std::optional<double>(options.density.value_or(default_density));
+  mass_options.mass = options.mass;
+  geometry::MassProperties mass = geometry::mass_properties(solid, mass_options);
+  ConvexDecomposition decomposition = decompose(solid, options.decomposition);
+  std::optional<HausdorffResult> hausdorff;
+  if (options.measure_hausdorff) hausdorff = hausdorff_distance(solid, decomposition.pieces, options.hausdorff);
+  const double size = bounding_box(solid).extent().maxCoeff();
+  return std::make_shared<const PreparedObject>(Private{}, std::move(name), std::move(mass), std::move(decomposition),
+                                                std::move(hausdorff), size, options);
+}
+
+}  // namespace inertigrasp::simulation

@@ -140,12 +140,24 @@ geometry::TriangleMesh sub_mesh(const geometry::TriangleMesh& mesh, const std::v
   return sub;
 }
 
-/// The cluster cut in two by the plane through its triangles' mean centroid
-/// normal to their direction of largest spread, each half then one cluster
-/// again (HACD merging all of it; a half that falls apart into parts HACD
-/// does not connect gives several). Halving a curved patch quarters the
-/// sagitta its hull spans. Fewer than two parts: it cannot be split.
-std::vector<Cluster> split(const geometry::TriangleMesh& mesh, const Cluster& cluster, std::size_t max_hull_vertices) {
+/// HACD on the cluster's own triangles down to two clusters (more when the
+/// cluster falls apart into pieces HACD does not connect): the cluster's
+/// last merges undone.
+std::vector<Cluster> split_by_hacd(const geometry::TriangleMesh& mesh, const Cluster& cluster,
+                                   std::size_t max_hull_vertices) {
+  std::vector<Cluster> parts =
+      run_hacd(sub_mesh(mesh, cluster.triangles), std::numeric_limits<double>::max(), 2, max_hull_vertices);
+  for (Cluster& part : parts)
+    for (std::uint32_t& t : part.triangles) t = cluster.triangles[t];
+  return parts;
+}
+
+/// The cluster cut by the plane through its triangles' mean centroid normal
+/// to their direction of largest spread, each half one cluster again (HACD
+/// merging all of it). Halving a curved patch quarters the sagitta its hull
+/// spans, where HACD's last merge may only peel off a small part.
+std::vector<Cluster> split_by_plane(const geometry::TriangleMesh& mesh, const Cluster& cluster,
+                                    std::size_t max_hull_vertices) {
   std::vector<Eigen::Vector3d> centroids;
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const std::uint32_t t : cluster.triangles) {
@@ -155,21 +167,17 @@ std::vector<Cluster> split(const geometry::TriangleMesh& mesh, const Cluster& cl
   mean /= static_cast<double>(centroids.size());
   Eigen::Matrix3d spread = Eigen::Matrix3d::Zero();
   for (const Eigen::Vector3d& c : centroids) spread += (c - mean) * (c - mean).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(spread);
-  const Eigen::Vector3d axis = eigen.eigenvectors().col(2);
+  const Eigen::Vector3d axis = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(spread).eigenvectors().col(2);
   std::vector<std::uint32_t> halves[2];
   for (std::size_t i = 0; i < centroids.size(); ++i)
     halves[(centroids[i] - mean).dot(axis) < 0.0 ? 0 : 1].push_back(cluster.triangles[i]);
   if (halves[0].empty() || halves[1].empty()) return {};
   std::vector<Cluster> parts;
-  for (const auto& half : halves) {
-    std::vector<Cluster> merged =
-        run_hacd(sub_mesh(mesh, half), std::numeric_limits<double>::max(), 1, max_hull_vertices);
-    for (Cluster& part : merged) {
+  for (const auto& half : halves)
+    for (Cluster& part : run_hacd(sub_mesh(mesh, half), std::numeric_limits<double>::max(), 1, max_hull_vertices)) {
       for (std::uint32_t& t : part.triangles) t = half[t];
       parts.push_back(std::move(part));
     }
-  }
   return parts;
 }
 
@@ -233,19 +241,38 @@ ConvexDecomposition decompose(const geometry::TriangleMesh& solid, const Decompo
     while (clusters.size() < options.max_pieces) {
       const auto worst = static_cast<std::size_t>(std::max_element(reach.begin(), reach.end()) - reach.begin());
       if (!(reach[worst] > limit)) break;
-      std::vector<Cluster> parts = clusters[worst].triangles.size() < 2
-                                       ? std::vector<Cluster>{}
-                                       : split(mesh, clusters[worst], options.max_hull_vertices);
-      if (parts.size() < 2 || clusters.size() + parts.size() - 1 > options.max_pieces) {
-        reach[worst] = 0.0;  // cannot be split: left as it is
+      // Both ways of splitting are tried; the one whose parts reach out
+      // least wins. A split that leaves a flat part (no hull, or a sliver
+      // that would be dropped) would uncover the surface it held: refused.
+      std::vector<Cluster> best;
+      std::vector<double> best_reach;
+      double best_worst = reach[worst];
+      if (clusters[worst].triangles.size() >= 2)
+        for (auto* way : {&split_by_hacd, &split_by_plane}) {
+          std::vector<Cluster> parts = way(mesh, clusters[worst], options.max_hull_vertices);
+          const bool flat_part = std::any_of(parts.begin(), parts.end(), [&](const Cluster& part) {
+            return !(hull_volume(part.hull) > options.min_piece_volume * solid_volume);
+          });
+          if (parts.size() < 2 || flat_part || clusters.size() + parts.size() - 1 > options.max_pieces) continue;
+          std::vector<double> part_reach;
+          for (const Cluster& part : parts) part_reach.push_back(excess(part, to_solid, limit));
+          const double part_worst = *std::max_element(part_reach.begin(), part_reach.end());
+          if (part_worst < best_worst) {
+            best_worst = part_worst;
+            best = std::move(parts);
+            best_reach = std::move(part_reach);
+          }
+        }
+      if (best.empty()) {
+        reach[worst] = 0.0;  // no split helps: left as it is
         continue;
       }
       ++result.splits;
-      clusters[worst] = std::move(parts[0]);
-      reach[worst] = excess(clusters[worst], to_solid, limit);
-      for (std::size_t k = 1; k < parts.size(); ++k) {
-        clusters.push_back(std::move(parts[k]));
-        reach.push_back(excess(clusters.back(), to_solid, limit));
+      clusters[worst] = std::move(best[0]);
+      reach[worst] = best_reach[0];
+      for (std::size_t k = 1; k < best.size(); ++k) {
+        clusters.push_back(std::move(best[k]));
+        reach.push_back(best_reach[k]);
       }
     }
   }

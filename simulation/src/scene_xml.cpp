@@ -110,7 +110,8 @@ std::string scene_xml(const PreparedObject& object, const planner::GripperDescri
       << "\" impratio=\"" << s.impratio << "\">\n"
       << R"(    <flag warmstart="enable" energy="disable"/>)" << "\n"
       << "  </option>\n"
-      << "  <size nconmax=\"" << s.max_contacts << "\" njmax=\"" << s.max_constraint_rows << "\"/>\n"
+      << "  <size nconmax=\"" << s.max_contacts << "\" njmax=\"" << s.max_constraint_rows << "\" nstack=\""
+      << s.stack_size << "\"/>\n"
       << "  <asset>\n";
   const auto& pieces = object.decomposition().pieces;
   for (std::size_t k = 0; k < pieces.size(); ++k) {

@@ -58,6 +58,7 @@ void validate(const SolverSettings& s) {
   non_negative(s.contact_margin, "solver.contact_margin");
   at_least(s.max_contacts, 1, "solver.max_contacts");
   at_least(s.max_constraint_rows, 1, "solver.max_constraint_rows");
+  at_least(s.stack_size, 1000, "solver.stack_size");
 }
 
 void validate(const HandSettings& h) {

@@ -44,8 +44,12 @@ struct SolverSettings {
   std::array<double, 2> coupling_solref{0.004, 1.0};
   /// Contacts are generated within this distance (m) of touching.
   double contact_margin = 0.0;
-  int max_contacts = 200;          ///< MuJoCo's nconmax
-  int max_constraint_rows = 2000;  ///< MuJoCo's njmax
+  int max_contacts = 100;         ///< MuJoCo's nconmax
+  int max_constraint_rows = 500;  ///< MuJoCo's njmax
+  /// MuJoCo's nstack (numbers of 8 bytes): its scratch memory per mjData.
+  /// MuJoCo's own default for this model is some 20 million (160 MB per
+  /// trial's data); a trial that runs out stops with status Unstable.
+  int stack_size = 200'000;
 };
 
 /// How the palm is driven along the protocol's trajectory.

@@ -1,0 +1,201 @@
+// The object's convex decomposition (simulation/convex_decomposition.hpp)
+// and its Hausdorff distance (simulation/hausdorff.hpp): closed forms for
+// boxes against grown, shrunk and shifted boxes; a box is one piece; an L
+// needs at least two and is covered to the tolerance; on shared YCB meshes
+// at 12 cm the goal (at most 64 pieces, at most 1 % of the size);
+// PreparedObject's mass at the asked density; InputError for bad options.
+#include "analytic_meshes.hpp"
+#include "shared_meshes.hpp"
+
+#include <inertigrasp/geometry/error.hpp>
+#include <inertigrasp/geometry/grasp_object.hpp>
+#include <inertigrasp/simulation/convex_decomposition.hpp>
+#include <inertigrasp/simulation/hausdorff.hpp>
+#include <inertigrasp/simulation/prepared_object.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <set>
+
+namespace inertigrasp::simulation {
+namespace {
+
+ConvexPiece box_piece(const Eigen::Vector3d& min, const Eigen::Vector3d& max) {
+  ConvexPiece piece{test::box_mesh(min, max), (max - min).prod()};
+  return piece;
+}
+
+/// The boundary of a union of unit cells (cell size h, cell (i, j, k) at
+/// [i, i+1] x [j, j+1] x [k, k+1] h): two outward triangles per face
+/// between a filled and an empty cell. Closed and manifold when no two
+/// filled cells touch along an edge only.
+geometry::TriangleMesh cell_surface(const std::set<std::array<int, 3>>& cells, double h) {
+  geometry::TriangleMesh mesh;
+  std::map<std::array<int, 3>, geometry::Index> index;
+  auto vertex = [&](std::array<int, 3> p) {
+    const auto [it, inserted] = index.try_emplace(p, static_cast<geometry::Index>(mesh.vertices.size()));
+    if (inserted) mesh.vertices.emplace_back(h * p[0], h * p[1], h * p[2]);
+    return it->second;
+  };
+  for (const auto& c : cells)
+    for (int axis = 0; axis < 3; ++axis)
+      for (const int side : {0, 1}) {
+        std::array<int, 3> neighbour = c;
+        neighbour[static_cast<std::size_t>(axis)] += side ? 1 : -1;
+        if (cells.count(neighbour)) continue;
+        const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+        std::array<std::array<int, 3>, 4> q;
+        for (int k = 0; k < 4; ++k) {
+          q[static_cast<std::size_t>(k)] = c;
+          q[static_cast<std::size_t>(k)][static_cast<std::size_t>(axis)] += side;
+        }
+        q[1][static_cast<std::size_t>(u)] += 1;
+        q[2][static_cast<std::size_t>(u)] += 1;
+        q[2][static_cast<std::size_t>(v)] += 1;
+        q[3][static_cast<std::size_t>(v)] += 1;
+        // (u, v) counter-clockwise seen from +axis; reversed on the - side.
+        const geometry::Index a = vertex(q[0]), b = vertex(q[1]), cc = vertex(q[2]), d = vertex(q[3]);
+        if (side) {
+          mesh.triangles.push_back({a, b, cc});
+          mesh.triangles.push_back({a, cc, d});
+        } else {
+          mesh.triangles.push_back({a, cc, b});
+          mesh.triangles.push_back({a, d, cc});
+        }
+      }
+  return mesh;
+}
+
+/// An L of two 6 x 2 x 2 cm arms sharing a corner, in cells of 5 mm (so
+/// that HACD has triangles to cluster).
+geometry::TriangleMesh l_shape() {
+  std::set<std::array<int, 3>> cells;
+  for (int i = 0; i < 12; ++i)
+    for (int j = 0; j < 4; ++j)
+      for (int k = 0; k < 4; ++k) {
+        cells.insert({i, j, k});
+        cells.insert({j, i, k});
+      }
+  return cell_surface(cells, 0.005);
+}
+
+TEST(Hausdorff, ClosedFormsForBoxesGrownShrunkAndShifted) {
+  const geometry::TriangleMesh solid = test::centered_box_mesh(Eigen::Vector3d::Constant(0.1));
+  const double e = 0.002;
+  HausdorffOptions options;
+  options.tolerance = 1e-4;
+  const double width = options.tolerance * 0.1;
+  struct Case {
+    const char* name;
+    ConvexPiece piece;
+    double excess, uncovered;
+  };
+  const Case cases[] = {
+      {"grown", box_piece(Eigen::Vector3d::Constant(-0.05 - e), Eigen::Vector3d::Constant(0.05 + e)),
+       e * std::sqrt(3.0), 0.0},
+      {"shrunk", box_piece(Eigen::Vector3d::Constant(-0.05 + e), Eigen::Vector3d::Constant(0.05 - e)), 0.0,
+       e * std::sqrt(3.0)},
+      {"shifted", box_piece(Eigen::Vector3d(-0.05 + e, -0.05, -0.05), Eigen::Vector3d(0.05 + e, 0.05, 0.05)), e, e},
+  };
+  for (const Case& c : cases) {
+    const HausdorffResult h = hausdorff_distance(solid, std::span(&c.piece, 1), options);
+    EXPECT_FALSE(h.budget_exhausted) << c.name;
+    EXPECT_LE(h.excess.lower, c.excess + 1e-12) << c.name;
+    EXPECT_GE(h.excess.upper, c.excess - 1e-12) << c.name;
+    EXPECT_LE(h.excess.upper - h.excess.lower, width + 1e-12) << c.name;
+    EXPECT_LE(h.uncovered.lower, c.uncovered + 1e-12) << c.name;
+    EXPECT_GE(h.uncovered.upper, c.uncovered - 1e-12) << c.name;
+    EXPECT_NEAR(h.lower, std::max(c.excess, c.uncovered), width) << c.name;
+  }
+}
+
+TEST(ConvexDecomposition, BoxIsOnePieceThatIsTheBox) {
+  const geometry::TriangleMesh box = test::centered_box_mesh({0.04, 0.06, 0.08});
+  const ConvexDecomposition d = decompose(box);
+  ASSERT_EQ(d.pieces.size(), 1u);
+  EXPECT_NEAR(d.pieces[0].volume, 0.04 * 0.06 * 0.08, 1e-15);
+  const HausdorffResult h = hausdorff_distance(box, d.pieces);
+  EXPECT_LT(h.upper, 1e-3 * 0.08 + 1e-12);
+  EXPECT_LT(h.lower, 1e-12);
+}
+
+TEST(ConvexDecomposition, LShapeNeedsTwoPiecesAndIsCoveredCloselyByThem) {
+  const geometry::TriangleMesh l = l_shape();
+  ASSERT_TRUE(geometry::mass_properties(l).volume > 0.0);
+  const ConvexDecomposition d = decompose(l);
+  EXPECT_GE(d.pieces.size(), 2u);
+  EXPECT_LE(d.pieces.size(), 64u);
+  const HausdorffResult h = hausdorff_distance(l, d.pieces);
+  EXPECT_FALSE(h.budget_exhausted);
+  // One hull of the whole L would reach 4 cm / sqrt(2) = 28 mm into its
+  // notch; the goal is 1 % of the 6 cm size.
+  EXPECT_LT(h.upper, 0.01 * 0.06) << "pieces " << d.pieces.size();
+  std::cout << "L: " << d.pieces.size() << " pieces, H in [" << h.lower << ", " << h.upper << "] m, "
+            << d.seconds << " s\n";
+  double volume = 0.0;
+  for (const ConvexPiece& p : d.pieces) volume += p.volume;
+  EXPECT_GE(volume, 0.99 * geometry::mass_properties(l).volume);  // overlaps only add
+}
+
+TEST(ConvexDecomposition, SharedYcbMeshesAtTwelveCentimetresMeetTheGoal) {
+  for (const char* name : {"ycb_011_banana_google16k.obj", "ycb_048_hammer_google16k.obj"}) {
+    INERTIGRASP_SHARED_MESH_OR_SKIP(path, name);
+    geometry::GraspObjectOptions options;
+    options.longest_side = 0.12;
+    const auto object = geometry::GraspObject::load(path, options);
+    const auto prepared = PreparedObject::prepare(*object);
+    const ConvexDecomposition& d = prepared->decomposition();
+    ASSERT_TRUE(prepared->hausdorff().has_value());
+    const HausdorffResult& h = *prepared->hausdorff();
+    EXPECT_LE(d.pieces.size(), 64u) << name;
+    EXPECT_GE(d.pieces.size(), 2u) << name;
+    EXPECT_FALSE(h.budget_exhausted) << name;
+    EXPECT_LE(h.upper, 0.01 * prepared->size()) << name << ": " << d.pieces.size() << " pieces";
+    EXPECT_NEAR(prepared->size(), 0.12, 1e-9);
+  }
+}
+
+TEST(PreparedObject, MassPropertiesAtTheSimulatedDensityAreTheLibrarys) {
+  const auto object = geometry::GraspObject::from_mesh(test::centered_box_mesh({0.02, 0.04, 0.06}), {}, "box");
+  const auto water = PreparedObject::prepare(*object);
+  EXPECT_NEAR(water->mass().mass, default_density * 0.02 * 0.04 * 0.06, 1e-12);
+  EXPECT_NEAR(water->mass().inertia(0, 0), water->mass().mass * (0.04 * 0.04 + 0.06 * 0.06) / 12.0, 1e-15);
+  ObjectPhysicsOptions heavy;
+  heavy.mass = 2.0;
+  heavy.measure_hausdorff = false;
+  const auto two_kg = PreparedObject::prepare(*object, heavy);
+  EXPECT_DOUBLE_EQ(two_kg->mass().mass, 2.0);
+  EXPECT_FALSE(two_kg->hausdorff().has_value());
+  EXPECT_TRUE(two_kg->mass().center_of_mass.isApprox(object->mass().center_of_mass, 1e-12) ||
+              two_kg->mass().center_of_mass.norm() < 1e-15);
+}
+
+TEST(ConvexDecomposition, BadOptionsAndSolidsAreInputErrors) {
+  const geometry::TriangleMesh box = test::centered_box_mesh({0.04, 0.06, 0.08});
+  DecompositionOptions bad;
+  bad.concavity = -1.0;
+  EXPECT_THROW((void)decompose(box, bad), InputError);
+  bad = {};
+  bad.max_pieces = 0;
+  EXPECT_THROW((void)decompose(box, bad), InputError);
+  bad = {};
+  bad.max_excess = std::nan("");
+  EXPECT_THROW((void)decompose(box, bad), InputError);
+  geometry::TriangleMesh open = box;
+  open.triangles.pop_back();
+  EXPECT_THROW((void)decompose(open), InputError);
+  ObjectPhysicsOptions both;
+  both.density = 1.0;
+  both.mass = 1.0;
+  const auto object = geometry::GraspObject::from_mesh(box, {}, "box");
+  EXPECT_THROW((void)PreparedObject::prepare(*object, both), InputError);
+  ObjectPhysicsOptions negative;
+  negative.density = -3.0;
+  EXPECT_THROW((void)PreparedObject::prepare(*object, negative), InputError);
+}
+
+}  // namespace
+}  // namespace inertigrasp::simulation

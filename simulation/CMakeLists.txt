@@ -17,6 +17,7 @@ add_library(inertigrasp_simulation
   src/scene_xml.cpp
   src/model_ids.cpp
   src/trial_setup.cpp
+  src/contact_pruning.cpp
   src/trial_runner.cpp
   src/simulator.cpp
 )

@@ -33,6 +33,8 @@ HandLayout hand_layout(const planner::GripperDescription& gripper, const planner
   const Eigen::Isometry3d X_GO = grasp.X_OG.inverse(Eigen::Isometry);
   layout.X_HO = X_GO;
   layout.finger_length = gripper.finger_length;
+  layout.fingertip_radius = gripper.fingertip_radius;
+  layout.finger_radius = gripper.finger_radius;
   layout.X_HP = X_GO * body.palm.X_OB;
   layout.palm_half_extents = body.palm.half_extents;
 

@@ -32,6 +32,7 @@ struct HandLayout {
   Eigen::Vector3d palm_half_extents = Eigen::Vector3d::Zero();
   Eigen::Isometry3d X_HO = Eigen::Isometry3d::Identity();  ///< the object at time 0
   double finger_length = 0.0;
+  double fingertip_radius = 0.0, finger_radius = 0.0;
 };
 
 /// Throws InputError for a grasp that does not fit the gripper

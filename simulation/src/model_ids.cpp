@@ -3,6 +3,7 @@
 #include "trial_runner.hpp"
 
 #include <cassert>
+#include <utility>
 
 namespace inertigrasp::simulation::detail {
 namespace {
@@ -30,6 +31,11 @@ ModelIds find_ids(const mjModel* m, planner::GripperKind kind, HandDrive drive) 
   } else {
     ids.palm_mocap = m->body_mocapid[ids.palm_body];
   }
+  for (int k = 0;; ++k) {
+    const int geom = mj_name2id(m, mjOBJ_GEOM, ("piece" + std::to_string(k)).c_str());
+    if (geom < 0) break;
+    ids.piece_geoms.push_back(geom);
+  }
   const auto groups = finger_tips(kind);
   std::size_t tips = 0;
   for (const auto& g : groups) tips += g.size();
@@ -47,6 +53,15 @@ ModelIds find_ids(const mjModel* m, planner::GripperKind kind, HandDrive drive) 
       ids.tip_geom[static_cast<std::size_t>(groups[f][k])] = finger.tip_geoms.back();
     }
     ids.fingers.push_back(std::move(finger));
+  }
+  std::vector<int> piece_of_geom(static_cast<std::size_t>(m->ngeom), -1), tip_of_geom(static_cast<std::size_t>(m->ngeom), -1);
+  for (std::size_t k = 0; k < ids.piece_geoms.size(); ++k) piece_of_geom[static_cast<std::size_t>(ids.piece_geoms[k])] = static_cast<int>(k);
+  for (std::size_t i = 0; i < ids.tip_geom.size(); ++i) tip_of_geom[static_cast<std::size_t>(ids.tip_geom[i])] = static_cast<int>(i);
+  for (int p = 0; p < m->npair; ++p) {
+    int piece = m->pair_geom1[p], hand = m->pair_geom2[p];
+    if (piece_of_geom[static_cast<std::size_t>(piece)] < 0) std::swap(piece, hand);
+    assert(piece_of_geom[static_cast<std::size_t>(piece)] >= 0 && "every pair joins a piece and a hand geom");
+    ids.pairs.push_back({piece_of_geom[static_cast<std::size_t>(piece)], hand, tip_of_geom[static_cast<std::size_t>(hand)]});
   }
   return ids;
 }

@@ -5,14 +5,15 @@
 
 #include <iomanip>
 #include <sstream>
+#include <vector>
 
 namespace inertigrasp::simulation::detail {
 namespace {
 
-// Collision filter: object geoms collide with hand geoms only (MuJoCo
-// collides two geoms when contype of one meets conaffinity of the other).
-constexpr const char* object_filter = R"( contype="1" conaffinity="2")";
-constexpr const char* hand_filter = R"( contype="2" conaffinity="1")";
+// Contacts come only from the explicit pairs (piece, hand geom) of the
+// <contact> section (collision="predefined"), which ContactPruning thins
+// out per step; geoms take part in no automatic pair.
+constexpr const char* no_automatic_pairs = R"( contype="0" conaffinity="0")";
 
 template <std::size_t N>
 std::string numbers(const std::array<double, N>& values) {
@@ -22,12 +23,14 @@ std::string numbers(const std::array<double, N>& values) {
   return out.str();
 }
 
-/// Contact parameters every geom shares; the hand's geoms take priority, so
-/// each contact gets the hand geom's friction and condim.
-std::string contact_attributes(const SolverSettings& s) {
+/// A pair's contact parameters: condim, friction (tangent1, tangent2, spin,
+/// roll1, roll2), solref, solimp, margin. A fingertip's friction and condim
+/// are the grasp contact's, written per trial.
+std::string pair_attributes(const SolverSettings& s, double mu) {
   std::ostringstream out;
-  out << std::setprecision(17) << R"( solref=")" << numbers(s.contact_solref) << R"(" solimp=")"
-      << numbers(s.contact_solimp) << R"(" margin=")" << s.contact_margin << '"';
+  out << std::setprecision(17) << R"( condim="3" friction=")" << mu << ' ' << mu << R"( 0 0 0" solref=")"
+      << numbers(s.contact_solref) << R"(" solimp=")" << numbers(s.contact_solimp) << R"(" margin=")"
+      << s.contact_margin << '"';
   return out.str();
 }
 
@@ -37,7 +40,7 @@ Eigen::Vector3d box_inertia(double mass, const Eigen::Vector3d& size) {
   return mass / 12.0 * Eigen::Vector3d(s2.y() + s2.z(), s2.x() + s2.z(), s2.x() + s2.y());
 }
 
-void write_object(std::ostream& out, const PreparedObject& object, const SolverSettings& solver) {
+void write_object(std::ostream& out, const PreparedObject& object) {
   const geometry::MassProperties& m = object.mass();
   const Eigen::Matrix3d& I = m.inertia;
   out << "    <body name=\"" << object_name << "\">\n"
@@ -48,21 +51,19 @@ void write_object(std::ostream& out, const PreparedObject& object, const SolverS
   const auto& pieces = object.decomposition().pieces;
   for (std::size_t k = 0; k < pieces.size(); ++k)
     out << "      <geom name=\"piece" << k << "\" type=\"mesh\" mesh=\"piece" << k
-        << R"(" friction="0 0 0" condim="3" priority="0")" << object_filter << contact_attributes(solver) << "/>\n";
+        << '"' << no_automatic_pairs << "/>\n";
   out << "    </body>\n";
 }
 
 void write_hand(std::ostream& out, const planner::GripperDescription& gripper, const SimulationOptions& options) {
   const HandSettings& hand = options.hand;
-  const SolverSettings& solver = options.solver;
   const Eigen::Vector3d palm_inertia = box_inertia(hand.palm_mass, gripper.palm_size);
   out << "    <body name=\"" << palm_name << '"' << (hand.drive == HandDrive::Mocap ? " mocap=\"true\"" : "") << ">\n";
   if (hand.drive == HandDrive::FreeJoint) out << "      <freejoint name=\"" << palm_name << "\"/>\n";
   out << "      <inertial pos=\"0 0 0\" mass=\"" << hand.palm_mass << "\" diaginertia=\"" << palm_inertia.x() << ' '
       << palm_inertia.y() << ' ' << palm_inertia.z() << "\"/>\n"
       << "      <geom name=\"" << palm_name << "\" type=\"box\" size=\"" << 0.5 * gripper.palm_size.x() << ' '
-      << 0.5 * gripper.palm_size.y() << ' ' << 0.5 * gripper.palm_size.z() << "\" friction=\"" << gripper.mu
-      << R"( 0 0" condim="3" priority="1")" << hand_filter << contact_attributes(solver) << "/>\n";
+      << 0.5 * gripper.palm_size.y() << ' ' << 0.5 * gripper.palm_size.z() << '"' << no_automatic_pairs << "/>\n";
   const auto groups = finger_tips(gripper.kind);
   // A finger's inertia: a sphere of the fingertip's radius (the joint is a
   // slide, so only the mass matters to its motion).
@@ -78,11 +79,9 @@ void write_hand(std::ostream& out, const planner::GripperDescription& gripper, c
         << finger_inertia << ' ' << finger_inertia << "\"/>\n";
     for (std::size_t k = 0; k < groups[f].size(); ++k) {
       out << "        <geom name=\"" << tip_name(f, k) << "\" type=\"sphere\" size=\"" << gripper.fingertip_radius
-          << "\" friction=\"" << gripper.mu << R"( 0 0" condim="3" priority="1")" << hand_filter
-          << contact_attributes(solver) << "/>\n"
+          << '"' << no_automatic_pairs << "/>\n"
           << "        <geom name=\"" << link_name(f, k) << "\" type=\"capsule\" size=\"" << gripper.finger_radius << ' '
-          << 0.5 * gripper.finger_length << "\" friction=\"" << gripper.mu << R"( 0 0" condim="3" priority="1")"
-          << hand_filter << contact_attributes(solver) << "/>\n";
+          << 0.5 * gripper.finger_length << '"' << no_automatic_pairs << "/>\n";
     }
     out << "      </body>\n";
   }
@@ -107,7 +106,7 @@ std::string scene_xml(const PreparedObject& object, const planner::GripperDescri
       << "  <option timestep=\"" << s.timestep << R"(" gravity="0 0 0" integrator="Euler" cone="elliptic")"
       << R"( solver="Newton" jacobian="dense" iterations=")" << s.iterations << "\" tolerance=\"" << s.tolerance
       << "\" noslip_iterations=\"" << s.noslip_iterations << "\" noslip_tolerance=\"" << s.noslip_tolerance
-      << "\" impratio=\"" << s.impratio << "\">\n"
+      << "\" impratio=\"" << s.impratio << R"(" collision="predefined">)" << "\n"
       << R"(    <flag warmstart="enable" energy="disable"/>)" << "\n"
       << "  </option>\n"
       << "  <size nconmax=\"" << s.max_contacts << "\" njmax=\"" << s.max_constraint_rows << "\" nstack=\""
@@ -124,9 +123,20 @@ std::string scene_xml(const PreparedObject& object, const planner::GripperDescri
     out << "\"/>\n";
   }
   out << "  </asset>\n  <worldbody>\n";
-  write_object(out, object, s);
+  write_object(out, object);
   write_hand(out, gripper, options);
-  out << "  </worldbody>\n";
+  out << "  </worldbody>\n  <contact>\n";
+  std::vector<std::string> hand_geoms{palm_name};
+  const auto groups = finger_tips(gripper.kind);
+  for (std::size_t f = 0; f < groups.size(); ++f)
+    for (std::size_t k = 0; k < groups[f].size(); ++k) {
+      hand_geoms.push_back(tip_name(f, k));
+      hand_geoms.push_back(link_name(f, k));
+    }
+  for (std::size_t k = 0; k < pieces.size(); ++k)
+    for (const std::string& g : hand_geoms)
+      out << "    <pair geom1=\"piece" << k << "\" geom2=\"" << g << '"' << pair_attributes(s, gripper.mu) << "/>\n";
+  out << "  </contact>\n";
   const std::size_t fingers = finger_tips(gripper.kind).size();
   // One drive for all fingers: every finger's travel equals finger 0's.
   if (fingers > 1) {

@@ -36,6 +36,8 @@ struct Simulator::Impl {
   std::string error;
   detail::ModelPtr model;
   std::optional<detail::ModelIds> ids;
+  std::vector<detail::PieceSphere> pieces;
+  std::vector<detail::PairRef> pairs;  ///< per contact pair of the model
   double compile_seconds = 0.0;
 };
 
@@ -62,10 +64,13 @@ Simulator::Simulator(std::shared_ptr<const PreparedObject> object, planner::Grip
   const auto start = std::chrono::steady_clock::now();
   impl_->xml = detail::scene_xml(*impl_->object, impl_->gripper, impl_->options);
   impl_->model = detail::compile_mjcf(impl_->xml, impl_->error);
-  if (impl_->model)
+  if (impl_->model) {
     impl_->ids = detail::find_ids(impl_->model.get(), impl_->gripper.kind, impl_->options.hand.drive);
-  else
+    impl_->pieces = detail::piece_spheres(*impl_->object, impl_->ids->piece_geoms);
+    for (const detail::PairIds& p : impl_->ids->pairs) impl_->pairs.push_back({p.piece, p.hand_geom});
+  } else {
     impl_->error = one_line(impl_->error);
+  }
   impl_->compile_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
@@ -101,7 +106,13 @@ Trial Simulator::run(const planner::Grasp& grasp, Workspace& workspace) const {
   }
   try {
     detail::set_up_trial(ws.model.get(), ws.data.get(), *impl_->ids, layout, grasp, impl_->options);
-    trial = detail::run_protocol(ws.model.get(), ws.data.get(), *impl_->ids, *impl_->object, impl_->options);
+    std::optional<detail::ContactPruning> pruning;
+    if (impl_->options.solver.prune_far_pieces) {
+      pruning.emplace(ws.model.get(), impl_->pieces, impl_->pairs, impl_->ids->object_body);
+      pruning->update(ws.model.get(), ws.data.get());
+    }
+    trial = detail::run_protocol(ws.model.get(), ws.data.get(), *impl_->ids, *impl_->object, impl_->options,
+                                 pruning ? &*pruning : nullptr);
   } catch (const detail::MujocoError& e) {
     // mjData may be left half updated: the next trial starts from new data.
     ws.data.reset(mj_makeData(ws.model.get()));

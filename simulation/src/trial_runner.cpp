@@ -41,9 +41,9 @@ std::string fatal_warning(const mjModel* m, const mjData* d) {
 
 class ProtocolRun {
  public:
-  ProtocolRun(const mjModel* m, mjData* d, const ModelIds& ids, const PreparedObject& object,
-              const SimulationOptions& options)
-      : m_(m), d_(d), ids_(ids), options_(options), mass_(object.mass().mass),
+  ProtocolRun(mjModel* m, mjData* d, const ModelIds& ids, const PreparedObject& object,
+              const SimulationOptions& options, ContactPruning* pruning)
+      : m_(m), d_(d), ids_(ids), options_(options), pruning_(pruning), mass_(object.mass().mass),
         cm_O_(object.mass().center_of_mass), command_(static_cast<std::size_t>(m->nv), 0.0),
         force_(static_cast<std::size_t>(m->nv), 0.0) {
     const double w = 2.0 * std::numbers::pi * options.hand.drive_frequency;
@@ -135,6 +135,7 @@ class ProtocolRun {
       trial_.reason = warning + " at t = " + std::to_string(d_->time) + " s";
       return false;
     }
+    if (pruning_) pruning_->update(m_, d_);
     const Eigen::Isometry3d X_WH = body_pose(d_, ids_.palm_body);
     trial_.hand_tracking_error =
         std::max(trial_.hand_tracking_error, (X_WH.translation() - target.X_WH.translation()).norm());
@@ -207,10 +208,11 @@ class ProtocolRun {
     return std::move(trial_);
   }
 
-  const mjModel* m_;
+  mjModel* m_;
   mjData* d_;
   const ModelIds& ids_;
   const SimulationOptions& options_;
+  ContactPruning* pruning_;
   double mass_;
   Eigen::Vector3d cm_O_;
   double kp_ = 0.0, kd_ = 0.0;
@@ -221,9 +223,9 @@ class ProtocolRun {
 
 }  // namespace
 
-Trial run_protocol(const mjModel* m, mjData* d, const ModelIds& ids, const PreparedObject& object,
-                   const SimulationOptions& options) {
-  return ProtocolRun(m, d, ids, object, options).run();
+Trial run_protocol(mjModel* m, mjData* d, const ModelIds& ids, const PreparedObject& object,
+                   const SimulationOptions& options, ContactPruning* pruning) {
+  return ProtocolRun(m, d, ids, object, options, pruning).run();
 }
 
 }  // namespace inertigrasp::simulation::detail

@@ -3,6 +3,7 @@
 // and stepping through the protocol (trial_runner.cpp).
 #pragma once
 
+#include "contact_pruning.hpp"
 #include "hand_layout.hpp"
 #include "mujoco_support.hpp"
 
@@ -21,6 +22,14 @@ struct FingerIds {
   std::vector<int> tip_geoms, link_geoms;  ///< one per fingertip the finger carries
 };
 
+/// One explicit contact pair (piece, hand geom), and the fingertip the hand
+/// geom is (-1: a link or the palm).
+struct PairIds {
+  int piece = -1;
+  int hand_geom = -1;
+  int tip = -1;
+};
+
 struct ModelIds {
   int object_body = -1, object_qpos = -1, object_dof = -1;
   int palm_body = -1, palm_geom = -1;
@@ -28,6 +37,8 @@ struct ModelIds {
   int palm_mocap = -1;                ///< HandDrive::Mocap
   std::vector<FingerIds> fingers;
   std::vector<int> tip_geom;  ///< geom of fingertip i (the grasp's contact order)
+  std::vector<int> piece_geoms;  ///< geom of convex piece k
+  std::vector<PairIds> pairs;    ///< per contact pair of the compiled model
 };
 
 /// Looks the scene's names up (scene_xml.hpp); asserts they exist.
@@ -39,8 +50,9 @@ void set_up_trial(mjModel* m, mjData* d, const ModelIds& ids, const HandLayout& 
                   const SimulationOptions& options);
 
 /// The protocol on a set-up model; fills everything of the trial but the
-/// wall-clock seconds.
-[[nodiscard]] Trial run_protocol(const mjModel* m, mjData* d, const ModelIds& ids, const PreparedObject& object,
-                                 const SimulationOptions& options);
+/// wall-clock seconds. With `pruning`, the pairs that may touch are
+/// written into `m` before each step.
+[[nodiscard]] Trial run_protocol(mjModel* m, mjData* d, const ModelIds& ids, const PreparedObject& object,
+                                 const SimulationOptions& options, ContactPruning* pruning);
 
 }  // namespace inertigrasp::simulation::detail

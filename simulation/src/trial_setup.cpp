@@ -23,16 +23,17 @@ void set_position(mjtNum* pos, const Eigen::Vector3d& p) {
   for (int i = 0; i < 3; ++i) pos[i] = p[i];
 }
 
-/// MuJoCo's condim and friction (sliding, torsional, rolling) of a contact model.
-void set_contact_model(mjModel* m, int geom, const wrench::Contact& contact) {
-  mjtNum* friction = m->geom_friction + 3 * geom;
-  friction[0] = contact.mu;
-  friction[1] = contact.model == wrench::ContactModel::SoftFinger ? contact.torsional_mu : 0.0;
-  friction[2] = 0.0;
+/// A fingertip pair's condim and friction (tangent1, tangent2, spin, roll1,
+/// roll2) from the grasp's contact model.
+void set_contact_model(mjModel* m, int pair, const wrench::Contact& contact) {
+  mjtNum* friction = m->pair_friction + 5 * pair;
+  friction[0] = friction[1] = contact.mu;
+  friction[2] = contact.model == wrench::ContactModel::SoftFinger ? contact.torsional_mu : 0.0;
+  friction[3] = friction[4] = 0.0;
   switch (contact.model) {
-    case wrench::ContactModel::Frictionless: m->geom_condim[geom] = 1; break;
-    case wrench::ContactModel::HardFinger: m->geom_condim[geom] = 3; break;
-    case wrench::ContactModel::SoftFinger: m->geom_condim[geom] = 4; break;
+    case wrench::ContactModel::Frictionless: m->pair_dim[pair] = 1; break;
+    case wrench::ContactModel::HardFinger: m->pair_dim[pair] = 3; break;
+    case wrench::ContactModel::SoftFinger: m->pair_dim[pair] = 4; break;
   }
 }
 
@@ -69,12 +70,17 @@ void set_up_trial(mjModel* m, mjData* d, const ModelIds& ids, const HandLayout& 
     m->jnt_range[2 * finger.joint] = -clearance - 0.001;
     m->jnt_range[2 * finger.joint + 1] = hand.travel_past_contact;
   }
-  for (std::size_t i = 0; i < ids.tip_geom.size(); ++i) set_contact_model(m, ids.tip_geom[i], grasp.contacts[i]);
+  for (std::size_t p = 0; p < ids.pairs.size(); ++p)
+    if (const int tip = ids.pairs[p].tip; tip >= 0)
+      set_contact_model(m, static_cast<int>(p), grasp.contacts[static_cast<std::size_t>(tip)]);
 
   mj_setConst(m, d);
   mj_resetData(m, d);
   // Opened back by the clearance.
   for (const FingerIds& finger : ids.fingers) d->qpos[finger.qpos] = -clearance;
+  // Poses of bodies and geoms at the start (for ContactPruning); this also
+  // normalises the quaternions in qpos, whether or not pruning is on.
+  mj_kinematics(m, d);
 }
 
 }  // namespace inertigrasp::simulation::detail

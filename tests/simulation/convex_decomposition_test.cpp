@@ -5,6 +5,7 @@
 // at 12 cm the goal (at most 64 pieces, at most 1 % of the size);
 // PreparedObject's mass at the asked density; InputError for bad options.
 #include "analytic_meshes.hpp"
+#include "cell_solids.hpp"
 #include "shared_meshes.hpp"
 
 #include <inertigrasp/geometry/error.hpp>
@@ -17,8 +18,6 @@
 
 #include <cmath>
 #include <iostream>
-#include <map>
-#include <set>
 
 namespace inertigrasp::simulation {
 namespace {
@@ -26,60 +25,6 @@ namespace {
 ConvexPiece box_piece(const Eigen::Vector3d& min, const Eigen::Vector3d& max) {
   ConvexPiece piece{test::box_mesh(min, max), (max - min).prod()};
   return piece;
-}
-
-/// The boundary of a union of unit cells (cell size h, cell (i, j, k) at
-/// [i, i+1] x [j, j+1] x [k, k+1] h): two outward triangles per face
-/// between a filled and an empty cell. Closed and manifold when no two
-/// filled cells touch along an edge only.
-geometry::TriangleMesh cell_surface(const std::set<std::array<int, 3>>& cells, double h) {
-  geometry::TriangleMesh mesh;
-  std::map<std::array<int, 3>, geometry::Index> index;
-  auto vertex = [&](std::array<int, 3> p) {
-    const auto [it, inserted] = index.try_emplace(p, static_cast<geometry::Index>(mesh.vertices.size()));
-    if (inserted) mesh.vertices.emplace_back(h * p[0], h * p[1], h * p[2]);
-    return it->second;
-  };
-  for (const auto& c : cells)
-    for (int axis = 0; axis < 3; ++axis)
-      for (const int side : {0, 1}) {
-        std::array<int, 3> neighbour = c;
-        neighbour[static_cast<std::size_t>(axis)] += side ? 1 : -1;
-        if (cells.count(neighbour)) continue;
-        const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-        std::array<std::array<int, 3>, 4> q;
-        for (int k = 0; k < 4; ++k) {
-          q[static_cast<std::size_t>(k)] = c;
-          q[static_cast<std::size_t>(k)][static_cast<std::size_t>(axis)] += side;
-        }
-        q[1][static_cast<std::size_t>(u)] += 1;
-        q[2][static_cast<std::size_t>(u)] += 1;
-        q[2][static_cast<std::size_t>(v)] += 1;
-        q[3][static_cast<std::size_t>(v)] += 1;
-        // (u, v) counter-clockwise seen from +axis; reversed on the - side.
-        const geometry::Index a = vertex(q[0]), b = vertex(q[1]), cc = vertex(q[2]), d = vertex(q[3]);
-        if (side) {
-          mesh.triangles.push_back({a, b, cc});
-          mesh.triangles.push_back({a, cc, d});
-        } else {
-          mesh.triangles.push_back({a, cc, b});
-          mesh.triangles.push_back({a, d, cc});
-        }
-      }
-  return mesh;
-}
-
-/// An L of two 6 x 2 x 2 cm arms sharing a corner, in cells of 5 mm (so
-/// that HACD has triangles to cluster).
-geometry::TriangleMesh l_shape() {
-  std::set<std::array<int, 3>> cells;
-  for (int i = 0; i < 12; ++i)
-    for (int j = 0; j < 4; ++j)
-      for (int k = 0; k < 4; ++k) {
-        cells.insert({i, j, k});
-        cells.insert({j, i, k});
-      }
-  return cell_surface(cells, 0.005);
 }
 
 TEST(Hausdorff, ClosedFormsForBoxesGrownShrunkAndShifted) {
@@ -123,7 +68,7 @@ TEST(ConvexDecomposition, BoxIsOnePieceThatIsTheBox) {
 }
 
 TEST(ConvexDecomposition, LShapeNeedsTwoPiecesAndIsCoveredCloselyByThem) {
-  const geometry::TriangleMesh l = l_shape();
+  const geometry::TriangleMesh l = test::l_shape(0.005);
   ASSERT_TRUE(geometry::mass_properties(l).volume > 0.0);
   const ConvexDecomposition d = decompose(l);
   EXPECT_GE(d.pieces.size(), 2u);

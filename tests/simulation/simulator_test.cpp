@@ -5,7 +5,9 @@
 // or by soft fingers within their torsional bound; fingers that miss the
 // object lose it; the mocap palm loses even a light box (the measurement
 // behind HandDrive::FreeJoint); trials are bit-identical across runs and
-// threads; a model MuJoCo refuses is a status, bad input an InputError.
+// threads and with or without far pieces left out of collision detection;
+// a model MuJoCo refuses is a status, bad input an InputError.
+#include "cell_solids.hpp"
 #include "parallel_jaw_grasps.hpp"
 
 #include <inertigrasp/geometry/error.hpp>
@@ -186,6 +188,26 @@ TEST(Simulator, TrialsAreBitIdenticalAcrossRunsWorkspacesAndThreads) {
   ASSERT_EQ(threaded.size(), grasps.size());
   for (std::size_t i = 0; i < grasps.size(); ++i) expect_identical(one_by_one[i], threaded[i]);
   expect_identical(one_by_one[1], again);
+}
+
+TEST(Simulator, LeavingFarPiecesOutChangesNothing) {
+  // An L of 1 cm cells (several pieces), squeezed across one arm away from
+  // its corner: pruning on and off give the same trial, bit for bit.
+  const auto l = geometry::GraspObject::from_mesh(test::l_shape(0.01), {}, "L");
+  ObjectPhysicsOptions physics;
+  physics.measure_hausdorff = false;
+  const auto prepared = PreparedObject::prepare(*l, physics);
+  ASSERT_GE(prepared->decomposition().pieces.size(), 2u);
+  const planner::GripperDescription gripper = parallel_jaw();
+  const planner::Grasp grasp = jaw_grasp(gripper, 0.01, {0.01, 0.045, 0.01});
+  SimulationOptions pruned, full;
+  pruned.trajectory_every = full.trajectory_every = 20;
+  full.solver.prune_far_pieces = false;
+  const Trial a = Simulator(prepared, gripper, pruned).run(grasp);
+  const Trial b = Simulator(prepared, gripper, full).run(grasp);
+  ASSERT_EQ(a.status, TrialStatus::Completed) << a.reason;
+  EXPECT_GT(a.contacts_at_end + (a.success ? 0 : 1), 0);
+  expect_identical(a, b);
 }
 
 TEST(Simulator, ModelMuJoCoRefusesIsAStatusNotAnException) {

@@ -44,6 +44,10 @@ struct SolverSettings {
   std::array<double, 2> coupling_solref{0.004, 1.0};
   /// Contacts are generated within this distance (m) of touching.
   double contact_margin = 0.0;
+  /// Leave out of collision detection the pieces the object cannot bring
+  /// within reach of the hand before it moves far enough to switch them
+  /// back on (docs/simulation.md, "Speed"); the contacts are the same.
+  bool prune_far_pieces = true;
   int max_contacts = 100;         ///< MuJoCo's nconmax
   int max_constraint_rows = 500;  ///< MuJoCo's njmax
   /// MuJoCo's nstack (numbers of 8 bytes): its scratch memory per mjData.

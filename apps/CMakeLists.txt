@@ -22,8 +22,9 @@ add_executable(inertigrasp
   hdf5_grasp_file.cpp
   view_command.cpp
   plan_html.cpp
+  simulate_command.cpp
 )
-target_link_libraries(inertigrasp PRIVATE inertigrasp::geometry inertigrasp::closure inertigrasp::quality inertigrasp::planner CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(inertigrasp PRIVATE inertigrasp::geometry inertigrasp::closure inertigrasp::quality inertigrasp::planner inertigrasp::simulation CLI11::CLI11 nlohmann_json::nlohmann_json
   assimp::assimp ZLIB::ZLIB)
 target_link_libraries(inertigrasp PRIVATE inertigrasp_viewer_assets)
 # `inertigrasp batch`: HDF5 grasp files, stamped with the library version.

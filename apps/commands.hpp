@@ -26,4 +26,7 @@ CommandRun add_batch_command(CLI::App& app);
 /// `inertigrasp view RESULT.json --html OUT`: the plan as a browser page.
 CommandRun add_view_command(CLI::App& app);
 
+/// `inertigrasp simulate PLAN.json`: the plan's grasps executed in MuJoCo.
+CommandRun add_simulate_command(CLI::App& app);
+
 }  // namespace inertigrasp::apps

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   add(inertigrasp::apps::add_plan_command);
   add(inertigrasp::apps::add_batch_command);
   add(inertigrasp::apps::add_view_command);
+  add(inertigrasp::apps::add_simulate_command);
 
   try {
     app.parse(argc, argv);

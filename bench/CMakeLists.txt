@@ -90,3 +90,8 @@ add_executable(candidate_log_bench harness/candidate_log_bench.cpp)
 target_compile_definitions(candidate_log_bench PRIVATE INERTIGRASP_SHARED_MESHES="${INERTIGRASP_SHARED_MESHES}")
 target_link_libraries(candidate_log_bench PRIVATE inertigrasp::planner benchmark::benchmark)
 inertigrasp_warnings(candidate_log_bench)
+# Simulated grasp trials per second, scene compilation, convex decomposition (simulation/).
+add_executable(simulation_bench simulation_bench.cpp)
+target_compile_definitions(simulation_bench PRIVATE INERTIGRASP_SHARED_MESHES="${INERTIGRASP_SHARED_MESHES}")
+target_link_libraries(simulation_bench PRIVATE inertigrasp::simulation benchmark::benchmark)
+inertigrasp_warnings(simulation_bench)

@@ -78,6 +78,8 @@ Simulator::~Simulator() = default;
 Simulator::Simulator(Simulator&&) noexcept = default;
 Simulator& Simulator::operator=(Simulator&&) noexcept = default;
 
+void Simulator::check(const planner::Grasp& grasp) const { (void)detail::hand_layout(impl_->gripper, grasp); }
+
 Trial Simulator::run(const planner::Grasp& grasp) const {
   Workspace workspace;
   return run(grasp, workspace);
@@ -131,7 +133,7 @@ std::vector<Trial> Simulator::run(std::span<const planner::Grasp> grasps, int th
   if (grasps.empty()) return trials;
   // Validate every grasp first, so that bad input throws here and not from
   // a worker thread.
-  for (const planner::Grasp& g : grasps) (void)detail::hand_layout(impl_->gripper, g);
+  for (const planner::Grasp& g : grasps) check(g);
   const int workers = threads > 0 ? threads : tbb::this_task_arena::max_concurrency();
   tbb::task_arena arena(std::max(1, workers));
   arena.execute([&] {

@@ -27,3 +27,8 @@ set_tests_properties(batch_cli_test PROPERTIES TIMEOUT 300)
 add_test(NAME batch_dask_test
          COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/batch_dask_test.py $<TARGET_FILE:inertigrasp>)
 set_tests_properties(batch_dask_test PROPERTIES TIMEOUT 600)
+# `inertigrasp simulate`: physics on a planned box, stable keys, the same
+# physics twice, one-line errors for bad plan files.
+add_test(NAME simulate_cli_test
+         COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/simulate_cli_test.py $<TARGET_FILE:inertigrasp>)
+set_tests_properties(simulate_cli_test PROPERTIES TIMEOUT 300)

@@ -77,9 +77,12 @@ class Simulator {
   Simulator(Simulator&&) noexcept;
   Simulator& operator=(Simulator&&) noexcept;
 
-  /// One trial. InputError for a grasp that does not fit the gripper (the
-  /// wrong number of fingertips or contacts, a non-rigid X_OG, a non-finite
-  /// centre or a negative or non-finite mu).
+  /// Throws InputError for a grasp that does not fit the gripper (the wrong
+  /// number of fingertips or contacts, a non-rigid X_OG, a non-finite centre
+  /// or a negative or non-finite mu); run() checks the same.
+  void check(const planner::Grasp& grasp) const;
+
+  /// One trial. InputError as check().
   [[nodiscard]] Trial run(const planner::Grasp& grasp) const;
   [[nodiscard]] Trial run(const planner::Grasp& grasp, Workspace& workspace) const;
   /// Trials of several grasps, in their order; `threads` 0: all hardware

@@ -158,7 +158,8 @@ Json to_json(const simulation::Trial& t) {
           {"mass", t.mass},
           {"sim_seconds", t.sim_seconds},
           {"seconds", t.seconds},
-          {"steps", t.steps}};
+          {"steps", t.steps},
+          {"pairs_per_step", t.pairs_per_step}};
 }
 
 Json vector_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }

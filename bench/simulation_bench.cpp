@@ -71,11 +71,13 @@ void trials(benchmark::State& state, const std::string& mesh, const std::string&
   const Simulator simulator(w->prepared, w->gripper);
   Workspace workspace;
   std::size_t next = 0, held = 0, steps = 0, count = 0;
+  double pairs = 0.0;
   for (auto _ : state) {
     const Trial trial = simulator.run(w->grasps[next], workspace);
     next = (next + 1) % w->grasps.size();
     held += trial.success ? 1 : 0;
     steps += static_cast<std::size_t>(trial.steps);
+    pairs += trial.pairs_per_step;
     ++count;
     benchmark::DoNotOptimize(trial.slip_translation);
   }
@@ -83,8 +85,9 @@ void trials(benchmark::State& state, const std::string& mesh, const std::string&
   state.counters["pieces"] = static_cast<double>(w->prepared->decomposition().pieces.size());
   state.counters["held"] = static_cast<double>(held) / static_cast<double>(count);
   state.counters["steps"] = static_cast<double>(steps) / static_cast<double>(count);
-  state.counters["step_us"] = benchmark::Counter(static_cast<double>(steps) * 1e-6,
-                                                 benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["pairs"] = pairs / static_cast<double>(count);
+  // Steps per second; 1e6 / this = microseconds per step.
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
 }
 
 void compile(benchmark::State& state, const std::string& mesh) {

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -135,6 +136,7 @@ class ProtocolRun {
       trial_.reason = warning + " at t = " + std::to_string(d_->time) + " s";
       return false;
     }
+    pairs_ += m_->npair;
     if (pruning_) pruning_->update(m_, d_);
     const Eigen::Isometry3d X_WH = body_pose(d_, ids_.palm_body);
     trial_.hand_tracking_error =
@@ -199,6 +201,7 @@ class ProtocolRun {
   }
 
   Trial finish() {
+    trial_.pairs_per_step = trial_.steps > 0 ? static_cast<double>(pairs_) / trial_.steps : 0.0;
     trial_.sim_seconds = d_->time;
     trial_.contacts_at_end = d_->ncon;
     trial_.finger_contacts_at_end.assign(ids_.fingers.size(), 0);
@@ -219,6 +222,7 @@ class ProtocolRun {
   std::vector<mjtNum> command_, force_;
   std::vector<int> finger_of_body_;
   Trial trial_;
+  std::int64_t pairs_ = 0;
 };
 
 }  // namespace

@@ -90,7 +90,7 @@ with tempfile.TemporaryDirectory() as tmp:
             check(0 <= phys["slip_translation"] < 0.01 and 0 <= phys["slip_rotation"] < 0.2618,
                   f"grasp {i}: slip {phys['slip_translation']} m, {phys['slip_rotation']} rad")
             check(phys["shake_acceleration"] > 4.9, f"grasp {i}: shake_acceleration {phys['shake_acceleration']}")
-            check(phys["sim_seconds"] > 2.0 and phys["seconds"] > 0, f"grasp {i}: times {phys}")
+            check(phys["sim_seconds"] > 1.0 and phys["seconds"] > 0, f"grasp {i}: times {phys}")
             check(phys["time_of_loss"] is None and phys["phase_of_loss"] is None, f"grasp {i}: lost {phys}")
         sim = result["simulation"]
         check(sim["engine"].startswith("MuJoCo 2.2"), f"engine {sim['engine']}")

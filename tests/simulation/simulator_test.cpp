@@ -64,12 +64,12 @@ TEST(Simulator, CoulombBoundOfThePinchHoldsOnBothSides) {
   const Trial light = box_trial(0.8 * m, options);
   ASSERT_EQ(light.status, TrialStatus::Completed) << light.reason;
   EXPECT_TRUE(light.success);
-  EXPECT_LT(light.slip_translation, 1e-4) << "80 % of the bound must stick";
+  EXPECT_LT(light.slip_translation, 5e-5) << "80 % of the bound must stick (MuJoCo's soft contacts creep ~0.02 mm)";
   // Just over the bound the box slides while the load peaks, by far more
   // than it creeps below the bound.
   const Trial over = box_trial(1.1 * m, options);
   ASSERT_EQ(over.status, TrialStatus::Completed) << over.reason;
-  EXPECT_GT(over.slip_translation, 1e-3);
+  EXPECT_GT(over.slip_translation, 3e-4);
   const Trial heavy = box_trial(1.4 * m, options);
   ASSERT_EQ(heavy.status, TrialStatus::Completed) << heavy.reason;
   EXPECT_FALSE(heavy.success);

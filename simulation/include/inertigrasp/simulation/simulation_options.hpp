@@ -139,7 +139,7 @@ struct ProtocolOptions {
   double lift_time = 0.3;     ///< s
   double shake_amplitude = 0.01;  ///< m, peak-to-peak
   double shake_frequency = 5.0;   ///< Hz
-  int shake_cycles = 2;           ///< per axis
+  int shake_cycles = 1;           ///< per axis
   double twist_amplitude = 0.3;   ///< rad, peak-to-peak
   double hold_time = 0.1;         ///< s
   double max_translation = 0.01;  ///< m

@@ -65,6 +65,9 @@ struct Trial {
   double sim_seconds = 0.0;   ///< simulated time
   double seconds = 0.0;       ///< wall clock of the trial (model set-up included)
   int steps = 0;
+  /// (piece, hand geom) pairs handed to MuJoCo's collision detection per
+  /// step, on average (all of them without SolverSettings::prune_far_pieces).
+  double pairs_per_step = 0.0;
   /// With SimulationOptions::trajectory_every > 0.
   std::vector<HandFramePose> trajectory;
 };

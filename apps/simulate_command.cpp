@@ -40,6 +40,7 @@ struct SimulateArgs {
   std::string gripper;
   std::string json_file;
   int threads = 0;
+  int trajectory_every = 0;
   bool quiet = false;
 };
 
@@ -140,7 +141,10 @@ planner::Grasp read_grasp(const PlanReader& r, const Json& g, std::size_t index,
 Json optional_number(const std::optional<double>& x) { return x ? Json(*x) : Json(); }
 
 Json to_json(const simulation::Trial& t) {
-  return {{"success", t.success},
+  Json trajectory = Json::array();
+  for (const simulation::HandFramePose& p : t.trajectory)
+    trajectory.push_back({p.time, p.p_HO.x(), p.p_HO.y(), p.p_HO.z(), p.q_HO.w(), p.q_HO.x(), p.q_HO.y(), p.q_HO.z()});
+  Json physics = {{"success", t.success},
           {"status", simulation::to_string(t.status)},
           {"reason", t.reason},
           {"slip_translation", t.slip_translation},
@@ -160,6 +164,8 @@ Json to_json(const simulation::Trial& t) {
           {"seconds", t.seconds},
           {"steps", t.steps},
           {"pairs_per_step", t.pairs_per_step}};
+  if (!t.trajectory.empty()) physics["trajectory"] = trajectory;
+  return physics;
 }
 
 Json vector_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
@@ -241,6 +247,9 @@ Json settings_json(const simulation::Simulator& sim, const SimulateArgs& a, doub
         {"max_rotation", p.max_rotation},
         {"peak_linear_acceleration", simulation::peak_linear_acceleration(p)},
         {"peak_angular_acceleration", simulation::peak_angular_acceleration(p)}}},
+      {"trajectory",
+       {{"every_steps", o.trajectory_every},
+        {"format", "per grasp physics.trajectory: [t, x, y, z, qw, qx, qy, qz], the object frame in the hand frame H"}}},
       {"compile_seconds", sim.compile_seconds()},
       {"total_seconds", seconds}};
 }
@@ -306,7 +315,9 @@ int run_simulate(const SimulateArgs& a) {
   simulation::ObjectPhysicsOptions physics;
   physics.density = a.density;
   physics.mass = a.mass;
-  const simulation::Simulator simulator(simulation::PreparedObject::prepare(*object, physics), gripper);
+  simulation::SimulationOptions options;
+  options.trajectory_every = a.trajectory_every;
+  const simulation::Simulator simulator(simulation::PreparedObject::prepare(*object, physics), gripper, options);
   for (std::size_t i = 0; i < grasps.size(); ++i) try {
       simulator.check(grasps[i]);
     } catch (const InputError& e) {
@@ -344,6 +355,9 @@ CommandRun add_simulate_command(CLI::App& app) {
       ->excludes(density);
   cmd->add_option("--gripper", a->gripper, "Gripper name or JSON file (default: the plan's, by name)");
   cmd->add_option("--threads", a->threads, "Threads (0: all)")->check(integer_between(0, 1024));
+  cmd->add_option("--trajectory", a->trajectory_every,
+                  "Record the object's pose in the hand every N steps (physics.trajectory; 0: none)")
+      ->check(integer_between(0, 1'000'000));
   cmd->add_option("--json", a->json_file, "Write the plan with `physics` per grasp as JSON (- for stdout)");
   cmd->add_flag("--quiet", a->quiet, "Do not print the table");
   return [a] { return run_simulate(*a); };

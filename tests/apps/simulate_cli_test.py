@@ -2,7 +2,7 @@
 5 x 7 x 6 cm box with the parallel jaw: `physics` on the first K grasps with
 the stable keys (success, slip_translation, slip_rotation, grip_force,
 shake_acceleration, mass, sim_seconds, seconds) in SI units, the object's
-mass from --density or --mass, the top-level `simulation` record, the same
+mass from --density or --mass, --trajectory, the top-level `simulation` record, the same
 physics on a second run (wall-clock seconds aside), a relative object file
 found beside the plan, and one-line errors with exit code 2 for a missing
 object file, malformed grasps, a file that is not a plan and bad options.
@@ -108,9 +108,15 @@ with tempfile.TemporaryDirectory() as tmp:
                 a, b = dict(grasps[i]["physics"]), dict(again["grasps"][i]["physics"])
                 a.pop("seconds"), b.pop("seconds")
                 check(a == b, f"grasp {i}: physics differ between runs:\n{a}\n{b}")
-        r3 = run("simulate", plan_file, "--grasps", "1", "--mass", "0.25", "--json", "-")
-        check(r3.returncode == 0 and json.loads(r3.stdout)["grasps"][0]["physics"]["mass"] == 0.25,
-              f"--mass 0.25: {r3.returncode} {r3.stderr}")
+        r3 = run("simulate", plan_file, "--grasps", "1", "--mass", "0.25", "--trajectory", "50", "--json", "-")
+        check(r3.returncode == 0, f"--mass 0.25: {r3.returncode} {r3.stderr}")
+        if r3.returncode == 0:
+            phys = json.loads(r3.stdout)["grasps"][0]["physics"]
+            check(phys["mass"] == 0.25, f"--mass 0.25 gave {phys['mass']}")
+            trajectory = phys.get("trajectory", [])
+            check(len(trajectory) == phys["steps"] // 50 and all(len(p) == 8 for p in trajectory),
+                  f"--trajectory 50: {len(trajectory)} poses for {phys['steps']} steps")
+            check("trajectory" not in grasps[0]["physics"], "a trajectory without --trajectory")
 
     # Bad plans: one line, exit 2.
     def broken(name, edit):

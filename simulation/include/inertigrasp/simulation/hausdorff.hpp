@@ -10,15 +10,18 @@
 // - excess: sup over the pieces' boundaries of d(y, A), how far the pieces
 //   bulge out of the object (where a finger would stop short of it).
 // Each term is maximised by branch and bound over the triangles of its
-// surface: d(., B) and d(., A) are 1-Lipschitz, so on a triangle with
-// corner values f_k the function is at most min_k (f_k + the longest edge
-// from corner k); a triangle whose bound is within `tolerance` of the best
-// value found so far is discarded, the others are split in four. The result
-// is an interval [lower, upper] that contains H, upper - lower <= tolerance
-// unless the evaluation budget ran out (then upper is the largest bound
-// left). Distances come from Embree closest-point queries
-// (geometry/ray_scene.hpp); inside A is the scene's crossing-parity vote,
-// inside a piece its face planes.
+// surface: on a triangle the distance is bounded from its corners, because
+// it is 1-Lipschitz, because a corner inside the target at clearance r
+// covers the ball of radius r about it, and because the distance to one
+// convex part of the target (a piece, a triangle of the solid) is convex
+// and so largest at a corner; a triangle whose bound is within `tolerance`
+// of the best value found so far is discarded, the others are split in
+// four (docs/simulation.md, "The object"). The result is an interval
+// [lower, upper] that contains H, upper - lower <= tolerance unless the
+// evaluation budget ran out (then upper is the largest bound left).
+// Distances come from Embree closest-point queries (geometry/ray_scene.hpp);
+// inside A is the scene's crossing-parity vote, inside a piece its face
+// planes.
 #pragma once
 
 #include <inertigrasp/geometry/triangle_mesh.hpp>

@@ -56,7 +56,6 @@ HandLayout hand_layout(const planner::GripperDescription& gripper, const planner
       closing = Eigen::Vector3d(f == 0 ? 1.0 : -1.0, 0.0, 0.0);
     }
     FingerLayout finger;
-    finger.closing_H = closing;
     finger.X_HF.linear().col(0) = closing;
     finger.X_HF.linear().col(1) = Eigen::Vector3d::UnitZ().cross(closing);
     finger.X_HF.linear().col(2) = Eigen::Vector3d::UnitZ();

@@ -23,7 +23,6 @@ struct FingerLayout {
   /// direction, z axis along Z_G.
   Eigen::Isometry3d X_HF = Eigen::Isometry3d::Identity();
   std::vector<Eigen::Vector3d> tips_F;  ///< tip centres in the finger frame
-  Eigen::Vector3d closing_H = Eigen::Vector3d::UnitX();
 };
 
 struct HandLayout {

@@ -3,7 +3,8 @@
 // two-finger pinch, 2 mu F >= m (g + a), tested on both sides; a bar gripped
 // far from its centre of mass turns out of hard fingers, held at its centre
 // or by soft fingers within their torsional bound; fingers that miss the
-// object lose it; the mocap palm loses even a light box (the measurement
+// object lose it; planned grasps of every built-in gripper hold a box; the
+// mocap palm loses even a light box (the measurement
 // behind HandDrive::FreeJoint); trials are bit-identical across runs and
 // threads and with or without far pieces left out of collision detection;
 // a model MuJoCo refuses is a status, bad input an InputError.
@@ -136,21 +137,41 @@ TEST(Simulator, MocapPalmLosesEvenALightBoxInTheLift) {
   EXPECT_EQ(*trial.phase_of_loss, ProtocolPhase::Lift);
 }
 
-TEST(Simulator, PlannedGraspOfABoxHolds) {
+TEST(Simulator, PlannedGraspsOfEveryBuiltInGripperHoldABox) {
   const auto object =
       geometry::GraspObject::from_mesh(test::centered_box_mesh({0.05, 0.07, 0.06}), {}, "box");
-  const planner::GripperDescription gripper = planner::builtin_gripper("parallel-jaw");
+  ObjectPhysicsOptions physics;
+  physics.density = 500.0;
+  const auto prepared = PreparedObject::prepare(*object, physics);
+  for (const std::string& name : planner::builtin_gripper_names()) {
+    const planner::GripperDescription gripper = planner::builtin_gripper(name);
+    planner::PlanOptions plan;
+    plan.max_grasps = 2;
+    plan.threads = 1;
+    const planner::PlanResult result = planner::plan(object, gripper, {}, plan);
+    ASSERT_FALSE(result.grasps.empty()) << name;
+    const Simulator simulator(prepared, gripper);
+    for (const planner::PlannedGrasp& g : result.grasps) {
+      const Trial trial = simulator.run(g.grasp);
+      ASSERT_EQ(trial.status, TrialStatus::Completed) << name << ": " << trial.reason;
+      EXPECT_TRUE(trial.success) << name;
+      EXPECT_NEAR(trial.mass, 500.0 * 0.05 * 0.07 * 0.06, 1e-9);
+      const std::size_t fingers = name == "three-finger" ? 3 : 2;
+      ASSERT_EQ(trial.finger_normal_forces.size(), fingers) << name;
+      // Every finger pushes on the box (three fingers at 120 degrees on a
+      // box's faces share the load unevenly).
+      for (const double f : trial.finger_normal_forces) EXPECT_GT(f, 0.5 * trial.grip_force) << name;
+      // Both tips of the paper's double finger touch.
+      if (name == "two-finger-three-contact") EXPECT_EQ(trial.finger_contacts_at_end.at(0), 2);
+    }
+  }
+  // The GraspObject overload prepares the object itself.
+  const planner::GripperDescription jaw = planner::builtin_gripper("parallel-jaw");
   planner::PlanOptions plan;
   plan.max_grasps = 1;
   plan.threads = 1;
-  const planner::PlanResult result = planner::plan(object, gripper, {}, plan);
-  ASSERT_FALSE(result.grasps.empty());
-  ObjectPhysicsOptions physics;
-  physics.density = 500.0;
-  const Trial trial = simulate(*object, gripper, result.grasps.front().grasp, {}, physics);
-  ASSERT_EQ(trial.status, TrialStatus::Completed) << trial.reason;
+  const Trial trial = simulate(*object, jaw, planner::plan(object, jaw, {}, plan).grasps.at(0).grasp, {}, physics);
   EXPECT_TRUE(trial.success);
-  EXPECT_NEAR(trial.mass, 500.0 * 0.05 * 0.07 * 0.06, 1e-9);
 }
 
 void expect_identical(const Trial& a, const Trial& b) {

@@ -5,7 +5,8 @@
 // object.scale and repaired as `plan` does; the gripper is the plan's,
 // by name (--gripper for one that is not built in). The plan comes back
 // with `physics` added to each simulated grasp and a top-level `simulation`
-// record of every setting, as JSON (--json), and a table on stdout.
+// record of every setting, as JSON (--json), and a table on stdout. With
+// --decomposition-cache DIR the object's decomposition is kept between runs.
 // Obstacles and the table of the plan's environment are not simulated.
 #include "cli_checks.hpp"
 #include "commands.hpp"
@@ -38,6 +39,7 @@ struct SimulateArgs {
   std::optional<double> density;
   std::optional<double> mass;
   std::string gripper;
+  std::string cache;
   std::string json_file;
   int threads = 0;
   int trajectory_every = 0;
@@ -199,6 +201,7 @@ Json settings_json(const simulation::Simulator& sim, const SimulateArgs& a, doub
           {"input_triangles", d.input_triangles},
           {"decomposed_triangles", d.decomposed_triangles},
           {"splits", d.splits},
+          {"from_cache", object.from_cache()},
           {"dropped_pieces", d.dropped_pieces},
           {"seconds", d.seconds},
           {"hausdorff", hausdorff}}}}},
@@ -315,6 +318,7 @@ int run_simulate(const SimulateArgs& a) {
   simulation::ObjectPhysicsOptions physics;
   physics.density = a.density;
   physics.mass = a.mass;
+  physics.cache_directory = a.cache;
   simulation::SimulationOptions options;
   options.trajectory_every = a.trajectory_every;
   const simulation::Simulator simulator(simulation::PreparedObject::prepare(*object, physics), gripper, options);
@@ -354,6 +358,8 @@ CommandRun add_simulate_command(CLI::App& app) {
       ->check(finite_real(RealBound::Positive))
       ->excludes(density);
   cmd->add_option("--gripper", a->gripper, "Gripper name or JSON file (default: the plan's, by name)");
+  cmd->add_option("--decomposition-cache", a->cache,
+                  "Folder keeping each object's convex decomposition between runs");
   cmd->add_option("--threads", a->threads, "Threads (0: all)")->check(integer_between(0, 1024));
   cmd->add_option("--trajectory", a->trajectory_every,
                   "Record the object's pose in the hand every N steps (physics.trajectory; 0: none)")

@@ -7,6 +7,7 @@ add_library(inertigrasp_simulation
   # the object
   src/convex_decomposition_hacd.cpp
   src/hausdorff.cpp
+  src/decomposition_cache.cpp
   src/prepared_object.cpp
   # options and the protocol's trajectory
   src/simulation_options.cpp

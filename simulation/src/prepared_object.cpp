@@ -3,6 +3,8 @@
 #include <inertigrasp/geometry/error.hpp>
 #include <inertigrasp/simulation/prepared_object.hpp>
 
+#include "decomposition_cache.hpp"
+
 #include <cmath>
 #include <string>
 
@@ -22,13 +24,14 @@ void check_positive(const std::optional<double>& value, const char* what) {
 
 PreparedObject::PreparedObject(Private, std::string name, geometry::MassProperties mass,
                                ConvexDecomposition decomposition, std::optional<HausdorffResult> hausdorff,
-                               double size, ObjectPhysicsOptions options)
+                               double size, ObjectPhysicsOptions options, bool from_cache)
     : name_(std::move(name)),
       mass_(std::move(mass)),
       decomposition_(std::move(decomposition)),
       hausdorff_(std::move(hausdorff)),
       size_(size),
-      options_(std::move(options)) {}
+      options_(std::move(options)),
+      from_cache_(from_cache) {}
 
 std::shared_ptr<const PreparedObject> PreparedObject::prepare(const geometry::GraspObject& object,
                                                              const ObjectPhysicsOptions& options) {
@@ -46,12 +49,22 @@ std::shared_ptr<const PreparedObject> PreparedObject::from_solid(const geometry:
   mass_options.density = options.mass ? std::nullopt : std::optional<double>(options.density.value_or(default_density));
   mass_options.mass = options.mass;
   geometry::MassProperties mass = geometry::mass_properties(solid, mass_options);
-  ConvexDecomposition decomposition = decompose(solid, options.decomposition);
+  const bool cached = !options.cache_directory.empty();
+  const std::string key = cached ? detail::cache_key(solid, options.decomposition) : std::string();
+  std::optional<detail::CachedDecomposition> entry;
+  if (cached) entry = detail::read_cache(options.cache_directory, key, options.hausdorff);
+  const bool from_cache = entry.has_value();
+  const bool complete = entry && (entry->hausdorff || !options.measure_hausdorff);
+  if (!entry) entry = detail::CachedDecomposition{decompose(solid, options.decomposition), std::nullopt};
+  if (options.measure_hausdorff && !entry->hausdorff)
+    entry->hausdorff = hausdorff_distance(solid, entry->decomposition.pieces, options.hausdorff);
+  if (cached && !complete) detail::write_cache(options.cache_directory, key, *entry, options.hausdorff);
+  ConvexDecomposition decomposition = std::move(entry->decomposition);
   std::optional<HausdorffResult> hausdorff;
-  if (options.measure_hausdorff) hausdorff = hausdorff_distance(solid, decomposition.pieces, options.hausdorff);
+  if (options.measure_hausdorff) hausdorff = std::move(entry->hausdorff);
   const double size = bounding_box(solid).extent().maxCoeff();
   return std::make_shared<const PreparedObject>(Private{}, std::move(name), std::move(mass), std::move(decomposition),
-                                                std::move(hausdorff), size, options);
+                                                std::move(hausdorff), size, options, from_cache);
 }
 
 }  // namespace inertigrasp::simulation

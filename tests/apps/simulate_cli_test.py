@@ -4,7 +4,7 @@ the stable keys (success, slip_translation, slip_rotation, grip_force,
 shake_acceleration, mass, sim_seconds, seconds) in SI units, the object's
 mass from --density or --mass, --trajectory, the top-level `simulation` record, the same
 physics on a second run (wall-clock seconds aside), a relative object file
-found beside the plan, and one-line errors with exit code 2 for a missing
+found beside the plan, the decomposition cache, and one-line errors with exit code 2 for a missing
 object file, malformed grasps, a file that is not a plan and bad options.
 Run by CTest: simulate_cli_test.py TOOL."""
 import copy
@@ -117,6 +117,19 @@ with tempfile.TemporaryDirectory() as tmp:
             check(len(trajectory) == phys["steps"] // 50 and all(len(p) == 8 for p in trajectory),
                   f"--trajectory 50: {len(trajectory)} poses for {phys['steps']} steps")
             check("trajectory" not in grasps[0]["physics"], "a trajectory without --trajectory")
+
+    # The decomposition cache: the second run reads it, with the same physics.
+    cache = os.path.join(tmp, "cache")
+    runs = [run("simulate", plan_file, "--grasps", "1", "--decomposition-cache", cache, "--json", "-") for _ in range(2)]
+    check(all(c.returncode == 0 for c in runs), f"cached runs: {[c.stderr for c in runs]}")
+    if all(c.returncode == 0 for c in runs):
+        first, second = (json.loads(c.stdout) for c in runs)
+        flags = [x["simulation"]["object"]["decomposition"]["from_cache"] for x in (first, second)]
+        check(flags == [False, True], f"from_cache {flags}")
+        a, b = first["grasps"][0]["physics"], second["grasps"][0]["physics"]
+        a.pop("seconds"), b.pop("seconds")
+        check(a == b, "physics differ with the decomposition from the cache")
+        check(len(os.listdir(cache)) == 1, f"cache holds {os.listdir(cache)}")
 
     # Bad plans: one line, exit 2.
     def broken(name, edit):

@@ -3,7 +3,8 @@
 // boxes against grown, shrunk and shifted boxes; a box is one piece; an L
 // needs at least two and is covered to the tolerance; on shared YCB meshes
 // at 12 cm the goal (at most 64 pieces, at most 1 % of the size);
-// PreparedObject's mass at the asked density; InputError for bad options.
+// PreparedObject's mass at the asked density; the on-disk cache gives back
+// the same pieces and survives a damaged file; InputError for bad options.
 #include "analytic_meshes.hpp"
 #include "cell_solids.hpp"
 #include "shared_meshes.hpp"
@@ -16,7 +17,11 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 
 namespace inertigrasp::simulation {
@@ -116,6 +121,45 @@ TEST(PreparedObject, MassPropertiesAtTheSimulatedDensityAreTheLibrarys) {
   EXPECT_FALSE(two_kg->hausdorff().has_value());
   EXPECT_TRUE(two_kg->mass().center_of_mass.isApprox(object->mass().center_of_mass, 1e-12) ||
               two_kg->mass().center_of_mass.norm() < 1e-15);
+}
+
+TEST(PreparedObject, DecompositionCacheGivesBackTheSamePiecesAndSurvivesCorruption) {
+  const auto l = geometry::GraspObject::from_mesh(test::l_shape(0.01), {}, "L");
+  const std::filesystem::path directory =
+      std::filesystem::temp_directory_path() / ("inertigrasp_cache_test_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(directory);
+  ObjectPhysicsOptions options;
+  options.cache_directory = directory;
+  const auto first = PreparedObject::prepare(*l, options);
+  EXPECT_FALSE(first->from_cache());
+  const auto second = PreparedObject::prepare(*l, options);
+  EXPECT_TRUE(second->from_cache());
+  const auto& a = first->decomposition().pieces;
+  const auto& b = second->decomposition().pieces;
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].hull.vertices, b[k].hull.vertices) << k;  // 17 digits: the same doubles
+    EXPECT_EQ(a[k].hull.triangles, b[k].hull.triangles) << k;
+    EXPECT_EQ(a[k].volume, b[k].volume) << k;
+  }
+  ASSERT_TRUE(first->hausdorff() && second->hausdorff());
+  EXPECT_EQ(first->hausdorff()->upper, second->hausdorff()->upper);
+  EXPECT_EQ(first->hausdorff()->excess.where, second->hausdorff()->excess.where);
+  // Other options: another entry.
+  ObjectPhysicsOptions coarser = options;
+  coarser.decomposition.max_pieces = 2;
+  EXPECT_FALSE(PreparedObject::prepare(*l, coarser)->from_cache());
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(directory), std::filesystem::directory_iterator{}), 2);
+  // A damaged entry is recomputed and rewritten.
+  for (const auto& entry : std::filesystem::directory_iterator(directory)) {
+    std::ofstream damaged(entry.path(), std::ios::trunc);
+    damaged << "inertigrasp-decomposition 1\nkey 0\n";
+  }
+  const auto recomputed = PreparedObject::prepare(*l, options);
+  EXPECT_FALSE(recomputed->from_cache());
+  EXPECT_EQ(recomputed->decomposition().pieces.size(), a.size());
+  EXPECT_TRUE(PreparedObject::prepare(*l, options)->from_cache());
+  std::filesystem::remove_all(directory);
 }
 
 TEST(ConvexDecomposition, BadOptionsAndSolidsAreInputErrors) {

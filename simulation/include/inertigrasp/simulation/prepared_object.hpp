@@ -16,6 +16,7 @@
 #include <inertigrasp/simulation/convex_decomposition.hpp>
 #include <inertigrasp/simulation/hausdorff.hpp>
 
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
@@ -34,6 +35,11 @@ struct ObjectPhysicsOptions {
   /// the decomposition on fine meshes).
   bool measure_hausdorff = true;
   HausdorffOptions hausdorff;
+  /// When set, the decomposition (and the Hausdorff result) is read from
+  /// and written to this folder, one file per solid and options, so that
+  /// later runs on the same object skip the decomposition; a file that does
+  /// not parse or belongs to another key is recomputed and rewritten.
+  std::filesystem::path cache_directory;
 };
 
 class PreparedObject {
@@ -56,12 +62,14 @@ class PreparedObject {
   [[nodiscard]] const ConvexDecomposition& decomposition() const { return decomposition_; }
   /// Empty when measure_hausdorff was off.
   [[nodiscard]] const std::optional<HausdorffResult>& hausdorff() const { return hausdorff_; }
+  /// True when the decomposition came from ObjectPhysicsOptions::cache_directory.
+  [[nodiscard]] bool from_cache() const { return from_cache_; }
   /// Longest side of the solid's bounding box (the "object size"), m.
   [[nodiscard]] double size() const { return size_; }
   [[nodiscard]] const ObjectPhysicsOptions& options() const { return options_; }
 
   PreparedObject(Private, std::string name, geometry::MassProperties mass, ConvexDecomposition decomposition,
-                 std::optional<HausdorffResult> hausdorff, double size, ObjectPhysicsOptions options);
+                 std::optional<HausdorffResult> hausdorff, double size, ObjectPhysicsOptions options, bool from_cache);
 
  private:
   std::string name_;
@@ -70,6 +78,7 @@ class PreparedObject {
   std::optional<HausdorffResult> hausdorff_;
   double size_ = 0.0;
   ObjectPhysicsOptions options_;
+  bool from_cache_ = false;
 };
 
 }  // namespace inertigrasp::simulation

@@ -297,8 +297,7 @@ int run_simulate(const SimulateArgs& a) {
   try {
     gripper = planner::gripper_by_name_or_file(gripper_name);
   } catch (const InputError& e) {
-    throw InputError(reader.file() + ": gripper '" + gripper_name + "' (" + e.what() +
-                     "; give its description with --gripper FILE)");
+    throw InputError(reader.file() + ": " + e.what() + " (give its description with --gripper FILE)");
   }
   Json& grasps_json = plan["grasps"];
   if (!grasps_json.is_array()) throw InputError(reader.file() + ": \"grasps\" is missing or not a list");

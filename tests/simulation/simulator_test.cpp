@@ -162,7 +162,9 @@ TEST(Simulator, PlannedGraspsOfEveryBuiltInGripperHoldABox) {
       // box's faces share the load unevenly).
       for (const double f : trial.finger_normal_forces) EXPECT_GT(f, 0.5 * trial.grip_force) << name;
       // Both tips of the paper's double finger touch.
-      if (name == "two-finger-three-contact") EXPECT_EQ(trial.finger_contacts_at_end.at(0), 2);
+      if (name == "two-finger-three-contact") {
+        EXPECT_EQ(trial.finger_contacts_at_end.at(0), 2);
+      }
     }
   }
   // The GraspObject overload prepares the object itself.

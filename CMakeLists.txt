@@ -36,6 +36,7 @@ add_subdirectory(closure)
 add_subdirectory(quality)
 add_subdirectory(robot)
 add_subdirectory(planner)
+add_subdirectory(simulation)  # executes the planner's grasps in MuJoCo
 add_subdirectory(apps)
 add_subdirectory(python)
 

@@ -95,3 +95,8 @@ inertigrasp_warnings(candidate_log_bench)
 add_executable(ik_bench ik_bench.cpp)
 target_link_libraries(ik_bench PRIVATE inertigrasp::robot benchmark::benchmark)
 inertigrasp_warnings(ik_bench)
+# Simulated grasp trials per second, scene compilation, convex decomposition (simulation/).
+add_executable(simulation_bench simulation_bench.cpp)
+target_compile_definitions(simulation_bench PRIVATE INERTIGRASP_SHARED_MESHES="${INERTIGRASP_SHARED_MESHES}")
+target_link_libraries(simulation_bench PRIVATE inertigrasp::simulation benchmark::benchmark)
+inertigrasp_warnings(simulation_bench)

@@ -13,7 +13,7 @@ namespace {
 
 /// The one place that knows which of the GraspObject's meshes is the closed
 /// solid the simulation weighs and decomposes.
-const geometry::TriangleMesh& closed_solid(const geometry::GraspObject& object) { return object.mesh(); }
+const geometry::TriangleMesh& closed_solid(const geometry::GraspObject& object) { return object.solid(); }
 
 void check_positive(const std::optional<double>& value, const char* what) {
   if (value && !(std::isfinite(*value) && *value > 0.0))

@@ -5,6 +5,7 @@
 
 #include <inertigrasp/closure/force_closure.hpp>
 #include <inertigrasp/geometry/error.hpp>
+#include <inertigrasp/geometry/registry.hpp>
 #include <inertigrasp/geometry/grasp_object.hpp>
 #include <inertigrasp/planner/plan.hpp>
 #include <inertigrasp/quality/quality_metric.hpp>
@@ -23,11 +24,7 @@ namespace {
 
 constexpr const char* kClearance = "clearance";  // the planner's report metric (plan.hpp)
 
-std::string canonical_metric(const std::string& id) {
-  const quality::QualityMetric* metric = quality::find_quality_metric(id);
-  if (metric == nullptr) throw InputError("unknown metric '" + id + "'");
-  return std::string(metric->id());
-}
+std::string canonical_metric(const std::string& id) { return std::string(quality::quality_metric(id).id()); }
 
 /// The options used, as root attributes of the grasp file. Only what makes
 /// the result: no thread counts, paths or times.
@@ -85,14 +82,8 @@ void write_text_atomically(const std::filesystem::path& file, const std::string&
 
 void validate_batch_settings(BatchPlanSettings& s) {
   (void)planner::gripper_by_name_or_file(s.gripper);
-  if (planner::find_grasp_generator(s.generator) == nullptr) {
-    std::string known;
-    for (const planner::GraspGenerator* g : planner::grasp_generators())
-      known += (known.empty() ? "" : ", ") + std::string(g->id());
-    throw InputError("--generator " + s.generator + " (accepted: " + known + ")");
-  }
-  if (!s.closure.empty() && closure::find_force_closure_test(s.closure) == nullptr)
-    throw InputError("--closure " + s.closure + ": unknown force-closure test");
+  (void)find_or_throw(planner::grasp_generators(), s.generator, "generator");
+  if (!s.closure.empty()) (void)closure::force_closure_test(s.closure);
   s.metric = canonical_metric(s.metric);
   for (auto& id : s.report_metrics)
     if (id != kClearance) id = canonical_metric(id);

@@ -8,6 +8,7 @@
 
 #include <inertigrasp/closure/force_closure.hpp>
 #include <inertigrasp/geometry/error.hpp>
+#include <inertigrasp/geometry/registry.hpp>
 #include <inertigrasp/geometry/grasp_object.hpp>
 #include <inertigrasp/quality/object_context.hpp>
 #include <inertigrasp/quality/quality_metric.hpp>
@@ -125,18 +126,9 @@ Result timed(int repeat, F&& f) {
 template <typename Family, typename Find>
 std::vector<std::string> chosen_ids(const std::vector<std::string>& requested, const Family& family, Find find,
                                     const char* kind) {
-  if (requested.empty()) {
-    std::vector<std::string> ids;
-    for (const auto* member : family) ids.emplace_back(member->id());
-    return ids;
-  }
-  for (const std::string& id : requested) {
-    if (!find(id)) {
-      std::string known;
-      for (const auto* member : family) known += (known.empty() ? "" : ", ") + std::string(member->id());
-      throw InputError(std::string("unknown ") + kind + " '" + id + "' (known: " + known + ")");
-    }
-  }
+  if (requested.empty()) return registry_ids(family);
+  for (const std::string& id : requested)
+    if (!find(id)) throw InputError(unknown_id_message(kind, id, registry_ids(family)));
   return requested;
 }
 

@@ -1,6 +1,8 @@
 #include "json_conversions.hpp"
 #include "plan_output.hpp"
 
+#include <inertigrasp/planner/generator_options_json.hpp>
+
 #include <inertigrasp/planner/gripper_body.hpp>
 #include <inertigrasp/wrench/friction_cone.hpp>
 
@@ -126,6 +128,7 @@ nlohmann::json plan_to_json(const planner::Planner& planner, const planner::Plan
       {"gripper", planner.gripper().name},
       {"environment", environment_json(planner.collision_world().environment())},
       {"generator", result.generator},
+      {"generator_options", nlohmann::json::parse(planner::generator_options_to_json(result.generation))},
       {"closure_test", result.closure},
       {"metric", result.metric},
       {"metric_higher_is_better", result.higher_is_better},

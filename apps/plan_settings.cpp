@@ -4,10 +4,29 @@
 #include "cli_checks.hpp"
 #include "rho_option.hpp"
 
+#include <inertigrasp/geometry/error.hpp>
+#include <inertigrasp/planner/generator_options_json.hpp>
+
+#include <fstream>
 #include <limits>
+#include <sstream>
 #include <variant>
 
 namespace inertigrasp::apps {
+namespace {
+
+/// --generator-options: JSON text, or the name of a file holding it.
+planner::GeneratorOptions read_generator_options(const std::string& value) {
+  const bool inline_json = value.find('{') != std::string::npos;
+  if (inline_json) return planner::generator_options_from_json(value, "--generator-options");
+  std::ifstream in(value);
+  if (!in) throw InputError("--generator-options: '" + value + "' is neither JSON text nor a readable file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return planner::generator_options_from_json(text.str(), "--generator-options " + value);
+}
+
+}  // namespace
 
 void add_plan_settings_options(CLI::App& cmd, PlanSettings& s) {
   cmd.add_option("--gripper", s.gripper, "Built-in gripper name or a gripper JSON file");
@@ -28,6 +47,9 @@ void add_plan_settings_options(CLI::App& cmd, PlanSettings& s) {
   cmd.add_flag("--late-collision", s.late_collision,
                "Search every candidate's contacts before its collision test (same grasps, slower; "
                "by default a candidate stops once a placed finger's link hits the object)");
+  cmd.add_option("--generator-options", s.generator_options,
+                 "Generator options as JSON text or a JSON file (docs/cli.md; --seed, --mu and "
+                 "--late-collision apply on top)");
   cmd.add_option("--seed", s.seed, "Seed of the random generators")
       ->check(integer_between(0, std::numeric_limits<std::uint64_t>::max()));
   cmd.add_flag("--refine", s.refine, "Refine the best grasps with NLopt (offset, tilts, roll)");
@@ -41,6 +63,7 @@ void add_plan_settings_options(CLI::App& cmd, PlanSettings& s) {
 planner::PlanOptions to_plan_options(const PlanSettings& s) {
   planner::PlanOptions o;
   o.generator = s.generator;
+  if (!s.generator_options.empty()) o.generation = read_generator_options(s.generator_options);
   o.generation.seed = s.seed;
   o.generation.mu = s.mu;
   o.budget = s.budget;

@@ -18,6 +18,7 @@ namespace inertigrasp::apps {
 struct PlanSettings {
   std::string gripper = "two-finger-three-contact";
   std::string generator = "inertia";
+  std::string generator_options;  ///< --generator-options: JSON text or a file; empty: the defaults
   std::string closure;  ///< empty: the planner's default for the gripper
   std::string metric = "epsilon-l1/fast";
   std::vector<std::string> report_metrics;

@@ -15,12 +15,15 @@ add_library(inertigrasp_planner
   src/collision_embree.cpp
   # generators
   src/generator_registry.cpp
+  src/generator_options_json.cpp
   src/fingertip_placement.cpp
   src/inertia_generator.cpp
   src/borst_random_generator.cpp
   src/surface_random_generator.cpp
   # pipeline
   src/plan.cpp
+  src/plan_prepared.cpp
+  src/candidate_evaluator.cpp
   src/refinement.cpp
 )
 add_library(inertigrasp::planner ALIAS inertigrasp_planner)

@@ -2,7 +2,9 @@
 
 #include <inertigrasp/closure/force_closure.hpp>
 #include <inertigrasp/geometry/error.hpp>
+#include <inertigrasp/geometry/registry.hpp>
 #include <inertigrasp/planner/generator.hpp>
+#include <inertigrasp/planner/generator_options_json.hpp>
 #include <inertigrasp/planner/gripper.hpp>
 #include <inertigrasp/planner/refinement.hpp>
 #include <inertigrasp/quality/quality_metric.hpp>
@@ -161,27 +163,14 @@ std::optional<RefineSpec> parse_refine(const json& value, const Where& where) {
   return spec;
 }
 
-const std::set<std::string> kGeneratorOptionKeys = {
-    "tilt_steps", "tilt_step_deg", "roll_steps", "offset_steps", "offset_step", "both_z_signs",
-    "interior_attempts", "mu", "approach_cone_half_angle_deg"};
-
+// The planner's one JSON form (generator_options_json.hpp) decides what is
+// accepted; its message names the key.
 void check_generator_options(const json& value, const Where& where) {
-  if (!value.is_object()) where.fail("expected an object, got " + value.dump());
-  refuse_unknown_keys(value, kGeneratorOptionKeys, where);
-  for (const auto& [key, v] : value.items()) {
-    if (key == "both_z_signs") {
-      if (!v.is_boolean()) (where / key).fail("expected true or false, got " + v.dump());
-    } else if (!v.is_number() || !std::isfinite(v.get<double>())) {
-      (where / key).fail("expected a finite number, got " + v.dump());
-    }
+  try {
+    (void)planner::generator_options_from_json(value.dump(), "generator_options");
+  } catch (const InputError& e) {
+    where.fail(e.what());
   }
-}
-
-template <typename Registry>
-std::vector<std::string> ids_of(const Registry& registry) {
-  std::vector<std::string> ids;
-  for (const auto* member : registry) ids.emplace_back(member->id());
-  return ids;
 }
 
 std::string joined(const std::vector<std::string>& ids) {
@@ -190,8 +179,8 @@ std::string joined(const std::vector<std::string>& ids) {
   return text;
 }
 
-std::vector<std::string> parse_ids(const json& value, const Where& where, const std::vector<std::string>& known,
-                                   bool allow_all) {
+std::vector<std::string> parse_ids(const json& value, const Where& where, std::string_view family,
+                                   const std::vector<std::string>& known, bool allow_all) {
   std::vector<std::string> ids;
   const std::vector<json> items = as_list(value);
   for (std::size_t i = 0; i < items.size(); ++i) {
@@ -203,7 +192,7 @@ std::vector<std::string> parse_ids(const json& value, const Where& where, const 
     }
     if (id == "epsilon-l1") id = "epsilon-l1/fast";  // the registry's alias
     if (std::find(known.begin(), known.end(), id) == known.end())
-      where[i].fail("unknown id '" + id + "' (known: " + joined(known) + (allow_all ? ", or all" : "") + ")");
+      where[i].fail(unknown_id_message(family, id, known, allow_all ? ", or all" : ""));
     if (std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
   }
   return ids;
@@ -322,13 +311,16 @@ Experiment parse_experiment(const std::string& text, const std::string& source,
     for (std::size_t i = 0; i < items.size(); ++i) grippers.push_back(parse_gripper(items[i], (root / "grippers")[i], base_dir));
   }
   const std::vector<std::string> generators =
-      parse_ids(effective.value("generators", json("inertia")), root / "generators", ids_of(planner::grasp_generators()), false);
-  const std::vector<std::string> closure_ids = ids_of(closure::force_closure_tests());
-  const std::vector<std::string> metric_ids = ids_of(quality::quality_metrics());
+      parse_ids(effective.value("generators", json("inertia")), root / "generators", "generator",
+                registry_ids(planner::grasp_generators()), false);
+  const std::vector<std::string> closure_ids = registry_ids(closure::force_closure_tests());
+  const std::vector<std::string> metric_ids = registry_ids(quality::quality_metrics());
   const std::vector<std::string> closures =
-      parse_ids(effective.value("closures", json("li-geometric")), root / "closures", closure_ids, false);
+      parse_ids(effective.value("closures", json("li-geometric")), root / "closures", "force-closure test", closure_ids,
+                false);
   const std::vector<std::string> metrics =
-      parse_ids(effective.value("metrics", json("epsilon-l1/fast")), root / "metrics", metric_ids, false);
+      parse_ids(effective.value("metrics", json("epsilon-l1/fast")), root / "metrics", "quality metric", metric_ids,
+                false);
   std::vector<std::uint64_t> budgets;
   {
     const std::vector<json> items = axis("budgets", 0);
@@ -367,11 +359,11 @@ Experiment parse_experiment(const std::string& text, const std::string& source,
   check_generator_options(generator_options, root / "generator_options");
   const std::vector<std::string> compare_closures =
       effective.contains("compare_closures")
-          ? parse_ids(effective["compare_closures"], root / "compare_closures", closure_ids, true)
+          ? parse_ids(effective["compare_closures"], root / "compare_closures", "force-closure test", closure_ids, true)
           : std::vector<std::string>{};
   const std::vector<std::string> compare_metrics =
       effective.contains("compare_metrics")
-          ? parse_ids(effective["compare_metrics"], root / "compare_metrics", metric_ids, true)
+          ? parse_ids(effective["compare_metrics"], root / "compare_metrics", "quality metric", metric_ids, true)
           : std::vector<std::string>{};
 
   std::map<std::string, std::uint64_t> compare_limits;

@@ -21,7 +21,8 @@
 //                           "size": [0.1, 0.1, 0.04]}],
 //     "refine":     [null, {"method": "cobyla", "evaluations": 60, "grasps": 1}],
 //     "seeds":      [0, 1, 2],
-//     "generator_options": { "tilt_steps": 2, ... },  one set, not an axis
+//     "generator_options": { "inertia": { "tilt_steps": 2 }, ... },  one set, not an axis
+//                       (the planner's JSON form, generator_options_json.hpp)
 //                          ("early_link_rejection" is false here unless set:
 //                          every candidate's failure reason is recorded)
 //     "compare_closures": ["li-geometric", "lp-margin"] | ["all"],

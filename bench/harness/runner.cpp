@@ -6,6 +6,7 @@
 
 #include <inertigrasp/closure/force_closure.hpp>
 #include <inertigrasp/geometry/error.hpp>
+#include <inertigrasp/planner/generator_options_json.hpp>
 #include <inertigrasp/planner/plan.hpp>
 #include <inertigrasp/quality/object_context.hpp>
 #include <inertigrasp/quality/quality_metric.hpp>
@@ -33,26 +34,14 @@ double seconds_of(Clock::duration d) {
 }
 
 planner::GeneratorOptions generator_options(const json& j, std::uint64_t seed) {
-  planner::GeneratorOptions o;
-  o.seed = seed;
+  planner::GeneratorOptions base;
+  base.seed = seed;
   // A comparison of generators records why each candidate failed: every
   // candidate gets its full contact search before the collision test (the
   // early link test only exists for the inertia generator, and would move
   // some of its failures to "collision"). A config may turn it back on.
-  o.early_link_rejection = false;
-  constexpr double kDeg = std::numbers::pi / 180.0;
-  if (j.contains("tilt_steps")) o.tilt_steps = j["tilt_steps"].get<int>();
-  if (j.contains("tilt_step_deg")) o.tilt_step = j["tilt_step_deg"].get<double>() * kDeg;
-  if (j.contains("roll_steps")) o.roll_steps = j["roll_steps"].get<int>();
-  if (j.contains("offset_steps")) o.offset_steps = j["offset_steps"].get<int>();
-  if (j.contains("offset_step")) o.offset_step = j["offset_step"].get<double>();
-  if (j.contains("both_z_signs")) o.both_z_signs = j["both_z_signs"].get<bool>();
-  if (j.contains("interior_attempts")) o.interior_attempts = j["interior_attempts"].get<int>();
-  if (j.contains("early_link_rejection")) o.early_link_rejection = j["early_link_rejection"].get<bool>();
-  if (j.contains("mu")) o.mu = j["mu"].get<double>();
-  if (j.contains("approach_cone_half_angle_deg"))
-    o.approach_cone_half_angle = j["approach_cone_half_angle_deg"].get<double>() * kDeg;
-  return o;
+  base.early_link_rejection = false;
+  return planner::generator_options_from_json(j.dump(), "generator_options", base);
 }
 
 planner::PlanOptions plan_options(const Configuration& c, std::uint64_t seed, int threads) {

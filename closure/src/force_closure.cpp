@@ -3,6 +3,7 @@
 
 #include <inertigrasp/closure/force_closure.hpp>
 #include <inertigrasp/geometry/error.hpp>
+#include <inertigrasp/geometry/registry.hpp>
 
 #include <array>
 
@@ -22,6 +23,10 @@ std::optional<std::string> ForceClosureTest::why_not_applicable(std::span<const 
   return detail::capability_mismatch(capabilities(), contacts);
 }
 
+ClosureResult ForceClosureTest::test(std::span<const wrench::Contact> contacts, const ClosureOptions& options) const {
+  return detail::run_screened(*this, contacts, options, [&] { return decide(contacts, options); });
+}
+
 std::span<const ForceClosureTest* const> force_closure_tests() {
   // Built on first use (thread-safe static initialisation): the instances live
   // in their own translation units, whose static-init order is unspecified.
@@ -34,20 +39,16 @@ std::span<const ForceClosureTest* const> force_closure_tests() {
 }
 
 const ForceClosureTest* find_force_closure_test(std::string_view id) {
-  for (const ForceClosureTest* test : force_closure_tests())
-    if (test->id() == id) return test;
-  return nullptr;
+  return find_in_registry(force_closure_tests(), id);
+}
+
+const ForceClosureTest& force_closure_test(std::string_view id) {
+  return find_or_throw(force_closure_tests(), id, "force-closure test");
 }
 
 ClosureResult test_force_closure(std::string_view id, std::span<const wrench::Contact> contacts,
                                  const ClosureOptions& options) {
-  const ForceClosureTest* test = find_force_closure_test(id);
-  if (test == nullptr) {
-    std::string known;
-    for (const ForceClosureTest* t : force_closure_tests()) known += (known.empty() ? "" : ", ") + std::string(t->id());
-    throw InputError("force-closure test '" + std::string(id) + "' is unknown (known: " + known + ")");
-  }
-  return test->test(contacts, options);
+  return force_closure_test(id).test(contacts, options);
 }
 
 }  // namespace inertigrasp::closure

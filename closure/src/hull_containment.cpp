@@ -37,12 +37,8 @@ class HullContainment final : public ForceClosureTest {
     return caps;
   }
 
-  ClosureResult test(std::span<const Contact> contacts, const ClosureOptions& options) const override {
-    return run_screened(*this, contacts, options, [&] { return decide(contacts, options); });
-  }
-
  private:
-  ClosureResult decide(std::span<const Contact> contacts, const ClosureOptions& options) const {
+  ClosureResult decide(std::span<const Contact> contacts, const ClosureOptions& options) const override {
     const wrench::WrenchSet set = wrench::primitive_wrenches(contacts, options.conventions);
     const wrench::WrenchHull hull =
         exact_ ? wrench::wrench_hull_exact(set.wrenches) : wrench::wrench_hull_qhull(set.wrenches);

@@ -109,12 +109,8 @@ class LiGeometric final : public ForceClosureTest {
     return std::nullopt;
   }
 
-  ClosureResult test(std::span<const Contact> contacts, const ClosureOptions& options) const override {
-    return run_screened(*this, contacts, options, [&] { return decide(contacts, options); });
-  }
-
  private:
-  ClosureResult decide(std::span<const Contact> contacts, const ClosureOptions& options) const {
+  ClosureResult decide(std::span<const Contact> contacts, const ClosureOptions& options) const override {
     const auto plane = contact_plane(contacts, options.tolerance);
     if (!plane) return undecided(ClosureStatus::NotApplicable, "collinear contacts: no contact plane (use lp-margin)");
     std::array<PlanarWedge, 3> wedges;

@@ -42,12 +42,8 @@ class LpExact final : public ForceClosureTest {
     return caps;
   }
 
-  ClosureResult test(std::span<const Contact> contacts, const ClosureOptions& options) const override {
-    return run_screened(*this, contacts, options, [&] { return decide(contacts, options); });
-  }
-
  private:
-  static ClosureResult decide(std::span<const Contact> contacts, const ClosureOptions& options) {
+  ClosureResult decide(std::span<const Contact> contacts, const ClosureOptions& options) const override {
     const wrench::WrenchSet set = wrench::primitive_wrenches(contacts, options.conventions);
     const wrench::WrenchMatrix& w = set.wrenches;
     // Rank-deficient sets are decided not FC (force_closure.hpp) on the

@@ -62,12 +62,8 @@ class LpMargin final : public ForceClosureTest {
     return caps;
   }
 
-  ClosureResult test(std::span<const Contact> contacts, const ClosureOptions& options) const override {
-    return run_screened(*this, contacts, options, [&] { return decide(contacts, options); });
-  }
-
  private:
-  static ClosureResult decide(std::span<const Contact> contacts, const ClosureOptions& options) {
+  ClosureResult decide(std::span<const Contact> contacts, const ClosureOptions& options) const override {
     const wrench::WrenchSet set = wrench::primitive_wrenches(contacts, options.conventions);
     if (auto deficient = rank_deficiency(set.wrenches, options.tolerance)) return *deficient;
     silence_glpk_in_this_thread();

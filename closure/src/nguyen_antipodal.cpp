@@ -66,12 +66,8 @@ class NguyenAntipodal final : public ForceClosureTest {
     return caps;
   }
 
-  ClosureResult test(std::span<const Contact> contacts, const ClosureOptions& options) const override {
-    return run_screened(*this, contacts, options, [&] { return decide(contacts, options); });
-  }
-
  private:
-  static ClosureResult decide(std::span<const Contact> c, const ClosureOptions& options) {
+  ClosureResult decide(std::span<const Contact> c, const ClosureOptions& options) const override {
     const bool torsion = std::any_of(c.begin(), c.end(), [](const Contact& k) {
       return k.model == ContactModel::SoftFinger && k.torsional_mu > 0.0;
     });

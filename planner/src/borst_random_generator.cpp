@@ -24,19 +24,17 @@ namespace {
 
 class BorstRandomGenerator final : public GraspGenerator {
  public:
-  using GraspGenerator::generate;
-
   [[nodiscard]] std::string_view id() const override { return "borst-random"; }
   [[nodiscard]] std::string_view summary() const override {
     return "Borst 1999: uniform random interior point and random frame, fingers closing along its rays";
   }
 
-  [[nodiscard]] Candidate generate(const GenerationSetup& setup, std::uint64_t k) const override {
+  [[nodiscard]] Candidate make(const GenerationSetup& setup, std::uint64_t k, const EarlyReject&) const override {
     const GeneratorOptions& o = setup.options();
     detail::CandidateRng rng(o.seed, k);
     const geometry::Box3& box = setup.object().bounds();
     std::optional<Eigen::Vector3d> inside;
-    for (int attempt = 0; attempt < o.interior_attempts && !inside; ++attempt) {
+    for (int attempt = 0; attempt < o.borst.interior_attempts && !inside; ++attempt) {
       const Eigen::Vector3d u(rng.uniform(), rng.uniform(), rng.uniform());
       const Eigen::Vector3d p = box.min + u.cwiseProduct(box.extent());
       if (setup.object().contains(p)) inside = p;

@@ -3,6 +3,7 @@
 #include <inertigrasp/planner/generator.hpp>
 
 #include <inertigrasp/geometry/error.hpp>
+#include <inertigrasp/geometry/registry.hpp>
 
 #include "generator_internal.hpp"
 
@@ -30,21 +31,21 @@ std::string number(double value) { return std::to_string(value); }
 void validate_generator_options(const GeneratorOptions& o) {
   if (o.mu)
     require(std::isfinite(*o.mu) && *o.mu >= 0.0, "generator option mu = " + number(*o.mu) + ": must be finite and >= 0");
-  require(std::isfinite(o.tilt_step), "generator option tilt_step = " + number(o.tilt_step) + ": must be finite (radians)");
-  require(o.tilt_steps >= 0 && o.tilt_steps <= 90,
-          "generator option tilt_steps = " + std::to_string(o.tilt_steps) + ": must be in [0, 90]");
-  require(o.roll_steps >= 1 && o.roll_steps <= 360,
-          "generator option roll_steps = " + std::to_string(o.roll_steps) + ": must be in [1, 360]");
-  require(o.offset_steps >= 0 && o.offset_steps <= 100,
-          "generator option offset_steps = " + std::to_string(o.offset_steps) + ": must be in [0, 100]");
-  require(std::isfinite(o.offset_step) && o.offset_step >= 0.0,
-          "generator option offset_step = " + number(o.offset_step) + ": must be finite and >= 0");
-  require(o.interior_attempts >= 1 && o.interior_attempts <= 10000,
-          "generator option interior_attempts = " + std::to_string(o.interior_attempts) + ": must be in [1, 10000]");
-  if (o.approach_cone_half_angle)
-    require(std::isfinite(*o.approach_cone_half_angle) && *o.approach_cone_half_angle >= 0.0 &&
-                *o.approach_cone_half_angle < std::numbers::pi / 2.0,
-            "generator option approach_cone_half_angle = " + number(*o.approach_cone_half_angle) +
+  require(std::isfinite(o.inertia.tilt_step), "generator option tilt_step = " + number(o.inertia.tilt_step) + ": must be finite (radians)");
+  require(o.inertia.tilt_steps >= 0 && o.inertia.tilt_steps <= 90,
+          "generator option tilt_steps = " + std::to_string(o.inertia.tilt_steps) + ": must be in [0, 90]");
+  require(o.inertia.roll_steps >= 1 && o.inertia.roll_steps <= 360,
+          "generator option roll_steps = " + std::to_string(o.inertia.roll_steps) + ": must be in [1, 360]");
+  require(o.inertia.offset_steps >= 0 && o.inertia.offset_steps <= 100,
+          "generator option offset_steps = " + std::to_string(o.inertia.offset_steps) + ": must be in [0, 100]");
+  require(std::isfinite(o.inertia.offset_step) && o.inertia.offset_step >= 0.0,
+          "generator option offset_step = " + number(o.inertia.offset_step) + ": must be finite and >= 0");
+  require(o.borst.interior_attempts >= 1 && o.borst.interior_attempts <= 10000,
+          "generator option interior_attempts = " + std::to_string(o.borst.interior_attempts) + ": must be in [1, 10000]");
+  if (o.surface.approach_cone_half_angle)
+    require(std::isfinite(*o.surface.approach_cone_half_angle) && *o.surface.approach_cone_half_angle >= 0.0 &&
+                *o.surface.approach_cone_half_angle < std::numbers::pi / 2.0,
+            "generator option approach_cone_half_angle = " + number(*o.surface.approach_cone_half_angle) +
                 ": must be in [0, pi/2) radians");
   require(o.touch_tolerance > 0.0 && o.touch_tolerance <= 1e-3,
           "generator option touch_tolerance = " + number(o.touch_tolerance) + ": must be in (0, 1e-3]");
@@ -91,8 +92,8 @@ GenerationSetup::GenerationSetup(const geometry::GraspObject& object, const Grip
     total += 0.5 * geometry::area_vector(mesh, f).norm();
     cumulative_area_.push_back(total);
   }
-  for (int i = -options.tilt_steps; i <= options.tilt_steps; ++i)
-    for (int j = -options.tilt_steps; j <= options.tilt_steps; ++j) tilt_order_.emplace_back(i, j);
+  for (int i = -options.inertia.tilt_steps; i <= options.inertia.tilt_steps; ++i)
+    for (int j = -options.inertia.tilt_steps; j <= options.inertia.tilt_steps; ++j) tilt_order_.emplace_back(i, j);
   std::stable_sort(tilt_order_.begin(), tilt_order_.end(), [](const auto& a, const auto& b) {
     const auto key = [](const std::pair<int, int>& t) {
       return std::array<int, 4>{std::abs(t.first) + std::abs(t.second), std::max(std::abs(t.first), std::abs(t.second)),
@@ -111,6 +112,13 @@ std::optional<std::uint64_t> GraspGenerator::size(const geometry::GraspObject&, 
   return std::nullopt;
 }
 
+Candidate GraspGenerator::generate(const GenerationSetup& setup, std::uint64_t k, const EarlyReject& early) const {
+  if (const auto total = size(setup.object(), setup.gripper(), setup.options()); total && k >= *total)
+    throw InputError(std::string(id()) + " generator: candidate " + std::to_string(k) + " out of range [0, " +
+                     std::to_string(*total) + ")");
+  return make(setup, k, early);
+}
+
 Candidate GraspGenerator::generate(const geometry::GraspObject& object, const GripperDescription& gripper,
                                    const GeneratorOptions& options, std::uint64_t k) const {
   const GenerationSetup setup(object, gripper, options);
@@ -123,10 +131,8 @@ std::span<const GraspGenerator* const> grasp_generators() {
   return all;
 }
 
-const GraspGenerator* find_grasp_generator(std::string_view id) {
-  for (const GraspGenerator* generator : grasp_generators())
-    if (generator->id() == id) return generator;
-  return nullptr;
-}
+const GraspGenerator* find_grasp_generator(std::string_view id) { return find_in_registry(grasp_generators(), id); }
+
+const GraspGenerator& grasp_generator(std::string_view id) { return find_or_throw(grasp_generators(), id, "generator"); }
 
 }  // namespace inertigrasp::planner

@@ -27,20 +27,18 @@ namespace inertigrasp::planner {
 namespace {
 
 std::uint64_t inner_count(const GeneratorOptions& o) {
-  return 3ULL * (o.both_z_signs ? 2ULL : 1ULL) * static_cast<std::uint64_t>(o.roll_steps);
+  return 3ULL * (o.inertia.both_z_signs ? 2ULL : 1ULL) * static_cast<std::uint64_t>(o.inertia.roll_steps);
 }
 
 std::uint64_t tilt_count(const GeneratorOptions& o) {
-  const auto side = static_cast<std::uint64_t>(2 * o.tilt_steps + 1);
+  const auto side = static_cast<std::uint64_t>(2 * o.inertia.tilt_steps + 1);
   return side * side;
 }
 
-std::uint64_t offset_count(const GeneratorOptions& o) { return static_cast<std::uint64_t>(2 * o.offset_steps + 1); }
+std::uint64_t offset_count(const GeneratorOptions& o) { return static_cast<std::uint64_t>(2 * o.inertia.offset_steps + 1); }
 
 class InertiaGenerator final : public GraspGenerator {
  public:
-  using GraspGenerator::generate;
-
   [[nodiscard]] std::string_view id() const override { return "inertia"; }
   [[nodiscard]] std::string_view summary() const override {
     return "seed paper: frames from the CM and principal axes (tilts, rolls, axis offsets), sub-algorithm 2 contacts";
@@ -52,27 +50,18 @@ class InertiaGenerator final : public GraspGenerator {
     return inner_count(options) * tilt_count(options) * offset_count(options);
   }
 
-  [[nodiscard]] Candidate generate(const GenerationSetup& setup, std::uint64_t k) const override {
-    return generate(setup, k, EarlyReject{});
-  }
-
-  [[nodiscard]] Candidate generate(const GenerationSetup& setup, std::uint64_t k,
-                                   const EarlyReject& early) const override {
+  [[nodiscard]] Candidate make(const GenerationSetup& setup, std::uint64_t k, const EarlyReject& early) const override {
     const GeneratorOptions& o = setup.options();
     const std::uint64_t inner = inner_count(o), tilts = tilt_count(o);
-    const std::uint64_t total = inner * tilts * offset_count(o);
-    if (k >= total)
-      throw InputError("inertia generator: candidate " + std::to_string(k) + " out of range [0, " +
-                       std::to_string(total) + ")");
     const std::uint64_t offset_rank = k / (inner * tilts);
     const std::uint64_t tilt_rank = (k / inner) % tilts;
     const std::uint64_t rest = k % inner;
-    const std::uint64_t signs = o.both_z_signs ? 2 : 1, rolls = static_cast<std::uint64_t>(o.roll_steps);
+    const std::uint64_t signs = o.inertia.both_z_signs ? 2 : 1, rolls = static_cast<std::uint64_t>(o.inertia.roll_steps);
     const int axis = static_cast<int>(rest / (signs * rolls));
     const double sign = ((rest / rolls) % signs) == 0 ? 1.0 : -1.0;
     const double roll = 2.0 * std::numbers::pi * static_cast<double>(rest % rolls) / static_cast<double>(rolls);
     const auto [ix, iy] = setup.tilt_order()[tilt_rank];
-    const double tilt_x = ix * o.tilt_step, tilt_y = iy * o.tilt_step;
+    const double tilt_x = ix * o.inertia.tilt_step, tilt_y = iy * o.inertia.tilt_step;
     const auto half = static_cast<long long>((offset_rank + 1) / 2);
     const long long m = (offset_rank % 2 == 1) ? half : -half;
 
@@ -87,7 +76,7 @@ class InertiaGenerator final : public GraspGenerator {
                               Eigen::AngleAxisd(tilt_x, Eigen::Vector3d::UnitX()).toRotationMatrix() *
                               Eigen::AngleAxisd(tilt_y, Eigen::Vector3d::UnitY()).toRotationMatrix();
     const auto [lo, hi] = setup.axis_extent(axis);
-    const double offset = static_cast<double>(m) * o.offset_step * (hi - lo);
+    const double offset = static_cast<double>(m) * o.inertia.offset_step * (hi - lo);
 
     PlacementFrame frame;
     frame.origin = mass.center_of_mass + offset * a;

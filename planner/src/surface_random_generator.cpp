@@ -29,14 +29,12 @@ namespace {
 
 class SurfaceRandomGenerator final : public GraspGenerator {
  public:
-  using GraspGenerator::generate;
-
   [[nodiscard]] std::string_view id() const override { return "surface-random"; }
   [[nodiscard]] std::string_view summary() const override {
     return "Dex-Net style: area-uniform surface point, closing direction in the friction cone about its normal";
   }
 
-  [[nodiscard]] Candidate generate(const GenerationSetup& setup, std::uint64_t k) const override {
+  [[nodiscard]] Candidate make(const GenerationSetup& setup, std::uint64_t k, const EarlyReject&) const override {
     const GeneratorOptions& o = setup.options();
     const geometry::TriangleMesh& mesh = setup.object().mesh();
     const std::vector<double>& cumulative = setup.cumulative_area();
@@ -51,7 +49,7 @@ class SurfaceRandomGenerator final : public GraspGenerator {
         (1.0 - r1) * mesh.corner(f, 0) + r1 * (1.0 - r2) * mesh.corner(f, 1) + r1 * r2 * mesh.corner(f, 2);
     const Eigen::Vector3d inward = -geometry::unit_normal(mesh, f);
     // Closing direction on the cap about the inward normal.
-    const double half_angle = o.approach_cone_half_angle.value_or(std::atan(setup.mu()));
+    const double half_angle = o.surface.approach_cone_half_angle.value_or(std::atan(setup.mu()));
     const double cos_theta = 1.0 - rng.uniform() * (1.0 - std::cos(half_angle));
     const double sin_theta = std::sqrt(std::max(0.0, 1.0 - cos_theta * cos_theta));
     const double phi = 2.0 * std::numbers::pi * rng.uniform();

@@ -24,6 +24,7 @@
 #include <inertigrasp/geometry/grasp_object.hpp>
 #include <inertigrasp/geometry/import.hpp>
 #include <inertigrasp/planner/environment.hpp>
+#include <inertigrasp/planner/generator_options_json.hpp>
 #include <inertigrasp/planner/gripper.hpp>
 #include <inertigrasp/planner/plan.hpp>
 
@@ -199,22 +200,40 @@ void bind_planner(py::module_& m) {
       .done()
       .def("validate", [](const Environment& e) { validate(e); }, "InputError unless usable.");
 
-  OptionsClass<GeneratorOptions>(m, "GeneratorOptions", "Options of the grasp generators (generator.hpp).")
+  OptionsClass<InertiaGridOptions>(m, "InertiaGridOptions", "The inertia generator's grid (generator.hpp).")
+      .field("tilt_step", &InertiaGridOptions::tilt_step, "Radians between tilts.")
+      .field("tilt_steps", &InertiaGridOptions::tilt_steps, "Tilts in [-n, n] about X and Y.")
+      .field("roll_steps", &InertiaGridOptions::roll_steps, "Rolls about Z.")
+      .field("offset_steps", &InertiaGridOptions::offset_steps, "Shifts in [-n, n] along the axis.")
+      .field("offset_step", &InertiaGridOptions::offset_step, "Shift as a fraction of the extent.")
+      .field("both_z_signs", &InertiaGridOptions::both_z_signs, "Also -axis as Z.")
+      .done();
+  OptionsClass<BorstRandomOptions>(m, "BorstRandomOptions", "borst-random's options (generator.hpp).")
+      .field("interior_attempts", &BorstRandomOptions::interior_attempts, "Bounding-box samples for an interior point.")
+      .done();
+  OptionsClass<SurfaceRandomOptions>(m, "SurfaceRandomOptions", "surface-random's options (generator.hpp).")
+      .field("approach_cone_half_angle", &SurfaceRandomOptions::approach_cone_half_angle,
+             "Radians; None: atan(mu).")
+      .done();
+  OptionsClass<GeneratorOptions>(m, "GeneratorOptions",
+                                 "Options of the grasp generators (generator.hpp): common fields, and each "
+                                 "generator's own under inertia, borst, surface. from_json/to_json: the one JSON "
+                                 "form (generator_options_json.hpp).")
       .field("seed", &GeneratorOptions::seed, "Random generators only.")
       .field("mu", &GeneratorOptions::mu, "Contact mu (None: the gripper's).")
-      .field("tilt_step", &GeneratorOptions::tilt_step, "inertia: radians between tilts.")
-      .field("tilt_steps", &GeneratorOptions::tilt_steps, "inertia: tilts in [-n, n] about X and Y.")
-      .field("roll_steps", &GeneratorOptions::roll_steps, "inertia: rolls about Z.")
-      .field("offset_steps", &GeneratorOptions::offset_steps, "inertia: shifts in [-n, n] along the axis.")
-      .field("offset_step", &GeneratorOptions::offset_step, "inertia: shift as a fraction of the extent.")
-      .field("both_z_signs", &GeneratorOptions::both_z_signs, "inertia: also -axis as Z.")
-      .field("interior_attempts", &GeneratorOptions::interior_attempts, "borst-random.")
-      .field("approach_cone_half_angle", &GeneratorOptions::approach_cone_half_angle, "surface-random.")
       .field("touch_tolerance", &GeneratorOptions::touch_tolerance, "Relative fingertip touch tolerance.")
       .field("early_link_rejection", &GeneratorOptions::early_link_rejection,
              "Stop a candidate once a placed finger's link hits the object (same grasps; "
              "some generation failures count as collisions).")
-      .done();
+      .field("inertia", &GeneratorOptions::inertia, "InertiaGridOptions.")
+      .field("borst", &GeneratorOptions::borst, "BorstRandomOptions.")
+      .field("surface", &GeneratorOptions::surface, "SurfaceRandomOptions.")
+      .done()
+      .def_static(
+          "from_json", [](const std::string& text) { return generator_options_from_json(text, "GeneratorOptions"); },
+          py::arg("text"), "GeneratorOptions from their JSON form; InputError naming a bad key or value.")
+      .def("to_json", [](const GeneratorOptions& o) { return generator_options_to_json(o); },
+           "The JSON form, every key present.");
   OptionsClass<CollisionOptions>(m, "CollisionOptions", "Collision filter options (collision.hpp).")
       .field("fingertip_tolerance", &CollisionOptions::fingertip_tolerance, "Metres, in [0, R_f).")
       .field("first_hit_only", &CollisionOptions::first_hit_only, "Stop at the first collision (False lists every pair).")

@@ -3,6 +3,7 @@
 #include "metric_support.hpp"
 
 #include <inertigrasp/geometry/error.hpp>
+#include <inertigrasp/geometry/registry.hpp>
 
 #include <vector>
 
@@ -27,23 +28,21 @@ std::span<const QualityMetric* const> quality_metrics() {
   return all;
 }
 
-const QualityMetric* find_quality_metric(std::string_view id) {
-  // The short name for Ferrari-Canny Q1 is the fast implementation.
-  if (id == "epsilon-l1") id = "epsilon-l1/fast";
-  for (const QualityMetric* metric : quality_metrics())
-    if (metric->id() == id) return metric;
-  return nullptr;
+namespace {
+// The short name for Ferrari-Canny Q1 is the fast implementation.
+std::string_view canonical(std::string_view id) { return id == "epsilon-l1" ? "epsilon-l1/fast" : id; }
+}  // namespace
+
+const QualityMetric* find_quality_metric(std::string_view id) { return find_in_registry(quality_metrics(), canonical(id)); }
+
+const QualityMetric& quality_metric(std::string_view id) {
+  if (const QualityMetric* metric = find_quality_metric(id)) return *metric;
+  throw InputError(unknown_id_message("quality metric", id, registry_ids(quality_metrics())));
 }
 
 QualityResult evaluate_quality(std::string_view id, std::span<const wrench::Contact> contacts,
                                const QualityOptions& options) {
-  const QualityMetric* metric = find_quality_metric(id);
-  if (metric == nullptr) {
-    std::string known;
-    for (const QualityMetric* m : quality_metrics()) known += (known.empty() ? "" : ", ") + std::string(m->id());
-    throw InputError("unknown quality metric '" + std::string(id) + "' (known: " + known + ")");
-  }
-  return metric->evaluate(contacts, options);
+  return quality_metric(id).evaluate(contacts, options);
 }
 
 }  // namespace inertigrasp::quality

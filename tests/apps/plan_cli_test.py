@@ -159,6 +159,20 @@ with tempfile.TemporaryDirectory() as tmp:
         z = [X[0][2], X[1][2], X[2][2]]
         palm = [X[k][3] + 0.08 * z[k] for k in range(3)]  # above the fingers (finger length + half palm)
         wall = write(tmp, "wall.off", box_off(0.05, 0.05, 0.05, *palm))
+        # The generator's options in their one JSON form: a smaller grid, and
+        # the options used are written into the plan file.
+        small = os.path.join(tmp, "small.json")
+        r3 = run("plan", box, "--json", small, "--generator-options",
+                 '{"inertia": {"tilt_steps": 0, "offset_steps": 0}}')
+        check(r3.returncode == 0, f"--generator-options: {r3.stderr}")
+        if r3.returncode == 0:
+            with open(small) as f:
+                p3 = json.load(f)
+            check(p3["stats"]["candidates"] == 3 * 2 * 4, f"small grid: {p3['stats']['candidates']} candidates")
+            check(p3["generator_options"]["inertia"]["tilt_steps"] == 0, f"recorded {p3['generator_options']}")
+        bad = run("plan", box, "--generator-options", '{"inertia": {"tilts": 1}}')
+        check(bad.returncode == 2 and "unknown key" in bad.stderr and len(bad.stderr.strip().splitlines()) == 1,
+              f"bad --generator-options: {bad.returncode} {bad.stderr}")
         r2 = run("plan", box, "--grasps", "5", "--obstacle", wall, "--json", os.path.join(tmp, "blocked.json"))
         check(r2.returncode == 0, f"plan with obstacle exited {r2.returncode}: {r2.stderr}")
         if r2.returncode == 0:

@@ -317,6 +317,12 @@ class BadConfigs(unittest.TestCase):
         self.expect_error(self.base(obstacles=[{"kind": "wall"}]), "obstacles[0].kind", "palm-box")
         self.expect_error(self.base(refine=[{"method": "newton"}]), "refine[0].method")
 
+    def test_generator_options_are_the_planners_json_form(self):
+        self.expect_error(self.base(generator_options={"inertia": {"tilt_stepz": 2}}),
+                          "generator_options.inertia.tilt_stepz", "unknown key", "tilt_steps")
+        self.expect_error(self.base(generator_options={"inertia": {"tilt_steps": 91}}), "tilt_steps", "[0, 90]")
+        self.expect_error(self.base(generator_options={"early_link_rejection": 1}), "early_link_rejection", "true or false")
+
     def test_missing_name_and_bad_json(self):
         self.expect_error({"objects": [{"file": "x.off"}]}, "experiment")
         self.expect_error('{"experiment": "bad", ', "not valid JSON")

@@ -323,10 +323,10 @@ TEST(Placement, OptionsAndGripperAreValidated) {
   o.mu = -1.0;
   EXPECT_THROW(GenerationSetup(*object, test::gripper_of(GripperKind::ParallelJaw), o), InputError);
   o = {};
-  o.roll_steps = 0;
+  o.inertia.roll_steps = 0;
   EXPECT_THROW(GenerationSetup(*object, test::gripper_of(GripperKind::ParallelJaw), o), InputError);
   o = {};
-  o.approach_cone_half_angle = 2.0;
+  o.surface.approach_cone_half_angle = 2.0;
   EXPECT_THROW(GenerationSetup(*object, test::gripper_of(GripperKind::ParallelJaw), o), InputError);
   EXPECT_THROW(OffsetSurface(object->rays(), -1.0), InputError);
 }

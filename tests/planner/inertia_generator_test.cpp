@@ -49,12 +49,12 @@ struct InertiaBox : ::testing::Test {
 TEST_F(InertiaBox, SizeIsTheProductOfTheOptionCounts) {
   EXPECT_EQ(inertia().size(*object, gripper, {}), std::optional<std::uint64_t>(3 * 2 * 4 * 25 * 5));
   GeneratorOptions o;
-  o.both_z_signs = false;
-  o.tilt_steps = 0;
-  o.roll_steps = 2;
-  o.offset_steps = 1;
+  o.inertia.both_z_signs = false;
+  o.inertia.tilt_steps = 0;
+  o.inertia.roll_steps = 2;
+  o.inertia.offset_steps = 1;
   EXPECT_EQ(inertia().size(*object, gripper, o), std::optional<std::uint64_t>(3 * 1 * 2 * 1 * 3));
-  o.roll_steps = 0;
+  o.inertia.roll_steps = 0;
   EXPECT_THROW((void)inertia().size(*object, gripper, o), InputError);
 }
 

@@ -37,8 +37,8 @@ TEST(PlanReuse, ChangedOptionsGiveTheResultsOfAFreshPlanner) {
   PlanOptions b = a;  // every input of the cached preprocessing changed
   b.rho_policy = wrench::TorqueScalePolicy::Gyration;
   b.cone.edges = 6;
-  b.generation.tilt_steps = 1;
-  b.generation.roll_steps = 3;
+  b.generation.inertia.tilt_steps = 1;
+  b.generation.inertia.roll_steps = 3;
   b.generation.mu = 0.3;
   b.metric = "tws-ellipsoid";  // reads the ObjectContext's moment, which depends on rho
   PlanOptions c = a;

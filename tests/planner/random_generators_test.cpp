@@ -227,7 +227,7 @@ TEST(RandomGenerators, BadOptionsThrow) {
     EXPECT_THROW((void)generator(id).generate(*object, test::gripper_of(GripperKind::ParallelJaw), options, 0),
                  InputError);
   options = {};
-  options.interior_attempts = 0;
+  options.borst.interior_attempts = 0;
   EXPECT_THROW((void)generator("borst-random").generate(*object, test::gripper_of(GripperKind::ParallelJaw), options, 0),
                InputError);
 }

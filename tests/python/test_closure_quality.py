@@ -72,7 +72,7 @@ def test_degenerate_contacts_give_a_status_and_bad_options_raise():
     bad[1] = [np.nan, 0, 0]
     assert ig.test_force_closure("lp-margin", POSITIONS, bad).status == "degenerate-input"
     assert ig.evaluate_quality("epsilon-l1/fast", POSITIONS, bad).status == "degenerate-input"
-    with pytest.raises(ig.InputError, match="force-closure test 'nope' is unknown"):
+    with pytest.raises(ig.InputError, match="unknown force-closure test 'nope' \\(known: li-geometric"):
         ig.test_force_closure("nope", POSITIONS, NORMALS)
     with pytest.raises(ig.InputError, match="nope"):
         ig.evaluate_quality("nope", POSITIONS, NORMALS)

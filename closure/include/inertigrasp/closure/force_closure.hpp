@@ -80,7 +80,11 @@ struct ClosureCapabilities {
 };
 
 /// One force-closure test. Implementations are stateless and thread safe:
-/// test() may be called concurrently from any number of threads.
+/// test() may be called concurrently from any number of threads. The public
+/// test() is the same envelope for every test (the pattern QualityMetric
+/// follows too): it validates the options, screens degenerate contacts, asks
+/// why_not_applicable(), times the call and turns a library exception into
+/// status Failed; a test implements only decide().
 class ForceClosureTest {
  public:
   virtual ~ForceClosureTest() = default;
@@ -92,8 +96,13 @@ class ForceClosureTest {
   [[nodiscard]] virtual std::optional<std::string> why_not_applicable(
       std::span<const wrench::Contact> contacts) const;
   /// Decides force closure. Throws InputError only for invalid options.
-  [[nodiscard]] virtual ClosureResult test(std::span<const wrench::Contact> contacts,
-                                           const ClosureOptions& options) const = 0;
+  [[nodiscard]] ClosureResult test(std::span<const wrench::Contact> contacts, const ClosureOptions& options) const;
+
+ protected:
+  /// Decides usable, applicable contacts (test() has screened them); may
+  /// throw a std::exception for a solver breakdown (reported as Failed).
+  [[nodiscard]] virtual ClosureResult decide(std::span<const wrench::Contact> contacts,
+                                             const ClosureOptions& options) const = 0;
 };
 
 /// Every registered test, in a fixed order, with stable ids:
@@ -103,6 +112,10 @@ class ForceClosureTest {
 
 /// The registered test with this id, or nullptr.
 [[nodiscard]] const ForceClosureTest* find_force_closure_test(std::string_view id);
+
+/// The registered test with this id; InputError "unknown force-closure test
+/// 'x' (known: ...)" otherwise.
+[[nodiscard]] const ForceClosureTest& force_closure_test(std::string_view id);
 
 /// Runs the test with this id; throws InputError for an unknown id (the
 /// message lists the known ones) or invalid options.

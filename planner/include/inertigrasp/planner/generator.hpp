@@ -58,23 +58,47 @@
 
 namespace inertigrasp::planner {
 
-/// Options shared by the generators. The seed paper names the parameters of
-/// sub-algorithm 1 (a tilt angle theta about X and Y, positions along the
-/// axes) but gives no values; the defaults below are ours and give
+/// The inertia generator's grid (the seed paper's sub-algorithm 1). The
+/// paper names its parameters (a tilt angle theta about X and Y, positions
+/// along the axes) but gives no values; the defaults are ours and give
 /// 3 axes x 2 signs x 4 rolls x 5 x 5 tilts x 5 offsets = 3000 frames.
-struct GeneratorOptions {
-  std::uint64_t seed = 0;  ///< random generators only
-  /// Coulomb coefficient written into every contact (finite, >= 0);
-  /// nullopt = the gripper's own `mu` (its fingertip material).
-  std::optional<double> mu;
-
-  // --- inertia ---
+struct InertiaGridOptions {
   double tilt_step = std::numbers::pi / 12.0;  ///< radians (15 deg) between tilts about X and about Y
   int tilt_steps = 2;         ///< tilts i * tilt_step, i in [-tilt_steps, tilt_steps], about X and about Y (0..90)
   int roll_steps = 4;         ///< rolls about Z: j * 2 pi / roll_steps, j in [0, roll_steps) (1..360)
   int offset_steps = 2;       ///< shifts along the axis: m * offset_step * extent, m in [-offset_steps, offset_steps] (0..100)
   double offset_step = 0.15;  ///< fraction of the object's extent along the axis (>= 0)
   bool both_z_signs = true;   ///< also use -axis as Z (the gripper approaching from the other side)
+  friend bool operator==(const InertiaGridOptions&, const InertiaGridOptions&) = default;
+};
+
+/// Borst, Fischer and Hirzinger's random interior points.
+struct BorstRandomOptions {
+  int interior_attempts = 64;  ///< bounding-box samples tried for an interior point (1..10000)
+  friend bool operator==(const BorstRandomOptions&, const BorstRandomOptions&) = default;
+};
+
+/// Random surface points with closing directions in a cone about the
+/// inward normal.
+struct SurfaceRandomOptions {
+  /// Half-angle of the cone of closing directions, radians in [0, pi/2);
+  /// nullopt = atan(mu) (mu as used for the contacts), the friction cone as
+  /// in Dex-Net.
+  std::optional<double> approach_cone_half_angle;
+  friend bool operator==(const SurfaceRandomOptions&, const SurfaceRandomOptions&) = default;
+};
+
+/// The generators' options: what every generator uses, and each
+/// generator's own. generator_options_from_json() reads their one JSON form
+/// (generator_options_json.hpp), shared by the CLI, the harness and Python.
+struct GeneratorOptions {
+  std::uint64_t seed = 0;  ///< random generators only
+  /// Coulomb coefficient written into every contact (finite, >= 0);
+  /// nullopt = the gripper's own `mu` (its fingertip material).
+  std::optional<double> mu;
+  /// A fingertip centre touches when |dist(centre, surface) - R_f| <= this
+  /// times R_f, and penetrates when dist < R_f (1 - this). In (0, 1e-3].
+  double touch_tolerance = 1e-9;
   /// plan() only, any generator calling the EarlyReject hook (inertia): stop
   /// a candidate as soon as the link of a placed finger hits the object (the
   /// collision filter would reject it anyway), instead of searching its
@@ -82,27 +106,19 @@ struct GeneratorOptions {
   /// candidate count are the same; what changes is the split of the
   /// rejections: a candidate that collides there but whose contact search
   /// would have failed later counts as rejected at collision, not as a
-  /// generation failure (horse, 3000 candidates: 279 of 1191). On by default
-  /// since it cuts the horse's Table I planning time by about a quarter
-  /// (bench/plan_bench.cpp, TableI/horse against TableI/horse/late); false
+  /// generation failure. On by default because it saves most of the
+  /// contact searches of colliding candidates (docs/performance.md); false
   /// gives every candidate its full contact search, and so the
   /// generation-failure counts of a filter order that collides last. Not
   /// used with a table, a non-Embree collision backend or unusable collision
   /// options.
   bool early_link_rejection = true;
 
-  // --- borst-random ---
-  int interior_attempts = 64;  ///< bounding-box samples tried for an interior point (1..10000)
+  InertiaGridOptions inertia;
+  BorstRandomOptions borst;
+  SurfaceRandomOptions surface;
 
-  // --- surface-random ---
-  /// Half-angle of the cone of closing directions about the inward normal,
-  /// radians in [0, pi/2); nullopt = atan(mu) (mu as used for the
-  /// contacts), the friction cone as in Dex-Net.
-  std::optional<double> approach_cone_half_angle;
-
-  /// A fingertip centre touches when |dist(centre, surface) - R_f| <= this
-  /// times R_f, and penetrates when dist < R_f (1 - this). In (0, 1e-3].
-  double touch_tolerance = 1e-9;
+  friend bool operator==(const GeneratorOptions&, const GeneratorOptions&) = default;
 };
 
 /// Why a candidate has no grasp. The planner counts candidates per reason.
@@ -186,7 +202,10 @@ class GenerationSetup {
   double mu_ = 0.5;
 };
 
-/// One generator. Implementations are stateless and thread safe.
+/// One generator. Implementations are stateless and thread safe. The
+/// public generate() is the same envelope for every generator (the pattern
+/// of the force-closure tests and the quality metrics): it checks k against
+/// a finite generator's size(); a generator implements make().
 class GraspGenerator {
  public:
   virtual ~GraspGenerator() = default;
@@ -200,19 +219,19 @@ class GraspGenerator {
                                                           const GeneratorOptions& options) const;
   /// Candidate k; for a finite generator k must be < size() (else
   /// InputError). The fast path: build the setup once, call this per k.
-  [[nodiscard]] virtual Candidate generate(const GenerationSetup& setup, std::uint64_t k) const = 0;
-  /// Candidate k with an EarlyReject hook (may be empty). A generator that
-  /// never calls it returns generate(setup, k); one that does returns the
-  /// same candidate unless the hook stopped it (Candidate::early).
-  [[nodiscard]] virtual Candidate generate(const GenerationSetup& setup, std::uint64_t k,
-                                           const EarlyReject& early) const {
-    (void)early;
-    return generate(setup, k);
-  }
+  /// `early` may be empty; a generator that calls it returns the same
+  /// candidate unless the hook stopped it (Candidate::early).
+  [[nodiscard]] Candidate generate(const GenerationSetup& setup, std::uint64_t k,
+                                   const EarlyReject& early = {}) const;
   /// Convenience: builds a GenerationSetup (O(F + V)) and generates one
   /// candidate. Same result as the setup overload.
   [[nodiscard]] Candidate generate(const geometry::GraspObject& object, const GripperDescription& gripper,
                                    const GeneratorOptions& options, std::uint64_t k) const;
+
+ protected:
+  /// Candidate k, k in range (generate() checked it).
+  [[nodiscard]] virtual Candidate make(const GenerationSetup& setup, std::uint64_t k,
+                                       const EarlyReject& early) const = 0;
 };
 
 /// Every registered generator, in a fixed order: inertia, borst-random,
@@ -221,5 +240,9 @@ class GraspGenerator {
 
 /// The registered generator with this id, or nullptr.
 [[nodiscard]] const GraspGenerator* find_grasp_generator(std::string_view id);
+
+/// The registered generator with this id; InputError "unknown generator 'x'
+/// (known: ...)" otherwise.
+[[nodiscard]] const GraspGenerator& grasp_generator(std::string_view id);
 
 }  // namespace inertigrasp::planner

@@ -134,6 +134,7 @@ struct PlanResult {
   PlanStats stats;
   wrench::WrenchConventions conventions;
   std::string generator, closure, metric;
+  GeneratorOptions generation;  ///< the generator's options as used
   bool higher_is_better = true;
   /// With PlanOptions::record_candidates: every evaluated candidate in index
   /// order (the same for any thread count; a stop_when_found run ends at the

@@ -144,6 +144,10 @@ class QualityMetric {
 /// nullptr when unknown.
 [[nodiscard]] const QualityMetric* find_quality_metric(std::string_view id);
 
+/// The registered metric with this id ("epsilon-l1" names epsilon-l1/fast);
+/// InputError "unknown quality metric 'x' (known: ...)" otherwise.
+[[nodiscard]] const QualityMetric& quality_metric(std::string_view id);
+
 /// find_quality_metric(id)->evaluate(...); throws InputError for an unknown
 /// id, listing the known ones.
 [[nodiscard]] QualityResult evaluate_quality(std::string_view id, std::span<const wrench::Contact> contacts,

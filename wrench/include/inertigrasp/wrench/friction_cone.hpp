@@ -18,6 +18,7 @@ enum class ConeApproximation { Inscribed, Circumscribed };
 struct ConeOptions {
   int edges = 8;  ///< m >= 3
   ConeApproximation approximation = ConeApproximation::Inscribed;
+  friend bool operator==(const ConeOptions&, const ConeOptions&) = default;
 };
 
 [[nodiscard]] const char* to_string(ConeApproximation approximation);

@@ -1,0 +1,106 @@
+// Private to planner: the named steps of Planner::plan (plan.hpp). plan()
+// resolves the ids once (resolve_ids), evaluates candidates through one
+// filter chain (CandidateEvaluator, shared by the candidate loop and the
+// refinement scorer), merges the outcomes in candidate order (merge) and
+// ranks the accepted grasps (rank).
+#pragma once
+
+#include <inertigrasp/closure/force_closure.hpp>
+#include <inertigrasp/planner/plan.hpp>
+#include <inertigrasp/quality/quality_metric.hpp>
+
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace inertigrasp::planner::detail {
+
+struct Prepared;
+
+/// The seed paper's proposed third criterion (its conclusion): the distance
+/// from the gripper body to the obstacles and the table. It needs the
+/// gripper's pose, which the contact-based metric registry does not see, so
+/// the planner computes it (CollisionWorld::clearance) as a report metric.
+inline constexpr std::string_view kClearance = "clearance";
+
+/// The registry members a plan uses, looked up once per plan() call.
+struct ResolvedIds {
+  const GraspGenerator* generator = nullptr;
+  std::string closure_id;
+  const closure::ForceClosureTest* closure = nullptr;
+  const quality::QualityMetric* metric = nullptr;
+  std::vector<const quality::QualityMetric*> report_metrics;
+  bool report_clearance = false;
+};
+
+/// Throws InputError for an unknown id (one wording for every registry) or
+/// a generator that does not support the gripper.
+[[nodiscard]] ResolvedIds resolve_ids(const PlanOptions& options, const GripperDescription& gripper);
+
+/// The test the seed paper uses where it applies (three hard fingers), the
+/// LP test (any contact count and model) elsewhere.
+[[nodiscard]] std::string default_closure(const GripperDescription& gripper);
+
+/// What happened to one candidate: how far it got and what it cost.
+struct Outcome {
+  CandidateStage stage = CandidateStage::Generation;
+  std::string_view failure;  ///< generation failure reason
+  std::optional<PlannedGrasp> grasp;
+  double generate = 0, reachability = 0, collision = 0, closure = 0, quality = 0;
+  /// Filled only with PlanOptions::record_candidates.
+  std::optional<CandidateRecord> record;
+};
+
+/// The filter chain of the seed paper (reachability, collision, force
+/// closure, quality) for one plan() call. Immutable; evaluate() and score()
+/// may run on many threads at once.
+class CandidateEvaluator {
+ public:
+  CandidateEvaluator(const geometry::GraspObject& object, const GripperDescription& gripper,
+                     const Environment& environment, const CollisionWorld& world, const Prepared& prepared,
+                     const ResolvedIds& ids, const PlanOptions& options);
+
+  /// Candidate k of the generator, through every filter.
+  [[nodiscard]] Outcome evaluate(std::uint64_t k) const;
+
+  /// A grasp built elsewhere (refinement) through the same filters: its
+  /// score, or nullopt when a filter rejects it.
+  [[nodiscard]] std::optional<double> score(const Grasp& grasp) const;
+
+  /// The report metrics of an accepted grasp, added to planned.metrics;
+  /// returns their seconds.
+  double add_report_metrics(PlannedGrasp& planned) const;
+
+ private:
+  /// Runs the filters on a generated grasp, advancing out.stage to the one
+  /// that stopped it (Accepted when none did), with times and reasons.
+  void filter(Grasp& grasp, std::uint64_t k, Outcome& out) const;
+
+  const geometry::GraspObject& object_;
+  const GripperDescription& gripper_;
+  const Environment& environment_;
+  const CollisionWorld& world_;
+  const GenerationSetup& setup_;
+  const ResolvedIds& ids_;
+  const PlanOptions& options_;
+  quality::QualityOptions quality_options_;
+  closure::ClosureOptions closure_options_;
+  EarlyReject early_;
+};
+
+/// Adds one outcome to the result: counts, stage times, the accepted grasp,
+/// the candidate record. Outcomes must be merged in candidate order.
+void merge(Outcome&& outcome, PlanResult& result);
+
+/// Best first (by score, in the metric's direction), ties by candidate
+/// index: the order is the same for any number of threads.
+void rank(std::vector<PlannedGrasp>& grasps, bool higher_is_better);
+
+[[nodiscard]] inline double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace inertigrasp::planner::detail

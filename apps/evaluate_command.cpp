@@ -123,10 +123,12 @@ Result timed(int repeat, F&& f) {
   return result;
 }
 
+/// The ids to run: those named, else every member when `all_when_none`
+/// (neither family was named), else none (the other family was named).
 template <typename Family, typename Find>
 std::vector<std::string> chosen_ids(const std::vector<std::string>& requested, const Family& family, Find find,
-                                    const char* kind) {
-  if (requested.empty()) return registry_ids(family);
+                                    const char* kind, bool all_when_none) {
+  if (requested.empty()) return all_when_none ? registry_ids(family) : std::vector<std::string>{};
   for (const std::string& id : requested)
     if (!find(id)) throw InputError(unknown_id_message(kind, id, registry_ids(family)));
   return requested;
@@ -156,9 +158,10 @@ int run_evaluate(const EvaluateArgs& args) {
   closure::ClosureOptions closure_options;
   closure_options.conventions = conventions;
 
+  const bool none_named = args.metrics.empty() && args.closures.empty();
   nlohmann::json metrics = nlohmann::json::object();
   for (const std::string& id : chosen_ids(args.metrics, quality::quality_metrics(), quality::find_quality_metric,
-                                          "metric")) {
+                                          "quality metric", none_named)) {
     const auto r = timed<quality::QualityResult>(
         args.repeat, [&] { return quality::evaluate_quality(id, input.contacts, quality_options); });
     // A value is only reported where the metric decided; elsewhere null and a reason.
@@ -172,10 +175,14 @@ int run_evaluate(const EvaluateArgs& args) {
   }
   nlohmann::json closures = nlohmann::json::object();
   for (const std::string& id : chosen_ids(args.closures, closure::force_closure_tests(),
-                                          closure::find_force_closure_test, "force-closure test")) {
+                                          closure::find_force_closure_test, "force-closure test", none_named)) {
     const auto r = timed<closure::ClosureResult>(
         args.repeat, [&] { return closure::test_force_closure(id, input.contacts, closure_options); });
-    nlohmann::json c{{"force_closure", r.force_closure}, {"status", closure::to_string(r.status)}, {"seconds", r.seconds}};
+    // A decision only where the test decided (like a metric's value).
+    const bool decided = r.status == closure::ClosureStatus::Decided;
+    nlohmann::json c{{"force_closure", decided ? nlohmann::json(r.force_closure) : nlohmann::json(nullptr)},
+                     {"status", closure::to_string(r.status)},
+                     {"seconds", r.seconds}};
     if (r.margin) c["margin"] = *r.margin;
     if (!r.reason.empty()) c["reason"] = r.reason;
     closures[id] = c;
@@ -212,8 +219,10 @@ CommandRun add_evaluate_command(CLI::App& app) {
                   "else 1)");
   cmd->add_option("--object", args->object_file, "Object mesh: its centre of mass, size and surface");
   cmd->add_option("--object-scale", args->object_scale, "Scale of the object mesh")->check(finite_real(RealBound::Positive));
-  cmd->add_option("--metric", args->metrics, "Metric id (repeatable; default: all)");
-  cmd->add_option("--closure", args->closures, "Force-closure test id (repeatable; default: all)");
+  cmd->add_option("--metric", args->metrics,
+                  "Quality metric id (repeatable; default: all, or none when only --closure is given)");
+  cmd->add_option("--closure", args->closures,
+                  "Force-closure test id (repeatable; default: all, or none when only --metric is given)");
   cmd->add_option("--repeat", args->repeat, "Evaluate N times and report the median seconds")
       ->check(integer_between(1, 1000000));
   return [args] { return run_evaluate(*args); };

@@ -12,7 +12,12 @@ using namespace closure;
 
 void bind_closure(py::module_& m) {
   RecordClass<ClosureResult>(m, "ClosureResult", "The answer of a force-closure test (force_closure.hpp).")
-      .field("force_closure", &ClosureResult::force_closure, "The decision (False unless status is 'decided').")
+      .property(
+          "force_closure",
+          [](const ClosureResult& r) {
+            return r.status == ClosureStatus::Decided ? py::object(py::bool_(r.force_closure)) : py::object(py::none());
+          },
+          "The decision: True or False when status is 'decided', None otherwise (as in evaluate's JSON).")
       .property(
           "status", [](const ClosureResult& r) { return std::string(to_string(r.status)); },
           "'decided', 'degenerate-input', 'not-applicable' or 'failed'.")
@@ -49,19 +54,18 @@ void bind_closure(py::module_& m) {
       [](const std::string& id, const py::object& positions, const py::object& normals, const py::object& mu,
          int edges, const py::object& approximation, const py::object& rho, const py::object& reference_point,
          const py::object& object, wrench::ContactModel model, double torsional_mu, double tolerance) {
-        const ForceClosureTest* test = find_force_closure_test(id);
-        if (!test) (void)test_force_closure(id, {}, {});  // throws the library's InputError listing the ids
+        const ForceClosureTest& test = force_closure_test(id);
         const std::vector<wrench::Contact> contacts = contacts_from_arrays(positions, normals, mu, model, torsional_mu);
         ClosureOptions options;
         options.conventions = conventions_from(object, edges, approximation, rho, reference_point);
         options.tolerance = tolerance;
         py::gil_scoped_release release;
-        return test->test(contacts, options);
+        return test.test(contacts, options);
       },
       py::arg("id"), py::arg("positions"), py::arg("normals"), py::arg("mu") = 0.5, py::arg("edges") = 8,
       py::arg("approximation") = py::none(), py::arg("rho") = py::none(), py::arg("reference_point") = py::none(),
       py::arg("object") = py::none(), py::arg("model") = wrench::ContactModel::HardFinger,
-      py::arg("torsional_mu") = 0.0, py::arg("tolerance") = 1e-9,
+      py::arg("torsional_mu") = 0.0, py::arg("tolerance") = wrench::kForceClosureMargin,
       "Runs the registered test `id` (see closure_tests()) on N contacts: positions N x 3, normals N x 3 "
       "pointing INTO the object, mu a number or N values. rho: a length (default 1) or, with object=, a policy "
       "name (default 'max-radius'); reference_point: the torque origin (default the object's CM, else 0). "

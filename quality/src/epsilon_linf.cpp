@@ -273,7 +273,10 @@ void compute_linf(std::span<const wrench::Contact> contacts, const QualityOption
   if (!set) return;
   const EpsilonLinfResult linf = epsilon_linf(*set);
   switch (linf.status) {
-    case LinfStatus::Ok: result.value = linf.value; break;
+    case LinfStatus::Ok:
+      result.value = linf.value;
+      snap_to_boundary(result, "Q_inf");
+      break;
     case LinfStatus::RankDeficient:
       set_status(result, QualityStatus::DegenerateInput, "wrench set is rank deficient: " + linf.reason);
       break;

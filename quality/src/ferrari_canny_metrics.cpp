@@ -2,7 +2,9 @@
 // ('epsilon-l1' is an alias of the fast one): the Ferrari-Canny Q1 of the L1
 // grasp wrench space, adapters over quality/epsilon.hpp (the hull helper's
 // three implementations, which must agree). Higher is better, units of the
-// wrenches. 0 and Decided when the grasp is not force closure; 0 and
+// wrenches. 0 and Decided when the grasp is not force closure (for the
+// float implementations also within wrench::kForceClosureMargin of the
+// boundary, where the float closure tests say so too); 0 and
 // DegenerateInput when the wrenches have rank < 6 (e.g. two hard contacts);
 // Failed with the reason on a library failure.
 #include "metric_support.hpp"
@@ -44,6 +46,7 @@ class EpsilonL1Metric final : public QualityMetric {
       case EpsilonStatus::Ok:
         result.value = epsilon.value;
         if (epsilon.fell_back) result.reason = "note: " + epsilon.reason;
+        if (!exact_) snap_to_boundary(result, "Q1");
         break;
       case EpsilonStatus::RankDeficient:
         set_status(result, QualityStatus::DegenerateInput, "the wrenches span no 6-D volume: " + epsilon.reason);

@@ -15,6 +15,12 @@ namespace inertigrasp::quality::detail {
 /// Sets status and reason (value stays as the metric documents: 0 by default).
 void set_status(QualityResult& result, QualityStatus status, std::string reason, double value = 0.0);
 
+/// A floating-point epsilon within wrench::kForceClosureMargin of the
+/// force-closure boundary is reported as 0, with a note saying so: the float
+/// closure tests call such a grasp not force closure, and every family must
+/// agree on the boundary. Exact values are kept as they are.
+void snap_to_boundary(QualityResult& result, std::string_view symbol);
+
 /// Reports DegenerateInput and returns false when a contact is unusable.
 bool contacts_usable(std::span<const wrench::Contact> contacts, QualityResult& result);
 

@@ -3,8 +3,12 @@
 #include <inertigrasp/geometry/error.hpp>
 #include <inertigrasp/quality/quality_metric.hpp>
 
+#include <inertigrasp/wrench/wrench_hull.hpp>
+
 #include <chrono>
+#include <cmath>
 #include <exception>
+#include <sstream>
 
 namespace inertigrasp::quality {
 
@@ -80,6 +84,18 @@ void set_status(QualityResult& result, QualityStatus status, std::string reason,
   result.status = status;
   result.reason = std::move(reason);
   result.value = value;
+}
+
+void snap_to_boundary(QualityResult& result, std::string_view symbol) {
+  if (result.status != QualityStatus::Decided || result.value == 0.0 ||
+      !(std::abs(result.value) <= wrench::kForceClosureMargin))
+    return;
+  std::ostringstream note;
+  note << "note: " << symbol << " = " << result.value << " is within " << wrench::kForceClosureMargin
+       << " of the force-closure boundary (the float closure tests' margin): reported as 0, not force closure";
+  if (!result.reason.empty()) note << "; " << result.reason;
+  result.value = 0.0;
+  result.reason = note.str();
 }
 
 bool contacts_usable(std::span<const wrench::Contact> contacts, QualityResult& result) {

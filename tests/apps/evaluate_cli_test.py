@@ -65,6 +65,17 @@ with tempfile.TemporaryDirectory() as tmp:
     check(j is not None and j["closure"]["lp-margin"]["force_closure"] is False, f"mu=0: {r.stdout} {r.stderr}")
     check(j is not None and (j["metrics"]["epsilon-l1/fast"]["value"] in (0, 0.0, None)), "mu=0 epsilon")
 
+    # Naming one family runs only it; a test that did not decide gives null,
+    # as a metric that did not decide does.
+    r, j = evaluate(eq, "--metric", "epsilon-l1/fast")
+    check(j is not None and j["closure"] == {} and list(j["metrics"]) == ["epsilon-l1/fast"],
+          f"only --metric: {r.stdout}")
+    r, j = evaluate(eq, "--closure", "nguyen-antipodal")
+    check(j is not None and j["metrics"] == {}, f"only --closure: {r.stdout}")
+    if j:
+        c = j["closure"]["nguyen-antipodal"]  # two-contact test, three contacts given
+        check(c["status"] == "not-applicable" and c["force_closure"] is None, f"not applicable: {c}")
+
     # All registered tests and metrics by default; --repeat gives medians.
     r, j = evaluate(eq, "--repeat", "3")
     check(j is not None and len(j["closure"]) >= 6 and len(j["metrics"]) >= 10, "defaults list every member")

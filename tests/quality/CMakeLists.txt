@@ -8,3 +8,4 @@ inertigrasp_add_test(NAME contact_geometry_test SOURCES contact_geometry_test.cp
 inertigrasp_add_test(NAME gws_volume_test SOURCES gws_volume_test.cpp LIBS inertigrasp::quality)
 inertigrasp_add_test(NAME tws_ellipsoid_test SOURCES tws_ellipsoid_test.cpp LIBS inertigrasp::quality)
 inertigrasp_add_test(NAME combined_score_test SOURCES combined_score_test.cpp LIBS inertigrasp::quality)
+inertigrasp_add_test(NAME force_closure_boundary_test SOURCES force_closure_boundary_test.cpp LIBS inertigrasp::quality inertigrasp::closure)

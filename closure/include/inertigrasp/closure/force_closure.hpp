@@ -34,6 +34,7 @@
 
 #include <inertigrasp/wrench/contact.hpp>
 #include <inertigrasp/wrench/primitive_wrenches.hpp>
+#include <inertigrasp/wrench/wrench_hull.hpp>
 
 #include <optional>
 #include <span>
@@ -51,7 +52,7 @@ struct ClosureOptions {
   /// Floating tests: a margin must exceed this to count as FC; also the
   /// relative tolerance of the numerical rank and of the coincident-contact
   /// check. Exact tests decide exactly and ignore it for the decision.
-  double tolerance = 1e-9;
+  double tolerance = wrench::kForceClosureMargin;
 };
 
 struct ClosureResult {

@@ -26,6 +26,14 @@
 
 namespace inertigrasp::wrench {
 
+/// The margin at or below which the floating-point tests and metrics call a
+/// grasp not force closure, so that they agree on the boundary: hull-qhull
+/// and the other float closure tests need a margin above it
+/// (ClosureOptions::tolerance), and the float epsilon metrics report a value
+/// at or below it as 0. Wrenches have unit normal force components, so the
+/// margin is relative to the contact forces.
+inline constexpr double kForceClosureMargin = 1e-9;
+
 enum class HullStatus {
   Ok,             ///< a full-dimensional hull was built; facets, volume and the origin test are valid
   RankDeficient,  ///< the points do not span a 6-D polytope: the origin cannot be interior

@@ -166,7 +166,7 @@ CommandRun add_batch_command(CLI::App& app) {
   auto a = std::make_shared<BatchArgs>();
   BatchPlanSettings& s = a->settings;
   CLI::App* cmd = app.add_subcommand("batch", "Plan every object of a manifest into one HDF5 file per object");
-  cmd->add_option("MANIFEST", a->manifest, "TSV or JSON-lines list of objects (README: Datasets and clusters)")
+  cmd->add_option("MANIFEST", a->manifest, "TSV or JSON-lines list of objects (docs/cli.md, 'batch')")
       ->required();
   cmd->add_option("--out", a->out_dir, "Folder of the per-object files <name>.h5 (created)");
   cmd->add_option("--shard", a->shard, "I/N: only the objects with index % N == I (0 <= I < N)");

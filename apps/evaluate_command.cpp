@@ -1,6 +1,6 @@
 // `inertigrasp evaluate CONTACTS.json`: scores contacts from any planner with
 // every requested quality metric and force-closure test (all registered ones
-// when none is named) and prints one JSON object. Schema: README.md.
+// when none is named) and prints one JSON object. Schema: docs/cli.md.
 #include "cli_checks.hpp"
 #include "commands.hpp"
 #include "json_conversions.hpp"

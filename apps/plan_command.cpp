@@ -1,5 +1,5 @@
 // `inertigrasp plan MESH`: the seed paper's pipeline end to end. Prints the
-// paper's Table I columns and writes the plan as JSON (schema: README.md).
+// paper's Table I columns and writes the plan as JSON (schema: docs/cli.md).
 #include "cli_checks.hpp"
 #include "commands.hpp"
 #include "json_conversions.hpp"

@@ -2,10 +2,10 @@
 // --html OUT`, `inertigrasp plan ... --html OUT`): the viewer script
 // (apps/viewer, three.js bundled at build time) and the scene inlined, so
 // the page opens from file:// with no network. The scene is the plan JSON
-// (README schema; the viewer needs its "environment" and each grasp's
+// (docs/cli.md; the viewer needs its "environment" and each grasp's
 // "gripper_body") plus the object and obstacle triangles as base64 float32 /
-// uint32 buffers (format in apps/viewer/src/scene_data.js and the README,
-// section "Viewer").
+// uint32 buffers (format in apps/viewer/src/scene_data.js and docs/cli.md,
+// section "view").
 #pragma once
 
 #include <inertigrasp/geometry/triangle_mesh.hpp>

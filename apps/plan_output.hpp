@@ -1,4 +1,4 @@
-// What `inertigrasp plan` writes: the plan as JSON (schema in README.md).
+// What `inertigrasp plan` writes: the plan as JSON (schema in docs/cli.md).
 #pragma once
 
 #include <inertigrasp/planner/plan.hpp>

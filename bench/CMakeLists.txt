@@ -46,7 +46,7 @@ add_executable(plan_bench plan_bench.cpp)
 target_compile_definitions(plan_bench PRIVATE INERTIGRASP_SHARED_MESHES="${INERTIGRASP_SHARED_MESHES}")
 target_link_libraries(plan_bench PRIVATE inertigrasp::planner benchmark::benchmark)
 inertigrasp_warnings(plan_bench)
-# The comparison harness (issue 6): inertigrasp-bench runs an experiment config
+# The comparison harness (docs/experiments.md): inertigrasp-bench runs an experiment config
 # (bench/experiments/*.json) into an SQLite database created from
 # bench/harness/schema.sql, compiled in below.
 set(INERTIGRASP_CGAL_DATA "${CMAKE_BINARY_DIR}/cgal-data/data")

@@ -1,4 +1,4 @@
-// Agreement experiment for the force-closure tests (issue 3): random grasps
+// Agreement experiment for the force-closure tests: random grasps
 // (tests/closure/random_grasps.hpp: 3-6 hard contacts on spheres and boxes,
 // random mu in [0.1, 1], inward normals tilted up to 0.6 rad) through every
 // floating test and the exact LP (the referee), the exact hull on a

@@ -1,5 +1,5 @@
 // Decisions per second per core of every registered force-closure test
-// (issue 3), for 3, 4, 6 and 10 contacts (2 soft contacts for
+// (docs/performance.md), for 3, 4, 6 and 10 contacts (2 soft contacts for
 // nguyen-antipodal) and m = 4, 8, 16 cone edges. Grasps come from a fixed
 // pool of random grasps (tests/closure/random_grasps.hpp) cycled per
 // iteration, so FC and non-FC cases are mixed as in the differential tests.

@@ -6,7 +6,7 @@
 // when present, else a 16k-triangle faceted cylinder; and a 12-triangle box.
 // Items per second = grasp checks per second (one thread).
 //
-//   build-gripper/bench/collision_bench --benchmark_min_time=1
+//   build/bench/collision_bench --benchmark_min_time=1
 #include "analytic_meshes.hpp"
 
 #include <inertigrasp/planner/collision.hpp>

@@ -3,18 +3,17 @@
 // random grasps as the number of contacts and cone edges grow. Each benchmark
 // cycles through a fixed-seed pool of 64 grasps (force closure or not, as
 // they come), so one iteration is one grasp; wrenches are built beforehand.
-//   build-hull/bench/epsilon_bench --benchmark_min_time=0.2
+//   build/bench/epsilon_bench --benchmark_min_time=0.2
 // Counters: interior = fraction of the pool that is force closure, iterations
 // and facets = the fast algorithm's work per grasp.
 // The symmetric grasps are the fast algorithm's slow case: on the 3 x 8
 // equator grasp no proper subset of the 24 wrenches certifies Q1 (dropping
 // any one lowers it; tests/quality/epsilon_fast_symmetric_test.cpp), so the
 // incremental hull ends as the full hull (416 simplices on 176 distinct
-// hyperplanes, 72 of them at Q1) after building 685 facets; random insertion
-// orders of the same points build 647-813 (median 703). Instruction counts,
-// which do not depend on the machine's load:
+// hyperplanes, 72 of them at Q1) after building 685 facets. Instruction
+// counts, which do not depend on the machine's load (recorded figures in
+// docs/performance.md):
 //   valgrind --tool=callgrind --toggle-collect='*epsilon_l1_fast*' PROGRAM
-// (about 500k instructions per equator call, ~730 per facet built).
 #include <inertigrasp/quality/epsilon.hpp>
 #include <inertigrasp/wrench/primitive_wrenches.hpp>
 

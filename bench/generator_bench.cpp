@@ -6,7 +6,7 @@
 // Counters: us_per_candidate (wall time / candidates) and success (the
 // fraction of candidates that yield a grasp; failures are cheaper).
 //
-//   build-generators/bench/generator_bench --benchmark_min_time=1
+//   build/bench/generator_bench --benchmark_min_time=1
 #include <inertigrasp/geometry/grasp_object.hpp>
 #include <inertigrasp/planner/generator.hpp>
 

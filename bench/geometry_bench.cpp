@@ -1,7 +1,7 @@
 // Preprocessing cost on the full-resolution horse (97k triangles, the seed
 // paper's model before its simplification): import, repair, mass
 // properties, BVH build, and the whole import-to-GraspObject chain.
-// Goals (issue 2): mass properties < 2 ms, the whole chain < 0.5 s.
+// Goals (docs/performance.md): mass properties < 2 ms, the whole chain < 0.5 s.
 //   build/bench/geometry_bench [--benchmark_min_time=2]
 #include "shared_meshes.hpp"
 

@@ -1,12 +1,12 @@
-// Per-grasp time of every registered quality metric (issue 4, "Benchmarks"):
+// Per-grasp time of every registered quality metric (docs/performance.md):
 // at 3 contacts x 8 edges on random force-closure grasps of the unit sphere
 // (cycling through 64 of them), and, for the wrench-space metrics, as the
 // number of contacts and of cone edges grow. The object-based metrics get a
 // sphere mesh context with the OWS moment precomputed (as a planner would
 // cache it per object); the moment itself is timed separately.
 //
-//   build-metrics/bench/metrics_bench --benchmark_min_time=0.2
-//   build-metrics/bench/metrics_bench --benchmark_filter='3x8' --benchmark_format=json
+//   build/bench/metrics_bench --benchmark_min_time=0.2
+//   build/bench/metrics_bench --benchmark_filter='3x8' --benchmark_format=json
 #include "quality_test_objects.hpp"
 
 #include <inertigrasp/quality/epsilon.hpp>

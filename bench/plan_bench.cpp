@@ -25,8 +25,8 @@
 // ObjectContext, the GenerationSetup) of the previous call with the same
 // options, so from the second iteration on the timings are planning only.
 //
-//   build-pipeline/bench/plan_bench --benchmark_min_time=0.5
-//   build-speed/bench/plan_bench --benchmark_min_time=0.2
+//   build/bench/plan_bench --benchmark_min_time=0.5
+//   build/bench/plan_bench --benchmark_min_time=0.2
 //       --benchmark_filter='TableI|FirstGrasp|Sequence/.*/inertia'   (the speed goals,
 //       one command line)
 #include <inertigrasp/geometry/grasp_object.hpp>

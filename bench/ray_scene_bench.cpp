@@ -4,7 +4,7 @@
 // 100k-triangle sphere. Rays are incoherent: random origins in the bounding
 // box, random directions. Items per second = rays or queries per second.
 //
-//   build-rays/bench/ray_scene_bench --benchmark_min_time=1
+//   build/bench/ray_scene_bench --benchmark_min_time=1
 #include <inertigrasp/geometry/aabb_reference.hpp>
 #include <inertigrasp/geometry/features.hpp>
 #include <inertigrasp/geometry/import.hpp>
@@ -103,7 +103,7 @@ const std::vector<Ray>& aimed_rays() {
 }
 
 // Points 1% of the diagonal off the surface along random directions (where
-// the fingertip-centre queries of ALGORITHMS.md section 8 are made).
+// the fingertip-centre queries of docs/algorithms.md section 8 are made).
 const std::vector<Eigen::Vector3d>& near_points();
 
 const RayScene& scene() {

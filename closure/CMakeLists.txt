@@ -1,5 +1,5 @@
 # inertigrasp::closure — interchangeable force-closure tests behind one
-# interface and one registry (issue 3). Each test lives in its own .cpp; the
+# interface and one registry (docs/design.md). Each test lives in its own .cpp; the
 # solver libraries stay PRIVATE so that no public header pulls them in.
 #
 # The CGAL translation units are an object library of their own so that

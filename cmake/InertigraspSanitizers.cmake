@@ -1,4 +1,4 @@
-# Sanitizer and fuzzing builds (issue 8). Included by the top-level
+# Sanitizer and fuzzing builds (docs/reliability.md). Included by the top-level
 # CMakeLists.txt before the modules, so that the flags reach every target of
 # the project (the library, the tests, the apps). Third-party libraries come
 # from Debian and are NOT instrumented: ASan still sees our heap, TSan may

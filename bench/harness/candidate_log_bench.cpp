@@ -4,7 +4,7 @@
 // on, and on with the grasps of the candidates that reached the closure
 // stage (what the harness's comparisons need). Skips when the mesh is absent.
 //
-//   build-harness/bench/candidate_log_bench --benchmark_min_time=1
+//   build/bench/candidate_log_bench --benchmark_min_time=1
 #include <inertigrasp/geometry/grasp_object.hpp>
 #include <inertigrasp/planner/plan.hpp>
 

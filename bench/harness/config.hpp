@@ -1,4 +1,4 @@
-// Experiment configurations of inertigrasp-bench (issue 6): a JSON file
+// Experiment configurations of inertigrasp-bench (docs/experiments.md): a JSON file
 // names an experiment and lists, per parameter, the values to take the cross
 // product of; each point of that product is one Configuration, run once per
 // seed. Per-size overrides (tiny for tests, paper for ./scripts/paper, full)

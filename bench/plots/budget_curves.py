@@ -1,7 +1,7 @@
 #!/usr/bin/python3
-"""Best quality as a function of the candidate budget (issue 6, experiment
-4: the seed paper's central claim that inertia-guided candidates reach a good
-grasp with few candidates).
+"""Best quality as a function of the candidate budget (experiment
+`generator_compare`: the seed paper's central claim that inertia-guided
+candidates reach a good grasp with few candidates).
 
 For each run the curve is q(b) (plotlib.budget_curve) = the best ranking-metric value among the
 force-closure candidates with index < b (candidates are evaluated in index

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-"""Force-closure tests compared on the same candidates (issue 6,
-experiment 2): the agreement matrix as a heat map and a decisions-per-second
+"""Force-closure tests compared on the same candidates (experiment
+`closure_compare`): the agreement matrix as a heat map and a decisions-per-second
 table.
 
 Agreement(i, j) = the fraction of candidates, among those both tests

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Candidates to the first force-closure grasp, per generator and object
-(issue 6, experiment 4).
+(experiment `generator_compare`).
 
 The count is runs.first_force_closure_candidate + 1 (the index is 0-based:
 the first candidate being force closure counts 1). A run that found none

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-"""The generator comparison per object (issue 6, experiment 4) as a LaTeX
-table: for each object and generator, the median candidates to the first
+"""The generator comparison per object (experiment `generator_compare`) as a
+LaTeX table: for each object and generator, the median candidates to the first
 force-closure grasp (over the seeds that found one, with how many did), and
 the mean best quality after 10 candidates and after the full budget. The
 best value of each object's row group is set in bold (fewest candidates,

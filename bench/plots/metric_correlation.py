@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-"""Quality metrics compared on the same force-closure grasps (issue 6,
-experiment 3): the Spearman rank-correlation matrix and the time per
+"""Quality metrics compared on the same force-closure grasps (experiment
+`metric_compare`): the Spearman rank-correlation matrix and the time per
 evaluation.
 
 rho_s(i, j) is computed over the grasps on which both metrics decided

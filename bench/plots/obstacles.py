@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Obstacles near the centre-of-mass grasp (issue 6, experiment 6; the seed
+"""Obstacles near the centre-of-mass grasp (experiment `obstacles`; the seed
 paper's Figs. 3-4): how the force-closure grasps found, the best quality and
 the candidates to the first force-closure grasp change with each obstacle
 setting, per object and generator.

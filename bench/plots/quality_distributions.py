@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Quality distributions (issue 6, experiment 4): the ranking metric's value
+"""Quality distributions (experiment `generator_compare`): the ranking metric's value
 of every force-closure candidate, per generator, pooled over objects and
 seeds (histograms), and per object and generator (violins).
 

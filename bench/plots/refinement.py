@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""NLopt refinement (issue 6, experiment 7): quality before and after, and
+"""NLopt refinement (experiment `refinement`): quality before and after, and
 its cost.
 
 Each row of `refinements` is one planned grasp refined by one method; the

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Scaling with the facet count (issue 6, experiment 5): time per candidate
+"""Scaling with the facet count (experiment `scaling`): time per candidate
 and preprocessing time against the number of facets, on log axes.
 
 Time per candidate = runs.planning_seconds / runs.candidates (wall clock of

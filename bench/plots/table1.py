@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Table I of the seed paper reproduced (issue 6, experiment 1), as a LaTeX
+"""Table I of the seed paper reproduced (experiment `table1`), as a LaTeX
 table: for each of the paper's objects, the paper's own row (from
 bench/experiments/paper_table1.tsv: object, facets, FC grasps, total time,
 quality; copied from the paper) above our rows from the database, one per

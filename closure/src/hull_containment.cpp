@@ -1,5 +1,5 @@
 // hull-qhull and hull-exact: force closure as "the origin is strictly inside
-// the convex hull of the primitive wrenches" (ALGORITHMS.md section 3, hull
+// the convex hull of the primitive wrenches" (docs/algorithms.md section 3, hull
 // containment), on wrench/'s hulls: qhull_r in double, and CGAL's Epeck_d
 // triangulation whose origin-inside decision is exact. The margin is the
 // smallest facet offset, the Ferrari-Canny Q1 of the conventions used.

@@ -1,5 +1,5 @@
 // li-geometric and li-geometric-coulomb: Li, Liu & Cai (IEEE TRA 19(1), 2003)
-// three hard-finger test, ALGORITHMS.md section 2a. Both reduce the 3D grasp
+// three hard-finger test, docs/algorithms.md section 2a. Both reduce the 3D grasp
 // to the contact plane and run the exact planar test (planar_closure.hpp);
 // they differ in the cone they cut with the plane:
 //  - li-geometric: the m-edge friction polygon of the wrench conventions, so

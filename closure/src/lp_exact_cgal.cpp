@@ -1,4 +1,4 @@
-// lp-exact: the margin LP of lp-margin (ALGORITHMS.md section 3, LP-A, same
+// lp-exact: the margin LP of lp-margin (docs/algorithms.md section 3, LP-A, same
 // substitution lambda = mu + t 1) solved exactly by CGAL's linear programming
 // solver with the Gmpzf exact number type, plus an exact rank. The double
 // wrenches are taken as exact inputs, so the decision "rank 6 and t* > 0" is
@@ -6,13 +6,12 @@
 // hull-exact's) has passed; the tolerance option is not used. This is the referee of
 // the differential tests.
 //
-// Measured caveat (bench/closure_agreement, 100 000 random grasps): about
-// 1.6 % of random grasps lie exactly on the FC boundary in real arithmetic
-// (t* = 0, e.g. an equilibrium that only a two-contact squeeze provides);
-// for those the exact t* of the rounded double wrenches is noise of order
-// 1e-17 of either sign, so lp-exact may call them FC where every floating
-// test (t* <= tolerance) says not FC. All such disagreements had |t*| <
-// 2e-16.
+// Caveat (bench/closure_agreement counts it; docs/performance.md,
+// "Agreement figures"): random grasps lie exactly on the FC boundary in real
+// arithmetic with positive probability (t* = 0, e.g. an equilibrium that
+// only a two-contact squeeze provides); for those the exact t* of the
+// rounded double wrenches is round-off noise of either sign, so lp-exact may
+// call them FC where every floating test (t* <= tolerance) says not FC.
 #include "exact_rank.hpp"
 #include "registered_tests.hpp"
 #include "screening.hpp"
@@ -81,8 +80,8 @@ class LpExact final : public ForceClosureTest {
     lp.set_c(k, -1.0);
 
     // Pricing: CGAL's default (partial filtered Dantzig) stalls for minutes on
-    // some grasps (e.g. three contacts on one box face: 68 ms to > 200 s
-    // observed); full filtered Dantzig solves the same LPs in about 1 ms.
+    // some grasps (e.g. three contacts on one box face); full filtered
+    // Dantzig solves the same LPs in about a millisecond.
     CGAL::Quadratic_program_options solver_options;
     solver_options.set_pricing_strategy(CGAL::QP_FILTERED_DANTZIG);
     const CGAL::Quadratic_program_solution<CGAL::Gmpzf> solution =

@@ -1,4 +1,4 @@
-// lp-margin: force closure by the margin LP (ALGORITHMS.md section 3, LP-A)
+// lp-margin: force closure by the margin LP (docs/algorithms.md section 3, LP-A)
 //   max t  s.t.  W lambda = 0,  1^T lambda = 1,  lambda_k >= t,
 // solved with GLPK's primal simplex after substituting lambda = mu + t 1
 // (mu >= 0, t free): 7 equality rows, K + 1 columns. FC iff t* > tolerance AND

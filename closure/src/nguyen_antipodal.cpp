@@ -1,4 +1,4 @@
-// nguyen-antipodal: Nguyen's two-finger test (IJRR 7(3), 1988; ALGORITHMS.md
+// nguyen-antipodal: Nguyen's two-finger test (IJRR 7(3), 1988; docs/algorithms.md
 // section 2). Two contacts are FC iff the segment between them lies strictly
 // inside both friction cones (oriented: c2 - c1 inside the cone at c1, c1 - c2
 // inside the cone at c2; Dex-Net's absolute-value variant ignores the
@@ -13,13 +13,14 @@
 //    wrench conventions (so the answer matches lp-* on the same model); the
 //    margin is the smallest sine of the angle between the segment and a cone
 //    facet plane, > 0 inside.
-// Known, measured difference (tests/closure/differential_test.cpp): wrench/
-// models a soft finger linearly (torsion up to torsional_mu times the normal
-// force), and with that model torsion can also balance a slightly off-line
-// squeeze, so the exact LP finds some FC pairs that the segment condition
-// misses (29 of 1183 FC pairs at torsional_mu in [0.01, 0.21], all with LP
-// margin t* < 0.018 torsional_mu; none at torsional_mu <= 1e-8). Nguyen's
-// condition is therefore sufficient (never a false FC) but conservative.
+// Known, bounded difference (tests/closure/differential_test.cpp; counts in
+// docs/performance.md, "Agreement figures"): wrench/ models a soft finger
+// linearly (torsion up to torsional_mu times the normal force), and with that
+// model torsion can also balance a slightly off-line squeeze, so the exact LP
+// finds a few FC pairs that the segment condition misses, all with a small
+// LP margin t* (proportional to torsional_mu) and none at a negligible
+// torsional_mu. Nguyen's condition is therefore sufficient (never a false FC)
+// but conservative.
 // Planar (2D) grasps are not modelled by wrench/ and are not handled here.
 #include "registered_tests.hpp"
 #include "screening.hpp"

@@ -57,7 +57,7 @@ ClosureResult run_screened(const ForceClosureTest& test, std::span<const wrench:
 }
 
 /// Rank of the primitive wrenches; Decided-not-FC when below 6 (the rank check
-/// LP-A and the hull need, ALGORITHMS.md section 3), nothing otherwise.
+/// LP-A and the hull need, docs/algorithms.md section 3), nothing otherwise.
 [[nodiscard]] std::optional<ClosureResult> rank_deficiency(const wrench::WrenchMatrix& wrenches,
                                                            double relative_tolerance);
 

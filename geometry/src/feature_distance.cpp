@@ -13,8 +13,8 @@
 namespace inertigrasp::geometry {
 namespace {
 // A region with at most this many borders is searched by a plain loop over
-// them, which beats a filtered BVH query (that visits every other region's
-// borders nearby: measured 5.6 us a query on the horse).
+// them, which beats a filtered BVH query: that one visits every other
+// region's borders nearby (ray_scene_bench, RegionBorderDistance).
 constexpr std::uint32_t kDirectBorders = 64;
 }  // namespace
 

@@ -2,9 +2,10 @@
 // primitives (one axis-aligned box per segment), traversed with
 // rtcPointQuery; the distance to each candidate segment is computed in
 // double in the callback. Chosen over a CGAL AABB tree of segments because it
-// compiles in about 2 s instead of 13-17 s (TOOLCHAIN.md). Measured on the
-// horse's 1332 feature edges: 0.33 us a query against 9.4 us for a loop over
-// all edges (ray_scene_bench); not measured against CGAL's segment tree.
+// compiles in a fraction of the time (docs/performance.md, "Compile costs"),
+// and it is far faster than a loop over all edges (ray_scene_bench,
+// NearestFeatureEdge against NearestFeatureEdgeBruteForce); it was not
+// compared with CGAL's segment tree.
 #include <inertigrasp/geometry/error.hpp>
 #include <inertigrasp/geometry/features.hpp>
 

@@ -1,6 +1,6 @@
 // mass_properties(): input checks, the recentring that keeps far-away solids
 // accurate, dispatch to one of the two integrators, density/mass, and the
-// parallel-axis shift to the centre of mass (ALGORITHMS.md section 1).
+// parallel-axis shift to the centre of mass (docs/algorithms.md section 1).
 #include <inertigrasp/geometry/error.hpp>
 #include <inertigrasp/geometry/mass_properties.hpp>
 

@@ -1,5 +1,5 @@
 // principal_frame(): principal moments and a canonical right-handed frame of
-// principal axes (ALGORITHMS.md section 1, "Principal axes"). Eigen's solver
+// principal axes (docs/algorithms.md section 1, "Principal axes"). Eigen's solver
 // returns eigenvectors of arbitrary sign, an eigenvector matrix that can be a
 // reflection (it is for diag(6.5, 5, 2.5)), and an arbitrary basis of a
 // repeated eigenvalue's eigenspace; the grasp planner builds grasp frames on

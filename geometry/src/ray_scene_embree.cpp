@@ -270,9 +270,8 @@ struct RayScene::Impl {
   double scale = 1.0;  // bounding-box diagonal, for the parity stepping
   // A spread-out sample of triangles (one corner each) whose nearest one to
   // the query seeds the point-query radius, instead of an infinite sphere:
-  // on the horse 18 -> 14 us a query for points up to 25 % outside the box,
-  // no change for points near the surface (1 vs 128 vs 1024 samples;
-  // bench/ray_scene_bench.cpp).
+  // faster for points away from the surface, no change for points near it
+  // (bench/ray_scene_bench.cpp; docs/performance.md).
   std::vector<std::uint32_t> seed_faces;
   // Embree sees the triangles in Morton order of their centroids (its
   // primitive k is mesh triangle triangle_of[k]), so that the bounds the

@@ -9,8 +9,7 @@
 // Building a CGAL Surface_mesh only to run PMP's version cost about as much
 // as the broad phase itself. A face with collinear corners is reported as
 // intersecting itself, as PMP does. Sequential on purpose: CGAL's parallel
-// box intersection spends more on its concurrent containers than it saves
-// (docs/performance.md).
+// box intersection spends more on its concurrent containers than it saves.
 //
 // Face pairs that share a vertex *position* but no vertex *index* are
 // found (their triangles touch) but not counted: they are the vertices

@@ -1,4 +1,4 @@
-// Borst, Fischer & Hirzinger's random generator (ICRA 1999; ALGORITHMS.md
+// Borst, Fischer & Hirzinger's random generator (ICRA 1999; docs/algorithms.md
 // section 6): a random point inside the object and a random frame there,
 // then the gripper's placement from that frame (fingertip_placement.cpp).
 // For the three-finger gripper that is Borst's construction: three fingers

@@ -148,8 +148,8 @@ struct CollisionWorld::Impl {
   std::shared_ptr<const geometry::GraspObject> object;
   Environment environment;
   // The object's FCL model is built on first use (std::call_once, so still
-  // safe from many threads): the default backend never needs it, and it
-  // costs 0.3 s for 97k triangles.
+  // safe from many threads): the default backend never needs it, and on a
+  // large mesh it costs more than planning (docs/performance.md).
   mutable std::once_flag object_fcl_once;
   mutable std::shared_ptr<const detail::FclMesh> object_fcl;
   std::vector<std::shared_ptr<const detail::FclMesh>> obstacle_fcl;

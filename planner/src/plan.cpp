@@ -29,8 +29,8 @@ double seconds_since(Clock::time_point start) {
 /// Candidates evaluated between two merges: the first chunk is small and
 /// each next one twice as large up to kChunk, so a stop_when_found run that
 /// ends early wastes little work (a fixed 256 made the Table I workload
-/// evaluate 256 candidates for 9 needed: 51 ms instead of a few on the
-/// horse), while long runs keep both cores busy with large chunks. The
+/// evaluate 256 candidates where it needed 9), while long runs keep both
+/// cores busy with large chunks. The
 /// chunking does not change the result: candidates merge in index order.
 constexpr std::uint64_t kFirstChunk = 16;
 constexpr std::uint64_t kChunk = 256;
@@ -95,8 +95,7 @@ namespace {
 /// Per-object preprocessing that plan() needs and that depends only on the
 /// object, the gripper and a few options: rho, the quality ObjectContext
 /// (the object-wrench-space moment) and the GenerationSetup, O(F) each
-/// (about 9 ms on the 97k-triangle horse, more than its whole Table I
-/// workload). Planner keeps the one for the last options, so repeated plans
+/// (on a large mesh more than a whole Table I workload). Planner keeps the one for the last options, so repeated plans
 /// do not redo it (the results are the same: it is a pure function of these
 /// inputs).
 struct Prepared {

@@ -204,7 +204,7 @@ void bind_geometry(py::module_& m) {
       .field("density", &MassProperties::density, "Mass per cubed length.")
       .field("mass", &MassProperties::mass, "density x volume.")
       .field("center_of_mass", &MassProperties::center_of_mass, "3-vector.")
-      .field("inertia", &MassProperties::inertia, "3 x 3 tensor about the CM: tr(S) E - S (ALGORITHMS.md 1).")
+      .field("inertia", &MassProperties::inertia, "3 x 3 tensor about the CM: tr(S) E - S (docs/algorithms.md section 1).")
       .field("principal", &MassProperties::principal, "PrincipalFrame.")
       .property("X_OP", &principal_pose, "4 x 4 pose of the principal frame (origin the CM) in the object frame.")
       .field("method", &MassProperties::method, "MassMethod used.")

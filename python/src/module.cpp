@@ -3,11 +3,11 @@
 // library module; this file registers the exception mapping and calls them
 // in dependency order.
 //
-// Exceptions: inertigrasp::InputError (bad user input, STYLE.md's error
-// tiers) becomes inertigrasp.InputError, a ValueError subclass with the same
-// one-line message; pybind11's own errors (TypeError for bad argument types,
-// ...) and Python errors raised in callbacks pass through; every other C++
-// exception becomes RuntimeError with its what().
+// Exceptions: inertigrasp::InputError (bad user input, the first error tier of
+// docs/design.md) becomes inertigrasp.InputError, a ValueError subclass with
+// the same one-line message; pybind11's own errors (TypeError for bad argument
+// types, ...) and Python errors raised in callbacks pass through; every other
+// C++ exception becomes RuntimeError with its what().
 #include "bindings.hpp"
 
 #include <exception>

@@ -1,4 +1,4 @@
-// Bindings of inertigrasp::wrench (ALGORITHMS.md, section 4 conventions):
+// Bindings of inertigrasp::wrench (conventions: docs/conventions.md):
 // contacts with INWARD normals, the pinned linearised friction cones,
 // primitive wrenches w = (f, (p - x_ref) x f / rho) and the grasp matrix.
 // Contacts come in as N x 3 positions, N x 3 inward normals and mu (copied
@@ -133,7 +133,7 @@ void bind_wrench(py::module_& m) {
       py::arg("positions"), py::arg("normals"), py::arg("mu") = 0.5,
       py::arg("reference_point") = py::none(), py::arg("rho") = 1.0,
       py::arg("model") = ContactModel::HardFinger, py::arg("torsional_mu") = 0.0,
-      "The 6 x (sum of contact dimensions) grasp matrix G about reference_point (ALGORITHMS.md 7).");
+      "The 6 x (sum of contact dimensions) grasp matrix G about reference_point (docs/algorithms.md section 7).");
   m.def("wrench_rank", &wrench_rank, py::arg("wrenches"), py::arg("relative_tolerance") = 1e-9,
         "Numerical rank of a 6 x K wrench matrix.");
   m.def(

@@ -1,4 +1,4 @@
-// Metric 'cm-distance' (Roa & Suarez 2015, ALGORITHMS.md section 7): the
+// Metric 'cm-distance' (Roa & Suarez 2015, docs/algorithms.md section 7): the
 // distance from the centroid of the contact points to the centre of mass,
 // lower is better. The centre of mass is the options' reference point (the
 // torque origin, which must be the CM). Divided by the object's size when the

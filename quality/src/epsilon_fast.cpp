@@ -1,5 +1,5 @@
 // Q1 without the full hull: the incremental support-point algorithm in the
-// spirit of Zheng (IEEE T-RO 29(2), 2013; ALGORITHMS.md section 5), with the
+// spirit of Zheng (IEEE T-RO 29(2), 2013; docs/algorithms.md section 5), with the
 // polytope conv(V) kept by our own beneath-beyond update in R^6.
 //
 //   V0 = 7 affinely independent input points (greedy, farthest from the
@@ -263,16 +263,15 @@ int IncrementalHull::new_facet() {
 
 // Beneath-beyond: add input point k, which lies beyond facet start.
 //
-// Same arithmetic, the same facets in the same slots and the same links as
-// the earlier three-pass version (search, horizon, cone; commit a1854cb), so
-// answers and work counters are bit-for-bit those of it (checked on ~20k
-// grasps); the work is only laid out to do less: the horizon is collected
-// while the visible region is searched (a neighbour's visibility is final
-// once the facet that reaches it has tested it), storage is reserved up
-// front so that the facet array is addressed through one pointer, and each
-// new facet's five ridge keys come from one XOR of its vertices' words.
-// About 3 % fewer instructions (callgrind); the hull size bounds the rest
-// (see bench/epsilon_bench.cpp on the symmetric grasps).
+// One pass instead of three (search, horizon, cone), with the same
+// arithmetic: the same facets in the same slots and the same links, so the
+// answers and the work counters do not depend on the layout. The horizon is
+// collected while the visible region is searched (a neighbour's visibility
+// is final once the facet that reaches it has tested it), storage is
+// reserved up front so that the facet array is addressed through one
+// pointer, and each new facet's five ridge keys come from one XOR of its
+// vertices' words. The hull size bounds the remaining work (docs/algorithms.md
+// section 5 on symmetric grasps; instruction counts in docs/performance.md).
 bool IncrementalHull::add_point(int k, int start, int mark) {
   const double* p = point(k);
   ws_.visible.clear();

@@ -1,4 +1,4 @@
-// Q1 as the smallest facet offset of qhull's wrench hull (ALGORITHMS.md
+// Q1 as the smallest facet offset of qhull's wrench hull (docs/algorithms.md
 // section 4), and the hull-to-Q1 mapping shared with the exact referee.
 #include <inertigrasp/quality/epsilon.hpp>
 

@@ -1,6 +1,6 @@
 // Metric 'gm-ellipsoid-volume': volume of the grasp-matrix ellipsoid, sqrt(det G G^T) = product of the singular values (the constant k of Roa & Suarez taken as 1).
 // Higher is better; 0 with DegenerateInput when rank G < 6 or a contact is
-// unusable. G uses the options' reference point and rho (ALGORITHMS.md
+// unusable. G uses the options' reference point and rho (docs/algorithms.md
 // section 7 values are for rho = 1).
 #include "grasp_matrix_spectrum.hpp"
 #include "metric_support.hpp"

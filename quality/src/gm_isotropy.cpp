@@ -1,6 +1,6 @@
 // Metric 'gm-isotropy': isotropy sigma_min / sigma_max of G (Roa & Suarez 2015), in (0, 1]: 1 when every wrench direction is resisted alike.
 // Higher is better; 0 with DegenerateInput when rank G < 6 or a contact is
-// unusable. G uses the options' reference point and rho (ALGORITHMS.md
+// unusable. G uses the options' reference point and rho (docs/algorithms.md
 // section 7 values are for rho = 1).
 #include "grasp_matrix_spectrum.hpp"
 #include "metric_support.hpp"

@@ -1,6 +1,6 @@
 // Metric 'gm-min-singular-value': smallest singular value of G (Roa & Suarez 2015): the weakest direction's wrench per unit contact force.
 // Higher is better; 0 with DegenerateInput when rank G < 6 or a contact is
-// unusable. G uses the options' reference point and rho (ALGORITHMS.md
+// unusable. G uses the options' reference point and rho (docs/algorithms.md
 // section 7 values are for rho = 1).
 #include "grasp_matrix_spectrum.hpp"
 #include "metric_support.hpp"

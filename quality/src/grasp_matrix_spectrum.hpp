@@ -1,4 +1,4 @@
-// Singular values of the grasp matrix G (ALGORITHMS.md section 7), shared by
+// Singular values of the grasp matrix G (docs/algorithms.md section 7), shared by
 // the three algebraic measures gm-min-singular-value, gm-ellipsoid-volume and
 // gm-isotropy. Internal.
 #pragma once

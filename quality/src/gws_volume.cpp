@@ -1,4 +1,4 @@
-// Metric 'gws-volume' (Roa & Suarez 2015; ALGORITHMS.md section 4): the 6-D
+// Metric 'gws-volume' (Roa & Suarez 2015; docs/algorithms.md section 4): the 6-D
 // volume of the L1 grasp wrench space W1 = conv{w_ij}, from qhull's hull
 // (wrench/wrench_hull.hpp). Higher is better; units wrench^6, so it depends
 // on rho as rho^-3. 0 with DegenerateInput when the wrenches do not span a

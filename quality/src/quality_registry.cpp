@@ -28,7 +28,7 @@ std::span<const QualityMetric* const> quality_metrics() {
 }
 
 const QualityMetric* find_quality_metric(std::string_view id) {
-  // The short name for Ferrari-Canny Q1 is the fast implementation.
+  // The short name of Ferrari-Canny Q1 is the fast implementation.
   if (id == "epsilon-l1") id = "epsilon-l1/fast";
   for (const QualityMetric* metric : quality_metrics())
     if (metric->id() == id) return metric;

@@ -1,5 +1,5 @@
 """End-to-end checks of `inertigrasp evaluate`: the closed-form values of the
-unit-sphere equator grasp (ALGORITHMS.md section 4), per-contact mu, the
+unit-sphere equator grasp (docs/algorithms.md section 4), per-contact mu, the
 object-aware metrics with --object, and one-line errors for bad input.
 Run by CTest: evaluate_cli_test.py TOOL."""
 import json

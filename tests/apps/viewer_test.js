@@ -69,7 +69,7 @@ function apply(X, p) {
 const near = (a, b, tol) => a.length === b.length && a.every((x, i) => Math.abs(x - b[i]) <= tol);
 
 /// The wrench module's pinned friction cone edges, written again from
-/// ALGORITHMS.md section 4 (independent of the viewer's friction_cone.js):
+/// docs/algorithms.md section 4 (independent of the viewer's friction_cone.js):
 /// f_j = n + mu (cos th_j t1 + sin th_j t2), th_j = 2 pi j / m, n the unit
 /// inward normal, t1 = normalize(z x n) (x x n when n is parallel to z),
 /// t2 = n x t1; inscribed.

@@ -1,6 +1,6 @@
 // One conformance suite run over every registered force-closure test
-// (STYLE.md: Drake's shared problems with known answers, TEST_P): canonical
-// grasps from ALGORITHMS.md sections 2-4 with known decisions, degenerate
+// (docs/design.md: Drake's shared problems with known answers, TEST_P): canonical
+// grasps from docs/algorithms.md sections 2-4 with known decisions, degenerate
 // sets, and the registry's own contract.
 #include "../wrench/canonical_grasps.hpp"
 
@@ -330,7 +330,7 @@ TEST(Registry, UnknownIdThrowsListingTheKnownOnes) {
 }
 
 TEST(KnownMargins, HullMarginIsFerrariCannyQ1OfTheEquatorGrasp) {
-  // ALGORITHMS.md section 4: unit sphere, equator, mu = 0.5, m = 8, rho = 1.
+  // docs/algorithms.md section 4: unit sphere, equator, mu = 0.5, m = 8, rho = 1.
   for (const char* id : {"hull-qhull", "hull-exact"}) {
     const ClosureResult result = test_force_closure(id, test::equator_grasp(1.0, 0.5));
     ASSERT_EQ(result.status, ClosureStatus::Decided) << id << ": " << result.reason;

@@ -1,6 +1,6 @@
 // Differential tests: random grasps (tests/closure/random_grasps.hpp) through
 // every applicable registered test, with the exact tests as referees
-// (STYLE.md practice 4). Stated boundary margin: a floating test may disagree
+// (docs/design.md). Stated boundary margin: a floating test may disagree
 // with lp-exact only when the exact LP's |t*| < 1e-7, i.e. on grasps within
 // 1e-7 (in LP-A units) of the FC boundary. Exact tests must agree exactly.
 #include "random_grasps.hpp"

@@ -1,4 +1,4 @@
-// Li's planar building blocks against closed forms (ALGORITHMS.md 2a): the
+// Li's planar building blocks against closed forms (docs/algorithms.md section 2a): the
 // in-plane half-angle of a cone cut by a tilted plane (with the cos(beta)
 // factor), and the planar three-finger decision on grasps with known answers.
 #include <inertigrasp/closure/planar_closure.hpp>

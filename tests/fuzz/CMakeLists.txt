@@ -1,4 +1,4 @@
-# Fuzz targets (issue 8). Each <name>_fuzz.cpp defines LLVMFuzzerTestOneInput.
+# Fuzz targets (docs/reliability.md). Each <name>_fuzz.cpp defines LLVMFuzzerTestOneInput.
 #  - Always: <name>_fuzz_replay = the target + replay_main.cpp, registered in
 #    CTest to replay tests/fuzz/corpus/<name>/ and tests/fuzz/regressions/<name>/.
 #  - With INERTIGRASP_FUZZ=ON (clang; cmake/InertigraspSanitizers.cmake):

@@ -1,5 +1,5 @@
 // Fuzz target: every registered force-closure test on arbitrary contact sets
-// (issue 8). Input: one flags byte (bit 0: also run hull-exact, whose CGAL
+// (docs/reliability.md). Input: one flags byte (bit 0: also run hull-exact, whose CGAL
 // Epeck_d hull takes 0.1-0.2 s at 3 contacts x 8 edges, on sets of at most
 // 32 primitive wrenches; every other test always runs), then contacts and
 // options from fuzz_contacts.hpp: 0..64 contacts, NaN/inf/zero normals and

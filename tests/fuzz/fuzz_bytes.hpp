@@ -1,4 +1,4 @@
-// Decoding libFuzzer's byte strings into numbers (issue 8, fuzzing).
+// Decoding libFuzzer's byte strings into numbers (docs/reliability.md, "Fuzzing").
 //
 // libFuzzer mutates bytes; the targets need doubles that are mostly
 // "reasonable" (so that the code under test gets past its input checks and

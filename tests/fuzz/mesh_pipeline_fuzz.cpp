@@ -1,4 +1,4 @@
-// Fuzz target: mesh bytes -> import -> repair -> mass properties (issue 8).
+// Fuzz target: mesh bytes -> import -> repair -> mass properties (docs/reliability.md).
 //
 // Input: one flags byte, then the file's bytes.
 //   flags bits 0-1: the extension the bytes are written under (the reader

@@ -1,5 +1,5 @@
 // Fuzz target: every registered quality metric on arbitrary contact sets
-// (issue 8). Input: one flags byte, then a contact set (fuzz_contacts.hpp).
+// (docs/reliability.md). Input: one flags byte, then a contact set (fuzz_contacts.hpp).
 //   flags bit 0: also run the exact metrics (CGAL Epeck_d hulls take about
 //                0.15 s at 3 contacts x 8 edges, so only on sets of at most
 //                32 primitive wrenches, fuzz_contacts.hpp);

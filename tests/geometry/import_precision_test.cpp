@@ -5,7 +5,7 @@
 // measurably worse. Closed forms: a 1 x 2 x 3 box (mass 6 at density 1,
 // principal moments 2.5, 5, 6.5), and Tonon's tetrahedron (J. Math. Stat.
 // 2005, the worked example: inertia to the 5 decimals printed there;
-// docs/geometry.md, "Mass properties").
+// docs/algorithms.md section 1).
 #include <inertigrasp/geometry/error.hpp>
 #include <inertigrasp/geometry/import.hpp>
 #include <inertigrasp/geometry/mass_properties.hpp>

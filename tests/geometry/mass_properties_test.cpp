@@ -1,4 +1,4 @@
-// mass_properties(): both methods against the closed forms of ALGORITHMS.md
+// mass_properties(): both methods against the closed forms of docs/algorithms.md
 // section 1 on analytic solids under random rigid motions up to 1e4 away,
 // against each other on real meshes, and the input errors.
 #include <inertigrasp/geometry/import.hpp>
@@ -117,7 +117,7 @@ TEST(MassProperties, ClosedFormsUnderRigidMotionsBothMethods) {
 }
 
 TEST(MassProperties, RecentringKeepsFarSolidsAccurate) {
-  // The trap ALGORITHMS.md measures: integrating about the world origin and
+  // The trap of docs/algorithms.md section 1: integrating about the world origin and
   // shifting to the CM loses digits far away. Our result must stay at the
   // ~1e-12 level while the naive shift from the origin visibly does not.
   const TriangleMesh box = test::centered_box_mesh(Eigen::Vector3d(1, 2, 3));

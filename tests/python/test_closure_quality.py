@@ -1,5 +1,5 @@
 """Wrenches, every registered force-closure test and quality metric through
-the bindings, on the canonical equator grasp of ALGORITHMS.md section 4
+the bindings, on the canonical equator grasp of docs/algorithms.md section 4
 (unit sphere, three contacts at 0/120/240 degrees, inward normals, mu 0.5,
 m = 8): Q1 = 0.275925, Q_inf = 0.670820, not FC with mu = 0; grasp matrix
 G G^T = diag(3, 3, 3, 1.5, 1.5, 3). When the CLI is available the same
@@ -35,7 +35,7 @@ def test_epsilon_of_the_equator_grasp_matches_the_closed_form():
         assert r.value == pytest.approx(0.275925, abs=5e-7), metric
         assert r.conventions.cone.edges == 8 and r.conventions.rho.value == 1.0
     assert ig.evaluate_quality("epsilon-linf", POSITIONS, NORMALS, mu=0.5).value == pytest.approx(0.670820, abs=5e-7)
-    # Sphere of radius r with rho = r: the same Q1 (ALGORITHMS.md).
+    # Sphere of radius r with rho = r: the same Q1 (docs/algorithms.md section 4).
     r = ig.evaluate_quality("epsilon-l1/fast", 3.0 * POSITIONS, NORMALS, rho=3.0)
     assert r.value == pytest.approx(0.275925, abs=5e-7)
 

@@ -1,5 +1,5 @@
 """GraspObject loading, repair report, mass properties and the read-only,
-owner-keeping mesh views, against closed forms (ALGORITHMS.md section 1)."""
+owner-keeping mesh views, against closed forms (docs/algorithms.md section 1)."""
 import gc
 import pathlib
 

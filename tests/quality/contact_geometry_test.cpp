@@ -1,5 +1,5 @@
 // Contact-geometry metrics: cm-distance, grasp-polygon-area and -shape (Roa &
-// Suarez 2015, ALGORITHMS.md section 7), stability-border (seed paper V.B).
+// Suarez 2015, docs/algorithms.md section 7), stability-border (seed paper V.B).
 #include "quality_test_objects.hpp"
 
 #include <inertigrasp/quality/grasp_polygon.hpp>

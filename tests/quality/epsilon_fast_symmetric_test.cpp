@@ -107,7 +107,7 @@ TEST(EpsilonFastSymmetric, RotatedEquatorWrenchesGiveTheClosedForm) {
   ASSERT_EQ(plain.status, EpsilonStatus::Ok) << plain.reason;
   ASSERT_EQ(turned.status, EpsilonStatus::Ok) << turned.reason;
   EXPECT_FALSE(turned.fell_back);
-  EXPECT_NEAR(plain.value, 0.275925, 5e-7);  // ALGORITHMS.md section 4
+  EXPECT_NEAR(plain.value, 0.275925, 5e-7);  // docs/algorithms.md section 4
   EXPECT_NEAR(turned.value, plain.value, 1e-12);
   EXPECT_NEAR(turned.value, epsilon_l1_qhull(turned_w).value, 1e-12);
 }

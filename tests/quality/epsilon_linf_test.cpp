@@ -1,4 +1,4 @@
-// Q_inf (ALGORITHMS.md section 4): the equator closed form, a parallelotope
+// Q_inf (docs/algorithms.md section 4): the equator closed form, a parallelotope
 // closed form (frictionless antipodal pairs: the Minkowski sum of segments
 // [-a_k, a_k] is A [-1, 1]^6, facet distances 1 / |row_k(A^-1)|), the support-
 // point method and epsilon_l1_fast on the enumerated sum against qhull's hull

@@ -1,5 +1,5 @@
 // Ferrari-Canny Q1 three ways (qhull, exact CGAL, fast incremental) against
-// the closed forms of ALGORITHMS.md section 4 and against each other on
+// the closed forms of docs/algorithms.md section 4 and against each other on
 // random grasps; degenerate sets give a status and print nothing.
 #include "../wrench/canonical_grasps.hpp"
 
@@ -149,7 +149,7 @@ TEST_P(EpsilonClosedForms, PlanarAntipodalFormulaThroughAFreeSum) {
       EXPECT_NEAR(r.value, a * b / std::hypot(a, b), 1e-13) << "k=" << k << " mu=" << mu;
     }
   }
-  // mu = 0.5, k = 1: a = 1/3, ALGORITHMS.md's check value.
+  // mu = 0.5, k = 1: a = 1/3, the check value of docs/algorithms.md section 4.
   EXPECT_NEAR(0.5 / std::sqrt(1.0 + 1.25), 1.0 / 3.0, 1e-15);
 }
 

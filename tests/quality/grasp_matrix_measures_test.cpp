@@ -1,5 +1,5 @@
 // gm-min-singular-value, gm-ellipsoid-volume, gm-isotropy (Roa & Suarez 2015;
-// ALGORITHMS.md section 7): the equator closed form G G^T = diag(3,3,3,1.5,1.5,3),
+// docs/algorithms.md section 7): the equator closed form G G^T = diag(3,3,3,1.5,1.5,3),
 // an independent SVD of wrench::grasp_matrix on random grasps, invariance to
 // rotating the grasp about the CM, and rank deficiency as a status.
 #include "quality_test_objects.hpp"

@@ -1,6 +1,6 @@
-// One conformance suite run over every registered metric (STYLE.md practice
-// 4): identity and registry, the bookkeeping of every result, known values on
-// the unit-sphere equator grasp (ALGORITHMS.md sections 4 and 7), and
+// One conformance suite run over every registered metric (docs/design.md):
+// identity and registry, the bookkeeping of every result, known values on
+// the unit-sphere equator grasp (docs/algorithms.md sections 4 and 7), and
 // degenerate input giving a status — never an exception, a crash or text on
 // stderr.
 #include "quality_test_objects.hpp"
@@ -88,7 +88,7 @@ TEST_P(EveryMetric, DecidesTheEquatorGraspAndRecordsWhatItUsed) {
 }
 
 TEST_P(EveryMetric, MatchesClosedFormsOnTheEquatorGrasp) {
-  // ALGORITHMS.md section 4 (mu = 0.5, m = 8, rho = 1) and section 7.
+  // docs/algorithms.md section 4 (mu = 0.5, m = 8, rho = 1) and section 7.
   const std::map<std::string, double> known = {
       {"epsilon-l1/fast", 0.275925},     {"epsilon-l1/qhull", 0.275925}, {"epsilon-l1/exact", 0.275925},
       {"epsilon-linf", 0.670820},        {"gm-min-singular-value", 1.224745},

@@ -1,4 +1,4 @@
-// tws-ellipsoid (Borst 2004; ALGORITHMS.md section 6): the OWS second moment
+// tws-ellipsoid (Borst 2004; docs/algorithms.md section 6): the OWS second moment
 // M in closed form on a cube and approximately on a sphere, and k* against
 // the independent route "Q1 of the hull of M^(-1/2) w_ij" (epsilon_l1_qhull).
 #include "quality_test_objects.hpp"

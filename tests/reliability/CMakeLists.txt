@@ -1,4 +1,4 @@
-# Reliability tests (issue 8): the hostile-mesh corpus through the CLI, option
+# Reliability tests (docs/reliability.md): the hostile-mesh corpus through the CLI, option
 # and API validation, determinism and thread safety.
 find_package(Python 3.11 REQUIRED COMPONENTS Interpreter)
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Every bad option of inspect, evaluate and plan (issue 8, input
-validation): the tool exits 2 with exactly one stderr line
+"""Every bad option of inspect, evaluate and plan (docs/reliability.md,
+"Validation and determinism"): the tool exits 2 with exactly one stderr line
 `inertigrasp: ...` that names the option (or the input) and says what is
 accepted. A good value of each option is run too, so a validator that
 rejects everything would fail here.
@@ -211,7 +211,7 @@ with tempfile.TemporaryDirectory() as tmp:
 
     # Unusable contact VALUES (zero normal, negative mu) are not bad options:
     # evaluate scores grasps from any planner and reports them per metric and
-    # test as degenerate input (README; tests/apps/evaluate_cli_test.py).
+    # test as degenerate input (docs/cli.md; tests/apps/evaluate_cli_test.py).
     for name, contact in [("zero normal", dict(c[0], normal=[0, 0, 0])), ("negative mu", dict(c[0], mu=-0.5)),
                           ("negative torsional mu", dict(c[0], model="soft", torsional_mu=-1))]:
         path = contacts_file("degenerate.json", {"contacts": [contact] + c[1:]})

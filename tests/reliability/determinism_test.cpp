@@ -1,4 +1,4 @@
-// Determinism and thread safety (issue 8). plan.hpp promises that candidate
+// Determinism and thread safety (docs/reliability.md). plan.hpp promises that candidate
 // k is a pure function of (object, gripper, options, k) and that a Planner
 // and a GraspObject are immutable, so:
 // - the same seed gives bit-identical plans (poses, contacts, scores, every

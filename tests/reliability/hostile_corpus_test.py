@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Hostile-mesh corpus test (issue 8): every file goes through import,
+"""Hostile-mesh corpus test (docs/reliability.md): every file goes through import,
 repair, mass properties and one `plan` call of the inertigrasp tool, each in
 its own subprocess with a wall-time limit and an address-space limit, so a
 hang, a crash (a signal) or runaway memory is a failure naming the file.

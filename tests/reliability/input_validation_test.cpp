@@ -1,4 +1,4 @@
-// Input validation at every public entry point (issue 8): out-of-range,
+// Input validation at every public entry point (docs/reliability.md): out-of-range,
 // NaN and inf values, empty or inconsistent inputs and unknown ids throw
 // inertigrasp::InputError with a message that names the input and says what
 // is accepted; nothing crashes or returns a silent wrong number. One

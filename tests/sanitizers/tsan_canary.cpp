@@ -1,4 +1,4 @@
-// TSan canary for ./scripts/test --sanitize thread (issue 8): shows that the
+// TSan canary for ./scripts/test --sanitize thread (docs/reliability.md): shows that the
 // TSan build against the instrumented oneTBB (scripts/tsan-deps) both sees a
 // real race inside a tbb::parallel_for body and does not report TBB's task
 // hand-over as one. Without the first, a clean TSan run of the suite would

@@ -2,7 +2,7 @@
 // and its Hausdorff distance (simulation/hausdorff.hpp): closed forms for
 // boxes against grown, shrunk and shifted boxes; a box is one piece; an L
 // needs at least two and is covered to the tolerance; on shared YCB meshes
-// at 12 cm the goal (at most 64 pieces, at most 1 % of the size);
+// at 12 cm the goal of docs/simulation.md (at most 64 pieces, at most 1 % of the size);
 // PreparedObject's mass at the asked density; the on-disk cache gives back
 // the same pieces and survives a damaged file; InputError for bad options.
 #include "analytic_meshes.hpp"

@@ -3,7 +3,7 @@
 // prisms, plus a rigid transform, an orientation flip and random rotations.
 // Every generator returns a closed, manifold geometry::TriangleMesh with
 // triangles counter-clockwise seen from outside (outward normals). Closed
-// forms of their volumes and inertia tensors: ALGORITHMS.md section 1.
+// forms of their volumes and inertia tensors: docs/algorithms.md section 1.
 // Header-only so that inertigrasp_test_support stays an INTERFACE target.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Canonical grasps with known answers (ALGORITHMS.md, sections 2-4), shared
+// Canonical grasps with known answers (docs/algorithms.md, sections 2-4), shared
 // by the wrench, closure and quality suites.
 #pragma once
 

@@ -55,7 +55,7 @@ TEST(PrimitiveWrenches, RejectsUnusableContactsAndRho) {
 }
 
 TEST(GraspMatrix, EquatorGraspClosedForms) {
-  // ALGORITHMS.md section 4: G G^T = diag(3,3,3,1.5,1.5,3), sigma_min = 1.224745,
+  // docs/algorithms.md section 4: G G^T = diag(3,3,3,1.5,1.5,3), sigma_min = 1.224745,
   // isotropy 0.707107, sqrt(det G G^T) = 13.5.
   const auto G = grasp_matrix(test::equator_grasp(), Eigen::Vector3d::Zero());
   ASSERT_EQ(G.cols(), 9);

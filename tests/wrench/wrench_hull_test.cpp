@@ -115,7 +115,7 @@ TEST_P(WrenchHullTest, EquatorGraspIsClosedWithKnownQ1) {
   const WrenchHull h = hull(equator_wrenches());
   ASSERT_EQ(h.status, HullStatus::Ok) << h.reason;
   EXPECT_TRUE(h.origin_strictly_inside);
-  EXPECT_NEAR(h.min_offset, 0.275925, 5e-7);  // ALGORITHMS.md section 4
+  EXPECT_NEAR(h.min_offset, 0.275925, 5e-7);  // docs/algorithms.md section 4
 }
 
 TEST_P(WrenchHullTest, RankDeficientSetsAreReportedNotBuilt) {

@@ -1,11 +1,12 @@
 // The 6-D wrench hull on CGAL's exact dD kernel Epeck_d, the referee for the
 // qhull and fast implementations. Its own translation unit: the dD
-// triangulation costs 15-20 s and about 1 GB to compile (TOOLCHAIN.md).
+// triangulation is the slowest kind of unit to compile (docs/performance.md,
+// "Compile costs").
 //
 // Why Epeck_d and not Epick_d: the edges of one friction cone are coplanar in
 // wrench space, so many boundary simplices are slivers and double-precision
-// hyperplane constructions give wrong facets (Q1 off by up to 1.0,
-// TOOLCHAIN.md). Here the triangulation's predicates and every hyperplane are
+// hyperplane constructions give wrong facets (Q1 off by up to 1.0;
+// docs/algorithms.md section 3). Here the triangulation's predicates and every hyperplane are
 // exact; only the reported numbers are rounded.
 #include <inertigrasp/wrench/wrench_hull.hpp>
 

@@ -3,7 +3,7 @@
 //
 // qhull is told "Qt" (triangulated output: every facet a simplex, so merged
 // coplanar facets still report their common plane) and never "QJ": joggling
-// perturbs the input and with it Q1 (ALGORITHMS.md section 4, pitfalls).
+// perturbs the input and with it Q1 (docs/algorithms.md section 4, "Traps").
 // Anything qhull would print goes to an in-memory stream and becomes `reason`.
 #include <inertigrasp/wrench/wrench_hull.hpp>
 

@@ -1,5 +1,6 @@
-// The wrench module's linearised friction cone (wrench/friction_cone.hpp,
-// ALGORITHMS.md section 4, the pinned convention of GraspIt! and Dex-Net):
+// The wrench module's linearised friction cone (wrench/friction_cone.hpp;
+// docs/conventions.md, "Contacts and friction"; docs/algorithms.md section 4:
+// the pinned convention of GraspIt! and Dex-Net):
 //   f_j = n + mu' (cos th_j t1 + sin th_j t2),  th_j = 2 pi j / m,
 // n the unit INWARD normal, t1 = normalize(z x n) (x x n when n is parallel
 // to z, |z x n| < 1e-9), t2 = n x t1, mu' = mu (inscribed) or mu / cos(pi/m)

@@ -2,9 +2,9 @@
 // <script type="application/json" id="inertigrasp-scene">, written by
 // apps/plan_html.cpp) and turns its base64 mesh buffers into typed arrays.
 //
-// Shape (README, section "Viewer"):
+// Shape (docs/cli.md, section "view"):
 //   { "format": "inertigrasp-viewer 1",
-//     "plan": the plan JSON of `inertigrasp plan --json` (README schema),
+//     "plan": the plan JSON of `inertigrasp plan --json` (docs/cli.md),
 //     "object": { "positions": base64 little-endian float32 x,y,z ...,
 //                 "indices": base64 little-endian uint32 triangles },
 //     "obstacles": [ { "name", "X_OB": 4x4 row-major, "positions", "indices" } ] }

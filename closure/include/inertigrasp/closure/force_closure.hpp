@@ -1,4 +1,4 @@
-// Interchangeable force-closure tests (issue 3; ALGORITHMS.md, sections 2-3).
+// Interchangeable force-closure tests (docs/algorithms.md, sections 2-3).
 //
 // A grasp is force closure (FC) when its contact wrenches positively span
 // R^6: any external wrench can be resisted. The seed paper filters grasps

@@ -1,5 +1,5 @@
 // The planar building blocks of Li, Liu & Cai's three-finger test (IEEE TRA
-// 19(1), 2003; ALGORITHMS.md, section 2a), public so that tests can check
+// 19(1), 2003; docs/algorithms.md, section 2a), public so that tests can check
 // each step against closed forms.
 //
 // Three hard contacts with friction can only be in equilibrium with forces in

@@ -1,6 +1,6 @@
 // Error types shared by every inertigrasp module.
 //
-// The library follows three error tiers (STYLE.md, after Drake): bad user input
+// The library follows three error tiers (docs/design.md, after Drake): bad user input
 // throws `InputError` with a message naming the file or value and what would
 // be accepted; a case an algorithm cannot decide is a status in its result
 // struct, never an exception; an internal invariant is an assertion.

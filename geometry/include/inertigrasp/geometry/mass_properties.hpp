@@ -5,7 +5,7 @@
 // inertia; it computes them with Mirtich's algorithm, which is the reference
 // method here. Signed tetrahedra (Eberly; Kallay 2006) are the independent
 // second implementation. Conventions and closed-form test values:
-// ALGORITHMS.md section 1.
+// docs/algorithms.md section 1.
 //
 // Conventions:
 // - Units: lengths in the mesh's units (metres for the planner); density in
@@ -17,9 +17,9 @@
 // - Both methods integrate about a point near the solid (the bbox centre) and
 //   shift the results back, so a solid far from the origin keeps ~1e-12
 //   relative accuracy (integrating about the origin loses 3-5 digits at 1e3).
-// - Cost: two O(F) passes (checks + bbox, then the integrals), no allocation.
-//   On 100k triangles (2-core VM, CPU time): Mirtich ~4.5 ms of integrals,
-//   signed tetrahedra ~1.2 ms (bench/mass_properties_bench.cpp).
+// - Cost: two O(F) passes (checks + bbox, then the integrals), no allocation;
+//   Mirtich's projections cost a few times the signed tetrahedra
+//   (bench/mass_properties_bench.cpp; docs/performance.md).
 #pragma once
 
 #include <inertigrasp/geometry/triangle_mesh.hpp>

@@ -2,7 +2,7 @@
 // queries the grasp planner of the seed paper is made of (section IV.B): the
 // contact search casts rays along the grasp frame's X axis from a point inside
 // the object to find the first facet hit, and spherical fingertips need the
-// closest surface point (ALGORITHMS.md section 8).
+// closest surface point (docs/algorithms.md section 8).
 //
 // `RayScene` wraps an Embree 3 BVH. Embree works in float; after Embree has
 // found the triangle, the hit is recomputed in double on the double triangle
@@ -12,10 +12,10 @@
 // agree with the CGAL reference (`AabbReference`, aabb_reference.hpp) to
 // 1e-9: closest points always; rays except where the float ray slips past a
 // silhouette or boundary edge that the double ray grazes within float
-// rounding, or crosses an unwelded seam (3 of 540k rays over the 27
-// importable shared meshes, unrepaired: 2 misses, 1 other triangle).
+// rounding, or crosses an unwelded seam (a few rays in a million on the
+// shared meshes; docs/performance.md, "Agreement figures").
 // A scene is immutable once built: every const member is safe to call
-// from many threads at once (Model/Data split, STYLE.md).
+// from many threads at once (the Model/Data split, docs/design.md).
 //
 // Conventions: points and distances are in mesh units (metres for the
 // planner). A ray is origin + t direction, t in [tmin, tmax]; the direction
@@ -71,10 +71,9 @@ struct ClosestPoint {
 /// non-zero direction, 0 <= tmin <= tmax (tmax may be +inf).
 void validate(const Ray& ray);
 
-/// Embree BVH build quality. On the 97k-triangle horse both build in about
-/// 23 ms CPU and trace incoherent rays at 2.7-3.7 M/s (4 runs each on a
-/// loaded 2-core VM: no difference beyond the noise); `medium` is the
-/// default as the cheaper build (bench/ray_scene_bench.cpp).
+/// Embree BVH build quality. On large scanned meshes the two trace rays
+/// equally fast (no difference beyond the noise of bench/ray_scene_bench.cpp;
+/// docs/performance.md), so `medium`, the cheaper build, is the default.
 enum class BuildQuality { medium, high };
 
 class RayScene {

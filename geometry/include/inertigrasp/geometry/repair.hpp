@@ -101,9 +101,9 @@ struct RepairOptions {
   /// Put the hole patches into the contact surface too (fingers may then
   /// touch them: they are invented surface).
   bool fill_holes_in_contact_surface = false;
-  /// Counting self-intersections is the slowest step: on the 97k-triangle
-  /// horse about 0.15 of 0.2 s CPU (import_repair_bench). Without it a
-  /// closed, outward mesh is trusted (overlapping shells go unnoticed).
+  /// Counting self-intersections is the slowest repair step on large meshes
+  /// (import_repair_bench; docs/performance.md). Without it a closed,
+  /// outward mesh is trusted (overlapping shells go unnoticed).
   bool check_self_intersections = true;
   /// Self-intersections within one component are tolerated when the faces
   /// involved cover at most this fraction of the surface area.

@@ -3,8 +3,8 @@
 // models of 12 to 1000 facets (its Table I); today's scans have 10^4 to 10^6.
 // The benchmark harness (bench/harness/) decimates the real objects to about
 // the paper's facet counts to reproduce Table I, and subdivides them to
-// measure how the planner scales with the facet count (issue 6,
-// experiments 1 and 5).
+// measure how the planner scales with the facet count (experiments
+// table1 and scaling, docs/experiments.md).
 //
 // Input: a closed, consistently oriented 2-manifold triangle mesh, e.g. a
 // GraspObject's repaired surface (geometry/grasp_object.hpp). Both functions

@@ -4,7 +4,7 @@
 // from the obstacles and the table.
 //
 // A CollisionWorld is built once per (GraspObject, Environment) and is then
-// immutable (the Model/Data split of STYLE.md): each query builds its own FCL
+// immutable (the Model/Data split, docs/design.md): each query builds its own FCL
 // request/result and shapes on the stack, so check() and clearance() may be
 // called from many threads at once.
 //
@@ -37,15 +37,13 @@
 // - Hybrid: fingertips by Embree, links and palm by FCL.
 // Why EmbreeSpheres: a fingertip touching a finely tessellated surface
 // overlaps the bounding volumes of hundreds of triangles, and FCL tests each
-// one, while the closest-point query prunes by distance. Measured on the
-// paper's gripper at touching grasps, one thread, CPU time per check, 2-core
-// VM under load (build-gripper/bench/collision_bench):
-//   horse (97k triangles, 12 cm): Fcl 1.4 ms, Hybrid 250-320 us, EmbreeSpheres 29-35 us;
-//   box (12 triangles):           Fcl 26 us,  Hybrid 14-16 us,   EmbreeSpheres 15-16 us.
-// The price of the margin: of the same grasps, Fcl finds 7.9 % (horse) and
-// 32.0 % (box) free, EmbreeSpheres 7.0 % and 30.2 %; cover_excess trades
-// that against speed. Fcl stays for exact answers (and checks the covers in
-// the tests).
+// one, while the closest-point query prunes by distance: on a 97k-triangle
+// scan the sphere covers are about two orders of magnitude faster per check,
+// and on a 12-triangle box no slower (bench/collision_bench.cpp; figures in
+// docs/performance.md). The price of the margin: of the same grasps, the
+// covers pass slightly fewer than Fcl (about a percentage point on the scan,
+// two on the box); cover_excess trades that against speed. Fcl stays for
+// exact answers (and checks the covers in the tests).
 // clearance() always uses FCL distances (and the plane distance for the table).
 #pragma once
 
@@ -108,10 +106,11 @@ struct ClearanceResult {
 
 class CollisionWorld {
  public:
-  /// Builds each obstacle's BVHs in O (FCL and Embree); the object's FCL
-  /// BVH is built on the first Fcl or Hybrid query (0.3 s for 97k
-  /// triangles), its Embree scene is the GraspObject's. Throws
-  /// InputError for a null object or an invalid environment (validate()).
+  /// Builds each obstacle's BVHs in O (FCL and Embree); the object's FCL BVH
+  /// is built on the first Fcl or Hybrid query (a noticeable cost on large
+  /// meshes, which the default backend never pays), its Embree scene is the
+  /// GraspObject's. Throws InputError for a null object or an invalid
+  /// environment (validate()).
   CollisionWorld(std::shared_ptr<const geometry::GraspObject> object, Environment environment);
   ~CollisionWorld();
   CollisionWorld(CollisionWorld&&) noexcept;

@@ -1,7 +1,7 @@
 // Where spherical fingertips touch the object: the seed paper's
 // sub-algorithm 2 (contact points, its Fig. 2 and eqs. 4-6) and the same
 // construction for the parallel-jaw and three-finger grippers, shared by all
-// generators (generator.hpp). ALGORITHMS.md section 8.
+// generators (generator.hpp). docs/algorithms.md section 8.
 //
 // The offset surface. A fingertip of radius R_f touches the object when its
 // centre x is at distance exactly R_f from the surface: the level set
@@ -21,9 +21,9 @@
 //   facets at convex edges) are handled alike, and a circle tangent to the
 //   offset surface is a touch.
 // - offset_facet_circle_points is the paper's closed form on one offset
-//   facet (its eq. 4 with ALGORITHMS.md's quadratic); the placement snaps a
-//   touch whose contact lies inside a facet onto it, so on facets P2' is the
-//   paper's point to rounding.
+//   facet (its eq. 4, as the quadratic of docs/algorithms.md section 8);
+//   the placement snaps a touch whose contact lies inside a facet onto it,
+//   so on facets P2' is the paper's point to rounding.
 //
 // Placement for the paper's gripper (two-finger-three-contact), from a frame
 // (origin o, axes X, Y, Z):

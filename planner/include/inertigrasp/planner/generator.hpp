@@ -75,20 +75,19 @@ struct GeneratorOptions {
   int offset_steps = 2;       ///< shifts along the axis: m * offset_step * extent, m in [-offset_steps, offset_steps] (0..100)
   double offset_step = 0.15;  ///< fraction of the object's extent along the axis (>= 0)
   bool both_z_signs = true;   ///< also use -axis as Z (the gripper approaching from the other side)
-  /// plan() only, any generator calling the EarlyReject hook (inertia): stop
-  /// a candidate as soon as the link of a placed finger hits the object (the
+  /// plan() only, any generator calling the EarlyReject hook (inertia): stop a
+  /// candidate as soon as the link of a placed finger hits the object (the
   /// collision filter would reject it anyway), instead of searching its
-  /// remaining contacts first. The grasps found, their order and the
-  /// candidate count are the same; what changes is the split of the
-  /// rejections: a candidate that collides there but whose contact search
-  /// would have failed later counts as rejected at collision, not as a
-  /// generation failure (horse, 3000 candidates: 279 of 1191). On by default
-  /// since it cuts the horse's Table I planning time by about a quarter
-  /// (bench/plan_bench.cpp, TableI/horse against TableI/horse/late); false
-  /// gives every candidate its full contact search, and so the
-  /// generation-failure counts of a filter order that collides last. Not
-  /// used with a table, a non-Embree collision backend or unusable collision
-  /// options.
+  /// remaining contacts first. The grasps found, their order and the candidate
+  /// count are the same; what changes is the split of the rejections: a
+  /// candidate that collides there but whose contact search would have failed
+  /// later counts as rejected at collision, not as a generation failure. On by
+  /// default since on large meshes it saves much of the contact search
+  /// (bench/plan_bench.cpp, TableI/<object> against TableI/<object>/late;
+  /// docs/performance.md); false gives every candidate its full contact
+  /// search, and so the generation-failure counts of a filter order that
+  /// collides last. Not used with a table, a non-Embree collision backend or
+  /// unusable collision options.
   bool early_link_rejection = true;
 
   // --- borst-random ---

@@ -1,4 +1,4 @@
-// Reachability, the cheap filter run before collision: the stand-in
+// Reachability, the cheap filter run before collision: a stand-in
 // for the seed paper's arm inverse kinematics (section IV.B). A grasp is
 // reachable when its approach direction -Z_G lies in the environment's
 // approach cone and no part of the gripper body (gripper_body.hpp) is below

@@ -1,4 +1,4 @@
-// Local refinement of a planned grasp (issue 5, "NLopt refinement"): a
+// Local refinement of a planned grasp (docs/algorithms.md section 10): a
 // derivative-free optimiser moves the frame a grasp was placed from and
 // re-runs the generator's fingertip placement (fingertip_placement.hpp, the
 // seed paper's sub-algorithm 2) for every trial frame, maximising the

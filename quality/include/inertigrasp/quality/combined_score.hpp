@@ -1,4 +1,4 @@
-// Combining metrics (Roa & Suarez 2015, ALGORITHMS.md section 7: "normalise
+// Combining metrics (Roa & Suarez 2015, docs/algorithms.md section 7: "normalise
 // first, the units differ"): a weighted sum of normalised metric values, or a
 // lexicographic order in which the first metric decides and the next one
 // only breaks ties.

@@ -1,5 +1,5 @@
 // The Ferrari-Canny epsilon Q1 of the L1 grasp wrench space (Ferrari & Canny,
-// ICRA 1992; ALGORITHMS.md sections 4 and 5): the radius of the largest ball
+// ICRA 1992; docs/algorithms.md sections 4 and 5): the radius of the largest ball
 // about the origin inside W1 = conv{w_k},
 //   Q1 = min over unit u of h(u),  h(u) = max_k w_k . u   (origin interior),
 // and 0 when the origin is not strictly inside W1 (no force closure).
@@ -9,15 +9,15 @@
 //
 // Three implementations that agree (tests/quality/epsilon_test.cpp,
 // bench/epsilon_agreement.cpp):
-//  - epsilon_l1_qhull: smallest facet offset of qhull's hull (about 2.5 ms
-//    CPU at 3 contacts x 8 edges);
+//  - epsilon_l1_qhull: smallest facet offset of qhull's full hull;
 //  - epsilon_l1_exact: the same from CGAL's exact Epeck_d hull, the referee
-//    (about 0.15 s at 3 x 8);
-//  - epsilon_l1_fast: the incremental support-point algorithm in the spirit of
-//    Zheng (IEEE T-RO 29(2), 2013; ALGORITHMS.md section 5) that builds only
-//    the part of the hull it needs, exact to round-off: at 3 x 8 about 2.5 us
-//    for random grasps, 11 us for force-closure ones and 50 us for the
-//    symmetric equator grasp (bench/epsilon_bench.cpp, loaded 2-core VM).
+//    (far slower: for tests and agreement experiments);
+//  - epsilon_l1_fast: the incremental support-point algorithm in the spirit
+//    of Zheng (IEEE T-RO 29(2), 2013; docs/algorithms.md section 5) that
+//    builds only the part of the hull it needs, exact to round-off, and is
+//    the planner's default; its slow case is a symmetric grasp, whose
+//    certificate is the full hull (bench/epsilon_bench.cpp; the figures are
+//    in docs/performance.md).
 //
 // Input: a 6 x K matrix of wrenches, one per column. None of them throws or
 // prints; undecidable input is a status with a one-line reason.

@@ -1,5 +1,5 @@
 // Q_inf, the Ferrari-Canny quality of the L_inf grasp wrench space (ICRA 1992;
-// ALGORITHMS.md section 4): every contact may push with up to unit normal
+// docs/algorithms.md section 4): every contact may push with up to unit normal
 // force at once, so the wrench space is the Minkowski sum over contacts of
 // P_i = conv({0} u {w_ij}_j), and Q_inf = min_{|u|=1} sum_i max(0, max_j w_ij . u)
 // is the distance from the origin to its boundary (0 when the origin is not

@@ -1,5 +1,5 @@
 // The grasp polygon: the polygon whose corners are the contact points (Roa &
-// Suarez 2015, "contact geometry" measures; ALGORITHMS.md section 7), behind
+// Suarez 2015, "contact geometry" measures; docs/algorithms.md section 7), behind
 // the metrics grasp-polygon-area (higher is better) and grasp-polygon-shape
 // (lower is better).
 //

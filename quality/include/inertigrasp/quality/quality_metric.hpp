@@ -1,18 +1,18 @@
-// Grasp quality metrics behind one interface and one registry (issue 4;
-// STYLE.md practices 2-3, after Coal's request/result queries and Drake's
-// solver registry), so that the CLI, the Python bindings and the benchmarks
+// Grasp quality metrics behind one interface and one registry
+// (docs/design.md, after Coal's request/result queries and Drake's solver
+// registry), so that the CLI, the Python bindings and the benchmarks
 // iterate over every metric without a hand-kept list.
 //
 // A metric takes the contacts and a QualityOptions (the wrench conventions:
 // pinned friction cone, m edges, torque scale rho, reference point = the
-// object's centre of mass; ALGORITHMS.md section 4) and, for the metrics that
+// object's centre of mass; docs/algorithms.md section 4) and, for the metrics that
 // need the object, an ObjectContext. It returns a QualityResult: the value,
 // its units and direction, a status with a human-readable reason when it
 // could not decide, the time it took and the conventions it used.
 //
 // The families follow the seed paper (section V: Ferrari-Canny epsilon of the
 // L1 grasp wrench space, Borst's task wrench space, "stable" contacts away
-// from facet borders) and Roa & Suarez 2015 (ALGORITHMS.md section 7).
+// from facet borders) and Roa & Suarez 2015 (docs/algorithms.md section 7).
 //
 // Error tiers (geometry/error.hpp): invalid OPTIONS (m < 3, rho <= 0,
 // non-finite reference point) throw InputError, since they are the caller's

@@ -1,5 +1,5 @@
 // Borst, Fischer & Hirzinger's task-wrench-space quality (ICRA 2004;
-// ALGORITHMS.md section 6), metric 'tws-ellipsoid'. The object wrench space
+// docs/algorithms.md section 6), metric 'tws-ellipsoid'. The object wrench space
 // (OWS) collects the wrenches w = (f, (p - CM) x f / rho) that unit
 // disturbance forces f applied anywhere on the surface produce. It is
 // approximated by the ellipsoid E = {w : w^T M^-1 w <= 1}; the quality is the

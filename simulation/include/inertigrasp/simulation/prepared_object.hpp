@@ -1,10 +1,10 @@
 // The object as the simulator needs it, built once per object and shared by
-// every trial on it (the Model side of STYLE.md's Model/Data split): its
-// convex decomposition (convex_decomposition.hpp) with the decomposition's
-// Hausdorff distance (hausdorff.hpp), and its mass properties at the
-// simulated density, computed by the library (geometry/mass_properties.hpp)
-// on the closed solid and given to MuJoCo as they are (MuJoCo's own mesh
-// inertia is not used).
+// every trial on it (the Model side of the Model/Data split, docs/design.md):
+// its convex decomposition (convex_decomposition.hpp) with the decomposition's
+// Hausdorff distance (hausdorff.hpp), and its mass properties at the simulated
+// density, computed by the library (geometry/mass_properties.hpp) on the
+// closed solid and given to MuJoCo as they are (MuJoCo's own mesh inertia is
+// not used).
 //
 // Frames: the object frame O of the planner (the mesh file's frame after
 // scaling), metres; mass in kg, density in kg/m^3.

@@ -1,7 +1,7 @@
-// Point contacts between a fingertip and the object (ALGORITHMS.md, section 4
-// conventions): a position, the unit normal pointing INTO the object (the
-// direction in which the finger pushes), a Coulomb friction coefficient and a
-// contact model.
+// Point contacts between a fingertip and the object (docs/conventions.md,
+// "Contacts and friction"): a position, the unit normal pointing INTO the
+// object (the direction in which the finger pushes), a Coulomb friction
+// coefficient and a contact model.
 #pragma once
 
 #include <Eigen/Core>

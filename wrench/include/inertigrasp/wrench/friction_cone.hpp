@@ -1,5 +1,6 @@
-// Linearised Coulomb friction cones (ALGORITHMS.md, section 4, the pinned
-// convention shared with GraspIt! and Dex-Net so that values compare):
+// Linearised Coulomb friction cones (docs/conventions.md, "Contacts and
+// friction"; docs/algorithms.md section 4): the pinned convention shared with
+// GraspIt! and Dex-Net so that values compare,
 //   f_j = n + mu (cos th_j t1 + sin th_j t2),  th_j = 2 pi j / m,
 // with a UNIT NORMAL component (|f_j| = sqrt(1 + mu^2)), the first edge along
 // t1 = normalize(z x n) (x x n when n is parallel to z) and t2 = n x t1.

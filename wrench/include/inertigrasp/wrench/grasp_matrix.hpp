@@ -1,4 +1,4 @@
-// The grasp matrix G (Roa & Suarez 2015; ALGORITHMS.md, section 7): the map
+// The grasp matrix G (Roa & Suarez 2015; docs/algorithms.md, section 7): the map
 // from contact-force coordinates to the object wrench about the CM. A hard
 // finger contributes the 6 x 3 block [E; [p_i - x_ref]x / rho], a
 // frictionless contact the column [n; (p_i - x_ref) x n / rho], a soft

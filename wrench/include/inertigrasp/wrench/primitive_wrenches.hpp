@@ -1,4 +1,4 @@
-// Primitive wrenches of a grasp (ALGORITHMS.md, sections 3-4):
+// Primitive wrenches of a grasp (docs/algorithms.md, sections 3-4):
 //   w_ij = (f_ij, (p_i - x_ref) x f_ij / rho)  in R^6,
 // one per friction-cone edge f_ij of every contact, x_ref the object's centre
 // of mass. A soft finger adds the torsional moment +-torsional_mu n / rho to

@@ -1,5 +1,5 @@
 // The torque-scaling length rho of wrenches w = (f, tau / rho)
-// (ALGORITHMS.md, section 4). Its choice changes every wrench-space metric,
+// (docs/algorithms.md, section 4). Its choice changes every wrench-space metric,
 // so it is a named policy and every result records the policy and value.
 // With a size-tied rho, Q1 is invariant to scaling the object.
 #pragma once

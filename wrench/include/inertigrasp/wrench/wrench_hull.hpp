@@ -1,13 +1,13 @@
 // The convex hull of a grasp's primitive wrenches in R^6, the L1 grasp wrench
-// space W1 = conv{w_k} of Ferrari & Canny (ICRA 1992; ALGORITHMS.md sections
+// space W1 = conv{w_k} of Ferrari & Canny (ICRA 1992; docs/algorithms.md sections
 // 3 and 4). Force closure holds iff the origin is strictly inside W1, and the
 // smallest facet offset is the Ferrari-Canny Q1 (quality/epsilon.hpp).
 //
 // Two implementations with one result type:
 //  - wrench_hull_qhull: qhull's reentrant C API (libqhull_r), options
-//    "Qt" (triangulated output), no joggle; about 1-5 ms for 24 points.
+//    "Qt" (triangulated output), no joggle; milliseconds for 24 points.
 //  - wrench_hull_exact: a CGAL dD triangulation on the exact kernel Epeck_d
-//    (the referee; 0.1-0.3 s for 24 points). Topology and the origin-inside
+//    (the referee, about a hundred times slower). Topology and the origin-inside
 //    decision are exact; offsets and normals are converted to double.
 //
 // Input: a 6 x K matrix, one wrench (f, tau / rho) per column (any units; the
@@ -66,7 +66,7 @@ struct WrenchHull {
 /// incident to the infinite vertex. Each facet's exact hyperplane a . x = b is
 /// oriented with the input centroid inside; the normal is a / |a| rounded to
 /// double and the offset is sign(b) sqrt(b^2 / |a|^2), the exact square
-/// rounded once to double. Slow (the referee): about 0.1-0.3 s for 24 points.
+/// rounded once to double. Slow: the referee, for tests and experiments.
 [[nodiscard]] WrenchHull wrench_hull_exact(const WrenchMatrix& w);
 
 /// Why a wrench matrix cannot have a full-dimensional hull, or an empty string:

@@ -1,6 +1,6 @@
 // One way to look members up in the library's registries: force-closure
 // tests, quality metrics and grasp generators are each a fixed list of
-// members with stable string ids (docs/design.md, "Registries"), and every
+// members with stable string ids (docs/design.md, "One family, one interface, one registry"), and every
 // caller (the planner, the CLI, the harness, Python) finds them and words an
 // unknown id the same way: "unknown <family> 'x' (known: a, b, c)".
 #pragma once

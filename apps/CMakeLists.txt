@@ -14,6 +14,7 @@ add_executable(inertigrasp
   json_conversions.cpp
   rho_option.cpp
   plan_settings.cpp
+  robot_option.cpp
   batch_command.cpp
   batch_manifest.cpp
   batch_job.cpp

@@ -7,6 +7,7 @@
 #include "plan_output.hpp"
 #include "plan_scene.hpp"
 #include "plan_settings.hpp"
+#include "robot_option.hpp"
 
 #include <inertigrasp/geometry/error.hpp>
 #include <inertigrasp/geometry/grasp_object.hpp>
@@ -33,6 +34,7 @@ struct PlanArgs {
   std::optional<double> longest_side;
   double max_hole_fraction = geometry::RepairOptions{}.max_hole_fraction;
   PlanSettings planning;
+  RobotArgs robot;
   std::vector<std::string> obstacles;
   std::vector<std::string> obstacle_poses;
   std::string json_file;
@@ -143,6 +145,10 @@ void print_table(const geometry::GraspObject& object, const planner::PlanResult&
               << (object.mass_is_approximate() ? ", mass properties APPROXIMATE" : "") << ")\n"
               << std::fixed;
   }
+  if (s.robot_accepted + s.rejected_ik + s.rejected_arm_collision + s.rejected_path > 0)
+    std::cout << "robot: " << s.robot_accepted << " grasps executable (best first), rejected: ik " << s.rejected_ik
+              << ", arm collision " << s.rejected_arm_collision << ", path " << s.rejected_path << " ("
+              << s.robot_seconds << " s CPU)\n";
   if (s.refine_evaluations > 0) {
     std::size_t refined = 0, improved = 0;
     for (const auto& g : result.grasps)
@@ -169,6 +175,7 @@ int run_plan(const PlanArgs& a) {
   const auto object = geometry::GraspObject::load(a.file, object_options);
 
   planner::PlanOptions options = to_plan_options(a.planning);
+  options.robot = robot_setup_for(a.robot, *object, a.planning.table_height);
   ProgressBar progress;
   options.progress = [&progress](std::uint64_t done, std::uint64_t total) { progress(done, total); };
 
@@ -219,6 +226,7 @@ CommandRun add_plan_command(CLI::App& app) {
                   "Fill holes up to this fraction of the object's diagonal to close the solid (default 0.2)")
       ->check(finite_real(RealBound::NonNegative));
   add_plan_settings_options(*cmd, a->planning);
+  add_robot_options(*cmd, a->robot);
   cmd->add_option("--obstacle", a->obstacles, "Obstacle mesh file (repeatable)");
   cmd->add_option("--obstacle-pose", a->obstacle_poses,
                   "Pose of the matching --obstacle in the object frame: x,y,z[,qw,qx,qy,qz]");

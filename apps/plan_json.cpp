@@ -79,8 +79,25 @@ nlohmann::json grasp_json(const planner::PlannedGrasp& planned, const planner::G
                    {{"offset", r->best.offset}, {"tilt_x", r->best.tilt_x}, {"tilt_y", r->best.tilt_y},
                     {"roll", r->best.roll}}},
                   {"stop_reason", r->stop_reason}};
+  nlohmann::json robot;  // null without a robot
+  if (const auto& r = planned.robot) {
+    const auto q_json = [](const Eigen::VectorXd& q) { return std::vector<double>(q.data(), q.data() + q.size()); };
+    nlohmann::json path = nlohmann::json::array(), approach = nlohmann::json::array();
+    for (const Eigen::VectorXd& q : r->path) path.push_back(q_json(q));
+    for (const Eigen::VectorXd& q : r->approach) approach.push_back(q_json(q));
+    robot = {{"name", r->robot},
+             {"joint_names", r->joint_names},
+             {"q_home", q_json(r->q_home)},
+             {"q_pregrasp", q_json(r->q_pregrasp)},
+             {"q_grasp", q_json(r->q_grasp)},
+             {"path", path},
+             {"approach", approach},
+             {"X_OB", matrix4(r->X_OB)},
+             {"X_flange_G", matrix4(r->X_flange_G)}};
+  }
   return {{"candidate", planned.candidate},
           {"score", planned.score},
+          {"robot", robot},
           {"surface_deviation", planned.surface_deviation},
           {"X_OG", matrix4(g.X_OG)},
           {"position", to_json(Eigen::Vector3d(g.X_OG.translation()))},
@@ -158,7 +175,12 @@ nlohmann::json plan_to_json(const planner::Planner& planner, const planner::Plan
           {"reachability", s.rejected_reachability},
           {"collision", s.rejected_collision},
           {"closure", s.rejected_closure},
-          {"quality", s.rejected_quality}}},
+          {"quality", s.rejected_quality},
+          {"ik", s.rejected_ik},
+          {"arm_collision", s.rejected_arm_collision},
+          {"path", s.rejected_path}}},
+        {"robot_accepted", s.robot_accepted},
+        {"robot_seconds", s.robot_seconds},
         {"stage_cpu_seconds",
          {{"generate", s.generate_seconds},
           {"reachability", s.reachability_seconds},

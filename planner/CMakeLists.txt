@@ -24,13 +24,14 @@ add_library(inertigrasp_planner
   src/plan.cpp
   src/plan_prepared.cpp
   src/candidate_evaluator.cpp
+  src/robot_filter.cpp
   src/refinement.cpp
 )
 add_library(inertigrasp::planner ALIAS inertigrasp_planner)
 target_include_directories(inertigrasp_planner PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(inertigrasp_planner
-  PUBLIC inertigrasp::geometry inertigrasp::wrench inertigrasp::closure inertigrasp::quality
+  PUBLIC inertigrasp::geometry inertigrasp::wrench inertigrasp::closure inertigrasp::quality inertigrasp::robot
   PRIVATE fcl NLopt::nlopt TBB::tbb nlohmann_json::nlohmann_json
   # planner libraries
 )

@@ -3,6 +3,7 @@
 
 #include "collision_internal.hpp"
 #include "plan_prepared.hpp"
+#include "robot_filter.hpp"
 
 #include <inertigrasp/geometry/error.hpp>
 #include <inertigrasp/geometry/registry.hpp>
@@ -91,7 +92,8 @@ ResolvedIds resolve_ids(const PlanOptions& options, const GripperDescription& gr
 
 CandidateEvaluator::CandidateEvaluator(const geometry::GraspObject& object, const GripperDescription& gripper,
                                        const Environment& environment, const CollisionWorld& world,
-                                       const Prepared& prepared, const ResolvedIds& ids, const PlanOptions& options)
+                                       const Prepared& prepared, const ResolvedIds& ids, const PlanOptions& options,
+                                       const RobotFilter* robot_in_loop)
     : object_(object),
       gripper_(gripper),
       environment_(environment),
@@ -100,7 +102,8 @@ CandidateEvaluator::CandidateEvaluator(const geometry::GraspObject& object, cons
       ids_(ids),
       options_(options),
       quality_options_{prepared.conventions, &prepared.context},
-      early_(early_link_test(object, gripper, environment, options)) {
+      early_(early_link_test(object, gripper, environment, options)),
+      robot_in_loop_(robot_in_loop) {
   closure_options_.conventions = prepared.conventions;
 }
 
@@ -187,6 +190,13 @@ Outcome CandidateEvaluator::evaluate(std::uint64_t k) const {
   if (out.record) out.record->origin = candidate.grasp->origin;
   filter(*candidate.grasp, k, out);
   if (out.grasp) out.quality += add_report_metrics(*out.grasp);
+  if (out.grasp && robot_in_loop_) {
+    RobotVerdict verdict = robot_in_loop_->check(out.grasp->grasp, k);
+    out.robot = verdict.seconds;
+    out.stage = verdict.stage;
+    if (verdict.plan) out.grasp->robot = std::move(verdict.plan);
+    if (out.record && !verdict.reason.empty()) out.record->reason = verdict.reason;
+  }
   return out;
 }
 
@@ -215,15 +225,31 @@ void merge(Outcome&& out, PlanResult& result) {
     case Stage::Collision: ++stats.rejected_collision; break;
     case Stage::Closure: ++stats.rejected_closure; break;
     case Stage::Quality: ++stats.rejected_quality; break;
+    case Stage::Ik:
+    case Stage::ArmCollision:
+    case Stage::Path:
     case Stage::Accepted:
+      // Passed the gripper's filters (and, in the loop, maybe the robot's).
       ++stats.force_closure_grasps;
       if (!stats.first_force_closure_candidate) stats.first_force_closure_candidate = out.grasp->candidate;
-      result.grasps.push_back(std::move(*out.grasp));
+      if (out.stage != Stage::Accepted || out.grasp->robot) count_robot_verdict(out.stage, out.robot, stats);
+      if (out.stage == Stage::Accepted) result.grasps.push_back(std::move(*out.grasp));
       break;
   }
   if (out.record) {
     out.record->stage = out.stage;
     result.candidates.push_back(std::move(*out.record));
+  }
+}
+
+void count_robot_verdict(CandidateStage stage, double seconds, PlanStats& stats) {
+  stats.robot_seconds += seconds;
+  switch (stage) {
+    case Stage::Ik: ++stats.rejected_ik; break;
+    case Stage::ArmCollision: ++stats.rejected_arm_collision; break;
+    case Stage::Path: ++stats.rejected_path; break;
+    case Stage::Accepted: ++stats.robot_accepted; break;
+    default: break;
   }
 }
 

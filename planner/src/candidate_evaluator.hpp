@@ -19,6 +19,7 @@
 namespace inertigrasp::planner::detail {
 
 struct Prepared;
+class RobotFilter;
 
 /// The seed paper's proposed third criterion (its conclusion): the distance
 /// from the gripper body to the obstacles and the table. It needs the
@@ -49,7 +50,7 @@ struct Outcome {
   CandidateStage stage = CandidateStage::Generation;
   std::string_view failure;  ///< generation failure reason
   std::optional<PlannedGrasp> grasp;
-  double generate = 0, reachability = 0, collision = 0, closure = 0, quality = 0;
+  double generate = 0, reachability = 0, collision = 0, closure = 0, quality = 0, robot = 0;
   /// Filled only with PlanOptions::record_candidates.
   std::optional<CandidateRecord> record;
 };
@@ -59,9 +60,12 @@ struct Outcome {
 /// may run on many threads at once.
 class CandidateEvaluator {
  public:
+  /// `robot_in_loop`: also run the robot's filters on each accepted
+  /// candidate (stop_when_found with a robot: the first executable grasps
+  /// in candidate order); null: they run after ranking, if at all.
   CandidateEvaluator(const geometry::GraspObject& object, const GripperDescription& gripper,
                      const Environment& environment, const CollisionWorld& world, const Prepared& prepared,
-                     const ResolvedIds& ids, const PlanOptions& options);
+                     const ResolvedIds& ids, const PlanOptions& options, const RobotFilter* robot_in_loop);
 
   /// Candidate k of the generator, through every filter.
   [[nodiscard]] Outcome evaluate(std::uint64_t k) const;
@@ -89,11 +93,15 @@ class CandidateEvaluator {
   quality::QualityOptions quality_options_;
   closure::ClosureOptions closure_options_;
   EarlyReject early_;
+  const RobotFilter* robot_in_loop_;
 };
 
 /// Adds one outcome to the result: counts, stage times, the accepted grasp,
 /// the candidate record. Outcomes must be merged in candidate order.
 void merge(Outcome&& outcome, PlanResult& result);
+
+/// Counts a robot verdict in the stats (ik, arm_collision, path, accepted).
+void count_robot_verdict(CandidateStage stage, double seconds, PlanStats& stats);
 
 /// Best first (by score, in the metric's direction), ties by candidate
 /// index: the order is the same for any number of threads.

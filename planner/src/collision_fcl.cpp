@@ -8,6 +8,7 @@
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision.h>
@@ -79,6 +80,20 @@ bool fcl_intersects(const FclMesh& mesh, const Capsule& c) {
 
 bool fcl_intersects(const FclMesh& mesh, const OrientedBox& b) {
   return collide(mesh, fcl::Boxd(2.0 * b.half_extents), b.X_OB);
+}
+
+bool fcl_intersects(const FclMesh& mesh, const robot::CollisionShape& shape, const Eigen::Isometry3d& X_OS,
+                    const FclMesh* shape_mesh) {
+  switch (shape.kind) {
+    case robot::CollisionShape::Kind::Sphere: return collide(mesh, fcl::Sphered(shape.radius), X_OS);
+    case robot::CollisionShape::Kind::Box: return collide(mesh, fcl::Boxd(shape.size), X_OS);
+    case robot::CollisionShape::Kind::Cylinder:  // both centred, axis along local z
+      return collide(mesh, fcl::Cylinderd(shape.radius, shape.length), X_OS);
+    case robot::CollisionShape::Kind::Mesh:
+      if (shape_mesh == nullptr) throw std::logic_error("fcl_intersects: a mesh shape without its FCL model");
+      return collide(mesh, shape_mesh->model, X_OS);
+  }
+  return false;
 }
 
 double fcl_distance(const FclMesh& mesh, const Sphere& s) { return distance(mesh, fcl::Sphered(s.radius), sphere_pose(s)); }

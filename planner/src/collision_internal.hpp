@@ -54,6 +54,12 @@ struct FclMesh;
 [[nodiscard]] std::optional<bool> link_hits_object(const geometry::GraspObject& object, const Capsule& link,
                                                    const CollisionOptions& options);
 
+/// True when an arm shape, posed by X_OS in the object frame, intersects a
+/// triangle of the mesh. Mesh shapes come with their own FCL model
+/// (`shape_mesh`, built by the caller once per robot mesh).
+[[nodiscard]] bool fcl_intersects(const FclMesh& mesh, const robot::CollisionShape& shape,
+                                  const Eigen::Isometry3d& X_OS, const FclMesh* shape_mesh);
+
 /// Squared distance from p to the axis-aligned box (0 inside).
 [[nodiscard]] double squared_distance(const geometry::Box3& bounds, const Eigen::Vector3d& p);
 

@@ -6,6 +6,7 @@
 #include <inertigrasp/planner/collision.hpp>
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <mutex>
 #include <unordered_map>
@@ -48,6 +49,20 @@ std::string CollisionResult::describe(const Environment& environment) const {
   return text;
 }
 
+std::string ArmCollision::describe(const robot::RobotModel& model, const Environment& environment) const {
+  std::string text = "link '";
+  text += link >= 0 && static_cast<std::size_t>(link) < model.links().size() ? model.links()[static_cast<std::size_t>(link)].name
+                                                                             : std::to_string(link);
+  text.append("' hits the ").append(to_string(target));
+  if (target == CollisionTarget::Obstacle) {
+    text.append(" ").append(std::to_string(obstacle));
+    const auto i = static_cast<std::size_t>(obstacle);
+    if (i < environment.obstacles.size() && !environment.obstacles[i].name.empty())
+      text.append(" '").append(environment.obstacles[i].name).append("'");
+  }
+  return text;
+}
+
 namespace {
 
 // Closed surface: every undirected edge is shared by exactly two triangles.
@@ -67,6 +82,26 @@ double lowest_z(const Sphere& s) { return s.center.z() - s.radius; }
 double lowest_z(const Capsule& c) { return std::min(c.a.z(), c.b.z()) - c.radius; }
 double lowest_z(const OrientedBox& b) {
   return b.X_OB.translation().z() - b.X_OB.linear().row(2).cwiseAbs().dot(b.half_extents);
+}
+
+// Lowest z_O of an arm shape posed by X_OS.
+double lowest_z(const robot::CollisionShape& shape, const Eigen::Isometry3d& X_OS) {
+  const Eigen::Vector3d c = X_OS.translation();
+  const Eigen::Matrix3d& R = X_OS.linear();
+  switch (shape.kind) {
+    case robot::CollisionShape::Kind::Sphere: return c.z() - shape.radius;
+    case robot::CollisionShape::Kind::Box: return c.z() - 0.5 * R.row(2).cwiseAbs().dot(shape.size);
+    case robot::CollisionShape::Kind::Cylinder: {
+      const double axis_z = std::abs(R(2, 2));  // the axis is the shape's z
+      return c.z() - 0.5 * shape.length * axis_z - shape.radius * std::sqrt(std::max(0.0, 1.0 - axis_z * axis_z));
+    }
+    case robot::CollisionShape::Kind::Mesh: {
+      double lowest = std::numeric_limits<double>::infinity();
+      for (const Eigen::Vector3d& v : shape.mesh->vertices) lowest = std::min(lowest, (X_OS * v).z());
+      return lowest;
+    }
+  }
+  return c.z();
 }
 
 // One mesh as both backends see it.
@@ -157,6 +192,17 @@ struct CollisionWorld::Impl {
   std::vector<bool> obstacle_closed;
   geometry::Box3 object_bounds, object_solid_bounds;
   std::vector<geometry::Box3> obstacle_bounds;
+  // FCL models of the robots' mesh shapes, built on first use.
+  mutable std::mutex arm_meshes_mutex;
+  mutable std::map<const geometry::TriangleMesh*, std::shared_ptr<const detail::FclMesh>> arm_meshes;
+
+  [[nodiscard]] const detail::FclMesh* arm_mesh(const robot::CollisionShape& shape) const {
+    if (shape.kind != robot::CollisionShape::Kind::Mesh) return nullptr;
+    const std::lock_guard<std::mutex> lock(arm_meshes_mutex);
+    auto& model = arm_meshes[shape.mesh.get()];
+    if (!model) model = detail::make_fcl_mesh(*shape.mesh);
+    return model.get();
+  }
 
   [[nodiscard]] Target object_target(CollisionBackend backend) const {
     if (backend != CollisionBackend::EmbreeSpheres)
@@ -256,10 +302,45 @@ CollisionResult CollisionWorld::check(const GripperBody& body, const CollisionOp
     }
     return false;
   };
-  if (against(impl_->object_target(backend), CollisionTarget::Object, -1, options.fingertip_tolerance)) return result;
+  if (options.include_object &&
+      against(impl_->object_target(backend), CollisionTarget::Object, -1, options.fingertip_tolerance))
+    return result;
   for (std::size_t i = 0; i < impl_->obstacle_fcl.size(); ++i)
     if (against(impl_->obstacle_target(i), CollisionTarget::Obstacle, static_cast<int>(i), 0.0)) return result;
   return result;
+}
+
+std::optional<ArmCollision> CollisionWorld::check_arm(const robot::RobotModel& model,
+                                                     const std::vector<robot::PosedShape>& shapes,
+                                                     const Eigen::Isometry3d& X_OB) const {
+  const auto& table = impl_->environment.table_height;
+  const auto near = [](const geometry::Box3& box, const Eigen::Vector3d& center, double radius) {
+    return detail::squared_distance(box, center) <= radius * radius;
+  };
+  for (const robot::PosedShape& posed : shapes) {
+    const robot::CollisionShape& shape = robot::shape_of(model, posed);
+    const Eigen::Isometry3d X_OS = X_OB * posed.X_BS;
+    const robot::BoundingSphere sphere = robot::bounding_sphere(shape);
+    const Eigen::Vector3d center = X_OS * sphere.center;
+    const auto hit = [&](CollisionTarget target, int obstacle) { return ArmCollision{posed.link, target, obstacle}; };
+    // Resting on the table (the base stands on it) is not a collision.
+    constexpr double kTableContact = 1e-6;
+    if (table && lowest_z(shape, X_OS) < *table - kTableContact) return hit(CollisionTarget::Table, -1);
+    if (near(impl_->object_solid_bounds, center, sphere.radius)) {
+      const Target object = impl_->object_target(CollisionBackend::Fcl);
+      if (detail::fcl_intersects(*object.fcl, shape, X_OS, impl_->arm_mesh(shape)) ||
+          (object.closed() && contains(object, X_OS.translation())))
+        return hit(CollisionTarget::Object, -1);
+    }
+    for (std::size_t i = 0; i < impl_->obstacle_fcl.size(); ++i) {
+      if (!near(impl_->obstacle_bounds[i], center, sphere.radius)) continue;
+      const Target obstacle = impl_->obstacle_target(i);
+      if (detail::fcl_intersects(*obstacle.fcl, shape, X_OS, impl_->arm_mesh(shape)) ||
+          (obstacle.closed() && contains(obstacle, X_OS.translation())))
+        return hit(CollisionTarget::Obstacle, static_cast<int>(i));
+    }
+  }
+  return std::nullopt;
 }
 
 ClearanceResult CollisionWorld::clearance(const GripperDescription& gripper, const Grasp& grasp) const {

@@ -7,6 +7,7 @@
 
 #include "candidate_evaluator.hpp"
 #include "plan_prepared.hpp"
+#include "robot_filter.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -109,6 +110,65 @@ void refine_best(const detail::CandidateEvaluator& evaluator, const GenerationSe
   result.stats.refine_seconds = seconds_since(start);
 }
 
+/// The robot's filters on the ranked grasps, best first, in parallel chunks,
+/// until max_grasps pass (all of them when 0); the others are dropped. Only
+/// the verdicts up to the last grasp needed count, so the result and the
+/// stats are the same for any number of threads.
+void filter_by_robot(const detail::RobotFilter& robot, const PlanOptions& options, tbb::task_arena& arena,
+                     PlanResult& result) {
+  std::vector<PlannedGrasp>& ranked = result.grasps;
+  const std::size_t wanted = options.max_grasps > 0 ? options.max_grasps : ranked.size();
+  const std::size_t chunk = static_cast<std::size_t>(std::max(2, 2 * arena.max_concurrency()));
+  std::vector<PlannedGrasp> kept;
+  std::vector<detail::RobotVerdict> verdicts;
+  for (std::size_t begin = 0; begin < ranked.size() && kept.size() < wanted; begin += chunk) {
+    const std::size_t end = std::min(ranked.size(), begin + chunk);
+    verdicts.assign(end - begin, {});
+    arena.execute([&] {
+      tbb::parallel_for(begin, end, [&](std::size_t i) {
+        verdicts[i - begin] = robot.check(ranked[i].grasp, ranked[i].candidate);
+      });
+    });
+    for (std::size_t i = begin; i < end && kept.size() < wanted; ++i) {
+      detail::RobotVerdict& verdict = verdicts[i - begin];
+      detail::count_robot_verdict(verdict.stage, verdict.seconds, result.stats);
+      if (!result.candidates.empty()) {
+        CandidateRecord& record = result.candidates[ranked[i].candidate];
+        record.stage = verdict.stage;
+        record.reason = verdict.reason;
+      }
+      if (verdict.stage != CandidateStage::Accepted) continue;
+      ranked[i].robot = std::move(verdict.plan);
+      kept.push_back(std::move(ranked[i]));
+    }
+  }
+  ranked = std::move(kept);
+}
+
+/// A refined grasp moved: the robot must be able to execute it too, or the
+/// grasp goes back to the one the robot accepted.
+void recheck_refined_by_robot(const detail::RobotFilter& robot, const std::vector<PlannedGrasp>& before,
+                              PlanResult& result) {
+  for (std::size_t i = 0; i < result.grasps.size(); ++i) {
+    PlannedGrasp& planned = result.grasps[i];
+    if (!planned.refinement || !planned.refinement->improved) continue;
+    detail::RobotVerdict verdict = robot.check(planned.grasp, planned.candidate);
+    result.stats.robot_seconds += verdict.seconds;
+    if (verdict.plan) {
+      planned.robot = std::move(verdict.plan);
+      continue;
+    }
+    const auto original = std::find_if(before.begin(), before.end(),
+                                       [&](const PlannedGrasp& g) { return g.candidate == planned.candidate; });
+    RefinementReport report = *planned.refinement;
+    planned = *original;
+    report.improved = false;
+    report.stop_reason = "the refined grasp fails the robot (" + verdict.reason + "): kept the original";
+    planned.refinement = std::move(report);
+  }
+  detail::rank(result.grasps, result.higher_is_better);
+}
+
 /// Measured, not assumed: each kept grasp's contacts against the contact
 /// surface by a query independent of the one that placed them.
 void measure_surface_deviation(const geometry::GraspObject& object, PlanResult& result) {
@@ -128,6 +188,9 @@ const char* to_string(CandidateStage stage) {
     case CandidateStage::Collision: return "collision";
     case CandidateStage::Closure: return "closure";
     case CandidateStage::Quality: return "quality";
+    case CandidateStage::Ik: return "ik";
+    case CandidateStage::ArmCollision: return "arm_collision";
+    case CandidateStage::Path: return "path";
     case CandidateStage::Accepted: return "accepted";
   }
   return "unknown";
@@ -191,8 +254,14 @@ PlanResult Planner::plan(const PlanOptions& options) const {
   result.stats.setup_seconds = impl_->setup_seconds;
   const std::shared_ptr<const detail::Prepared> prepared = impl_->prepare(options);
   result.conventions = prepared->conventions;
+  std::optional<detail::RobotFilter> robot;
+  if (options.robot) robot.emplace(*options.robot, gripper, *impl_->world, options.collision);
+  // With stop_when_found the first executable grasps in candidate order are
+  // wanted, so the robot decides inside the loop; otherwise after ranking,
+  // best first, only as far as needed.
+  const bool robot_in_loop = robot && options.stop_when_found;
   const detail::CandidateEvaluator evaluator(object, gripper, impl_->environment, *impl_->world, *prepared, ids,
-                                             options);
+                                             options, robot_in_loop ? &*robot : nullptr);
 
   const std::optional<std::uint64_t> sequence = ids.generator->size(object, gripper, options.generation);
   std::uint64_t budget = options.budget;
@@ -202,9 +271,13 @@ PlanResult Planner::plan(const PlanOptions& options) const {
   tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
   run_candidates(evaluator, budget, options, arena, result);
   detail::rank(result.grasps, result.higher_is_better);
+  if (robot && !robot_in_loop) filter_by_robot(*robot, options, arena, result);
   if (options.max_grasps > 0 && result.grasps.size() > options.max_grasps) result.grasps.resize(options.max_grasps);
-  if (options.refine.enabled && !result.grasps.empty())
+  if (options.refine.enabled && !result.grasps.empty()) {
+    const std::vector<PlannedGrasp> before = robot ? result.grasps : std::vector<PlannedGrasp>{};
     refine_best(evaluator, prepared->setup, *ids.metric, options, arena, result);
+    if (robot) recheck_refined_by_robot(*robot, before, result);
+  }
   result.stats.planning_seconds = seconds_since(start);
   measure_surface_deviation(object, result);
   return result;

@@ -170,6 +170,28 @@ with tempfile.TemporaryDirectory() as tmp:
                 p3 = json.load(f)
             check(p3["stats"]["candidates"] == 3 * 2 * 4, f"small grid: {p3['stats']['candidates']} candidates")
             check(p3["generator_options"]["inertia"]["tilt_steps"] == 0, f"recorded {p3['generator_options']}")
+        # A PA10 beside the box on its table: every grasp kept has the arm's
+        # plan with the stable keys (docs/cli.md).
+        arm = os.path.join(tmp, "arm.json")
+        r4 = run("plan", box, "--json", arm, "--robot", "pa10", "--table-height", "-0.04", "--grasps", "2")
+        check(r4.returncode == 0, f"--robot pa10: {r4.stderr}")
+        if r4.returncode == 0:
+            with open(arm) as f:
+                p4 = json.load(f)
+            check(all(k in p4["stats"]["rejected"] for k in ("ik", "arm_collision", "path")), "robot rejections")
+            check(len(p4["grasps"]) == 2, f"{len(p4['grasps'])} executable grasps")
+            for g in p4["grasps"]:
+                rb = g["robot"]
+                check(set(rb) >= {"name", "joint_names", "q_grasp", "q_pregrasp", "q_home", "path", "X_OB",
+                                  "X_flange_G"}, f"robot keys {sorted(rb)}")
+                check(rb["name"] == "pa10" and len(rb["joint_names"]) == 6 and len(rb["q_grasp"]) == 6, f"{rb}")
+                check(rb["path"][0] == rb["q_home"] and rb["path"][-1] == rb["q_pregrasp"], "path ends")
+                check(is_matrix4(rb["X_OB"]) and is_matrix4(rb["X_flange_G"]), "robot poses")
+        for args, needle in ((("--robot", "no-such-arm"), "no-such-arm"), (("--robot", "pa10", "--home", "0,0"), "--home"),
+                             (("--home", "0,0,0,0,0,0"), "--robot")):
+            r5 = run("plan", box, *args)
+            check(r5.returncode == 2 and needle in r5.stderr and len(r5.stderr.strip().splitlines()) == 1,
+                  f"plan {args}: {r5.returncode} {r5.stderr}")
         bad = run("plan", box, "--generator-options", '{"inertia": {"tilts": 1}}')
         check(bad.returncode == 2 and "unknown key" in bad.stderr and len(bad.stderr.strip().splitlines()) == 1,
               f"bad --generator-options: {bad.returncode} {bad.stderr}")

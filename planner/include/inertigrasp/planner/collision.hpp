@@ -52,6 +52,10 @@
 #include <inertigrasp/planner/grasp.hpp>
 #include <inertigrasp/planner/gripper.hpp>
 #include <inertigrasp/planner/gripper_body.hpp>
+#include <inertigrasp/robot/collision_shapes.hpp>
+#include <inertigrasp/robot/robot_model.hpp>
+
+#include <optional>
 
 #include <limits>
 #include <memory>
@@ -76,6 +80,9 @@ struct CollisionOptions {
   /// EmbreeSpheres: how far (relative to the capsule radius, or to the
   /// palm's smallest half-extent) the sphere cover may bulge out of a part.
   double cover_excess = 0.05;
+  /// Test the body against the object too; false tests only the obstacles
+  /// and the table (the gripper approaching a grasp it will touch).
+  bool include_object = true;
 };
 
 enum class CollisionTarget { Object, Obstacle, Table };
@@ -92,6 +99,15 @@ struct CollisionResult {
   [[nodiscard]] bool collision_free() const { return hits.empty(); }
   /// "link 1 hits the object; palm hits obstacle 0 'wall'", or "collision-free".
   [[nodiscard]] std::string describe(const Environment& environment) const;
+};
+
+/// An arm link in collision (check_arm).
+struct ArmCollision {
+  int link = -1;  ///< index into the robot model's links()
+  CollisionTarget target = CollisionTarget::Object;
+  int obstacle = -1;  ///< index into Environment::obstacles when target is Obstacle
+  /// "link 'forearm' hits the table", "... obstacle 0 'wall'".
+  [[nodiscard]] std::string describe(const robot::RobotModel& model, const Environment& environment) const;
 };
 
 struct ClearanceResult {
@@ -125,6 +141,16 @@ class CollisionWorld {
   /// The same on a body already built; `fingertip_radius_shrink` is taken
   /// from options.fingertip_tolerance.
   [[nodiscard]] CollisionResult check(const GripperBody& body, const CollisionOptions& options = {}) const;
+
+  /// The first of an arm's posed shapes (robot/collision_shapes.hpp, in the
+  /// robot's base frame, the base at X_OB in the object frame) that hits the
+  /// object, an obstacle or the table, or nullopt. Exact: FCL for each shape
+  /// near a target (a bounding-sphere test skips the others), plus an inside
+  /// test of each shape's centre against the object's solid and the closed
+  /// obstacles; below the table is a hit. Thread-safe.
+  [[nodiscard]] std::optional<ArmCollision> check_arm(const robot::RobotModel& model,
+                                                      const std::vector<robot::PosedShape>& shapes,
+                                                      const Eigen::Isometry3d& X_OB) const;
 
   [[nodiscard]] ClearanceResult clearance(const GripperDescription& gripper, const Grasp& grasp) const;
   [[nodiscard]] ClearanceResult clearance(const GripperBody& body) const;

@@ -17,6 +17,7 @@
 #include <inertigrasp/planner/grasp.hpp>
 #include <inertigrasp/planner/gripper.hpp>
 #include <inertigrasp/planner/refinement.hpp>
+#include <inertigrasp/planner/robot_setup.hpp>
 #include <inertigrasp/wrench/primitive_wrenches.hpp>
 #include <inertigrasp/wrench/torque_scale.hpp>
 
@@ -57,6 +58,11 @@ struct PlanOptions {
   /// NLopt refinement of the best refine.grasps grasps after ranking
   /// (refinement.hpp); off by default.
   RefineOptions refine;
+  /// The arm that must execute the grasps (robot_setup.hpp): IK, arm
+  /// collision and a path from its home, for the grasps the gripper's own
+  /// filters accept, best first (in candidate order with stop_when_found)
+  /// until max_grasps pass. Empty: no robot, as the approach cone alone.
+  std::optional<RobotSetup> robot;
   int threads = 0;  ///< 0: all hardware threads
   /// Called from the calling thread with (candidates done, budget) between
   /// chunks; for progress bars.
@@ -72,10 +78,12 @@ struct PlanOptions {
 };
 
 /// The stage a candidate stopped at: the filter that rejected it, or
-/// Accepted (passed every filter and the ranking metric decided).
-enum class CandidateStage { Generation, Reachability, Collision, Closure, Quality, Accepted };
+/// Accepted (passed every filter and the ranking metric decided). Ik,
+/// ArmCollision and Path are the robot's (robot_setup.hpp), in that order.
+enum class CandidateStage { Generation, Reachability, Collision, Closure, Quality, Ik, ArmCollision, Path, Accepted };
 
-/// "generation", "reachability", "collision", "closure", "quality", "accepted".
+/// "generation", "reachability", "collision", "closure", "quality", "ik",
+/// "arm_collision", "path", "accepted".
 [[nodiscard]] const char* to_string(CandidateStage stage);
 
 /// What happened to one candidate (PlanOptions::record_candidates).
@@ -101,6 +109,8 @@ struct PlannedGrasp {
   std::map<std::string, bool> closure;    ///< force-closure decisions
   /// Set when the grasp went through refinement (refined or kept).
   std::optional<RefinementReport> refinement;
+  /// How the arm executes the grasp, when the plan has a robot.
+  std::optional<RobotPlan> robot;
   /// Largest distance (metres) from the grasp's contacts to the object's
   /// contact surface, by an independent closest-point query
   /// (GraspObject::reference_distance): measured, not assumed.
@@ -116,12 +126,19 @@ struct PlanStats {
   std::uint64_t rejected_collision = 0;
   std::uint64_t rejected_closure = 0;      ///< not force closure, or the test could not decide
   std::uint64_t rejected_quality = 0;      ///< the ranking metric could not decide
-  std::uint64_t force_closure_grasps = 0;  ///< accepted: passed every filter and scored
+  std::uint64_t force_closure_grasps = 0;  ///< passed the gripper's filters and scored
+  /// The robot's filters (robot_setup.hpp), on the grasps they were tried on
+  /// (best first until max_grasps passed; so not every force-closure grasp).
+  std::uint64_t rejected_ik = 0;
+  std::uint64_t rejected_arm_collision = 0;
+  std::uint64_t rejected_path = 0;
+  std::uint64_t robot_accepted = 0;
   std::optional<std::uint64_t> first_force_closure_candidate;
   double setup_seconds = 0.0;  ///< collision world and metric context
   double generate_seconds = 0.0, reachability_seconds = 0.0, collision_seconds = 0.0, closure_seconds = 0.0,
          quality_seconds = 0.0;
   double refine_seconds = 0.0;      ///< wall clock of the refinement step (part of planning_seconds)
+  double robot_seconds = 0.0;       ///< CPU seconds of the robot filters (summed over threads)
   std::uint64_t refine_evaluations = 0;  ///< objective evaluations over all refined grasps
   double planning_seconds = 0.0;  ///< wall clock of plan(), setup excluded
   /// Wall clock of measuring the surface deviation of the kept grasps (after

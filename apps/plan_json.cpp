@@ -85,7 +85,11 @@ nlohmann::json grasp_json(const planner::PlannedGrasp& planned, const planner::G
     nlohmann::json path = nlohmann::json::array(), approach = nlohmann::json::array();
     for (const Eigen::VectorXd& q : r->path) path.push_back(q_json(q));
     for (const Eigen::VectorXd& q : r->approach) approach.push_back(q_json(q));
+    nlohmann::json links = nlohmann::json::array();
+    for (std::size_t l = 0; l < r->link_names.size(); ++l)
+      links.push_back({{"name", r->link_names[l]}, {"X_OL", matrix4(r->X_OL_grasp[l])}});
     robot = {{"name", r->robot},
+             {"links", links},
              {"joint_names", r->joint_names},
              {"q_home", q_json(r->q_home)},
              {"q_pregrasp", q_json(r->q_pregrasp)},

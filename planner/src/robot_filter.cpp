@@ -184,6 +184,11 @@ RobotVerdict RobotFilter::check(const Grasp& grasp, std::uint64_t k) const {
     plan.approach = approach.waypoints;
     plan.X_OB = setup_.X_OB;
     plan.X_flange_G = X_flange_G_;
+    const std::vector<Eigen::Isometry3d> X_BL = robot::link_poses(model, plan.q_grasp);
+    for (std::size_t l = 0; l < X_BL.size(); ++l) {
+      plan.link_names.push_back(model.links()[l].name);
+      plan.X_OL_grasp.push_back(setup_.X_OB * X_BL[l]);
+    }
     verdict.plan = std::move(plan);
     return finish(CandidateStage::Accepted, {});
   }

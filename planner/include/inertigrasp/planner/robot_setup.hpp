@@ -72,6 +72,10 @@ struct RobotPlan {
   std::vector<Eigen::VectorXd> approach;  ///< q_pregrasp ... q_grasp along the straight line
   Eigen::Isometry3d X_OB = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d X_flange_G = Eigen::Isometry3d::Identity();
+  /// Every link of the model (its name) and its pose in the object frame at
+  /// q_grasp, for pictures and for placing things relative to the arm.
+  std::vector<std::string> link_names;
+  std::vector<Eigen::Isometry3d> X_OL_grasp;
 };
 
 }  // namespace inertigrasp::planner

@@ -2,7 +2,11 @@
 // from the model's chain (a fixed segment per F_k, a joint segment per
 // movable joint), with equal weights on position and rotation, under the
 // same restarts as "lm". KDL solvers keep state, so each solve builds its
-// own; the chain itself is shared read-only.
+// own, on its own copy of the chain: KDL 1.5.1 (Debian 12) caches the last
+// joint rotation in mutable members of KDL::Joint, so two threads posing
+// one chain race (fixed upstream in 1.5.2, "(Joint) make thread safe"),
+// which showed as solutions differing in their last bits between a serial
+// and a two-thread run. Copying 15 segments is small next to a solve.
 #include "ik_common.hpp"
 #include "ik_solvers.hpp"
 #include "sampling.hpp"
@@ -45,7 +49,8 @@ class KdlLmaSolver final : public IkSolver {
     SolutionCollector collector(model(), X_BT, options);
     if (auto reason = beyond_reach(model(), X_BT)) return collector.finish(IkStatus::Unreachable, *reason, 0, 0);
     Eigen::Matrix<double, 6, 1> weights = Eigen::Matrix<double, 6, 1>::Ones();
-    KDL::ChainIkSolverPos_LMA solver(chain_, weights, 1e-11, options.max_iterations, 1e-15);
+    const KDL::Chain chain = chain_;  // the solver keeps a reference to it
+    KDL::ChainIkSolverPos_LMA solver(chain, weights, 1e-11, options.max_iterations, 1e-15);
     const KDL::Frame target = to_kdl(X_BT);
     std::mt19937_64 random(options.random_seed);
     const auto n = static_cast<unsigned>(model().dof());

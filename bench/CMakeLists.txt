@@ -100,3 +100,10 @@ add_executable(simulation_bench simulation_bench.cpp)
 target_compile_definitions(simulation_bench PRIVATE INERTIGRASP_SHARED_MESHES="${INERTIGRASP_SHARED_MESHES}")
 target_link_libraries(simulation_bench PRIVATE inertigrasp::simulation benchmark::benchmark)
 inertigrasp_warnings(simulation_bench)
+
+# The resolution sweep (issue 18): the elephant of CGAL's demo data and its
+# flat subdivisions, generated in the benchmark.
+add_executable(resolution_bench resolution_bench.cpp)
+target_compile_definitions(resolution_bench PRIVATE INERTIGRASP_CGAL_DATA="${INERTIGRASP_CGAL_DATA}")
+target_link_libraries(resolution_bench PRIVATE inertigrasp::planner benchmark::benchmark TBB::tbb)
+inertigrasp_warnings(resolution_bench)

@@ -40,6 +40,7 @@ add_library(inertigrasp_geometry
   # resolution changes (simplify.hpp)
   src/simplify_edge_collapse.cpp
   src/subdivide_loop.cpp
+  src/subdivide_midpoint.cpp
 )
 add_library(inertigrasp::geometry ALIAS inertigrasp_geometry)
 target_include_directories(inertigrasp_geometry PUBLIC

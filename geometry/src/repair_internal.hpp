@@ -90,7 +90,12 @@ struct SelfIntersections {
   std::size_t between_components = 0;  ///< counted pairs whose faces lie in different components
   double intersecting_area = 0.0;      ///< total area of the faces in counted pairs
 };
-SelfIntersections count_self_intersections(const TriangleMesh& oriented);
+/// How a candidate pair of the broad phase is decided: the 2-D projection
+/// test first (the default), or the exact 3-D predicates alone (the
+/// reference the differential test compares against).
+enum class NarrowPhase { ProjectionFirst, ExactOnly };
+SelfIntersections count_self_intersections(const TriangleMesh& oriented,
+                                           NarrowPhase narrow_phase = NarrowPhase::ProjectionFirst);
 
 // repair_solid_agreement.cpp --------------------------------------------------
 /// Step 6: turns every component of `surface` whose largest faces have the

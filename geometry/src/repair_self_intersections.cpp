@@ -7,8 +7,22 @@
 // apexes on the same side of the edge), faces sharing one vertex when an
 // opposite edge crosses the other triangle, others when the triangles meet.
 // Building a CGAL Surface_mesh only to run PMP's version cost about as much
-// as the broad phase itself. A face with collinear corners is reported as
-// intersecting itself, as PMP does. Sequential on purpose: CGAL's parallel
+// as the broad phase itself.
+//
+// Before the 3-D predicates, a pair is tried in 2-D: both triangles are
+// projected along the dominant axis of the first one's normal (dropping a
+// coordinate is exact, and this projection is one-to-one on the first
+// triangle), and exact 2-D orientations look for a separating line along
+// one of their edges. Projections that meet only in the shared corners
+// (or edge) prove that the triangles do, so the pair is clear. Flat regions
+// of a finely tessellated scan are exactly or nearly coplanar, where the
+// 3-D filters fail and every test falls back to exact arithmetic (the
+// subdivided elephant of bench/resolution_bench.cpp spent most of its
+// repair there); in 2-D the same pairs are well-conditioned and decided by
+// the floating-point filter. Pairs the projection cannot clear go to the
+// 3-D predicates as before, so the count is the same (tested against them
+// alone). A face with collinear corners is reported as intersecting itself,
+// as PMP does. Sequential on purpose: CGAL's parallel
 // box intersection spends more on its concurrent containers than it saves.
 //
 // Face pairs that share a vertex *position* but no vertex *index* are
@@ -29,12 +43,13 @@ namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
+using Point2 = Kernel::Point_2;
 using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::uint32_t,
                                                       CGAL::Box_intersection_d::ID_FROM_BOX_ADDRESS>;
 
 class ExactFaces {
  public:
-  explicit ExactFaces(const TriangleMesh& mesh) : mesh_(mesh) {
+  ExactFaces(const TriangleMesh& mesh, NarrowPhase narrow_phase) : mesh_(mesh), narrow_phase_(narrow_phase) {
     points_.reserve(mesh.vertices.size());
     for (const Eigen::Vector3d& v : mesh.vertices) points_.emplace_back(v.x(), v.y(), v.z());
   }
@@ -61,6 +76,8 @@ class ExactFaces {
           in_b[static_cast<std::size_t>(i)] = j;
           ++shared;
         }
+    if (narrow_phase_ == NarrowPhase::ProjectionFirst && shared < 3 && separated_in_projection(a, b, in_b, shared))
+      return false;
     const auto pa = [&](int i) -> const Point& { return points_[a[static_cast<std::size_t>(i % 3)]]; };
     const auto pb = [&](int j) -> const Point& { return points_[b[static_cast<std::size_t>(j % 3)]]; };
     if (shared == 3) return true;  // the same triangle twice: they coincide
@@ -88,14 +105,62 @@ class ExactFaces {
   }
 
  private:
+  /// True when the projections of a and b along the dominant axis of a's
+  /// normal meet at most in their shared corners (in_b[i]: the corner of b
+  /// that is corner i of a, or -1).
+  [[nodiscard]] bool separated_in_projection(const Triangle& a, const Triangle& b, const std::array<int, 3>& in_b,
+                                             int shared) const {
+    const Eigen::Vector3d normal = (mesh_.vertices[a[1]] - mesh_.vertices[a[0]])
+                                       .cross(mesh_.vertices[a[2]] - mesh_.vertices[a[0]]);
+    int drop = 0;
+    normal.cwiseAbs().maxCoeff(&drop);
+    const auto project = [&](Index v) {
+      const Eigen::Vector3d& p = mesh_.vertices[v];
+      return Point2(p[(drop + 1) % 3], p[(drop + 2) % 3]);
+    };
+    std::array<Point2, 3> pa, pb;
+    for (std::size_t i = 0; i < 3; ++i) {
+      pa[i] = project(a[i]);
+      pb[i] = project(b[i]);
+    }
+    if (CGAL::orientation(pa[0], pa[1], pa[2]) == CGAL::COLLINEAR) return false;  // not one-to-one
+    std::array<bool, 3> b_shared{false, false, false};
+    for (int j : in_b)
+      if (j >= 0) b_shared[static_cast<std::size_t>(j)] = true;
+    std::array<bool, 3> a_shared{in_b[0] >= 0, in_b[1] >= 0, in_b[2] >= 0};
+    // The line through edge (x, y) of one triangle, whose third corner z
+    // lies on one side, separates when every unshared corner of the other
+    // lies strictly on the other side and its shared corners are x or y.
+    const auto separates = [](const std::array<Point2, 3>& t, const std::array<bool, 3>& t_shared,
+                              const std::array<Point2, 3>& u, const std::array<bool, 3>& u_shared, int count) {
+      for (std::size_t e = 0; e < 3; ++e) {
+        const Point2& x = t[e];
+        const Point2& y = t[(e + 1) % 3];
+        const Point2& z = t[(e + 2) % 3];
+        // A shared corner off the line would sit on both sides' boundary.
+        if (count == 2 && t_shared[(e + 2) % 3]) continue;
+        if (count == 1 && !t_shared[e] && !t_shared[(e + 1) % 3]) continue;
+        const CGAL::Orientation side = CGAL::orientation(x, y, z);
+        if (side == CGAL::COLLINEAR) continue;
+        bool all_opposite = true;
+        for (std::size_t k = 0; k < 3 && all_opposite; ++k)
+          if (!u_shared[k]) all_opposite = CGAL::orientation(x, y, u[k]) == -side;
+        if (all_opposite) return true;
+      }
+      return false;
+    };
+    return separates(pa, a_shared, pb, b_shared, shared) || separates(pb, b_shared, pa, a_shared, shared);
+  }
+
   const TriangleMesh& mesh_;
+  NarrowPhase narrow_phase_;
   std::vector<Point> points_;
 };
 
 }  // namespace
 
-SelfIntersections count_self_intersections(const TriangleMesh& oriented) {
-  const ExactFaces faces(oriented);
+SelfIntersections count_self_intersections(const TriangleMesh& oriented, NarrowPhase narrow_phase) {
+  const ExactFaces faces(oriented, narrow_phase);
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
   std::vector<Box> boxes;
   boxes.reserve(oriented.triangles.size());

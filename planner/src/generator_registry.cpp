@@ -20,8 +20,12 @@ namespace detail {
 
 namespace {
 
-void require(bool ok, const std::string& what) {
-  if (!ok) throw InputError(what);
+// The message is built only on failure: generate() validates the options
+// of every candidate (through size()), and formatting ten numbers each time
+// cost a tenth of a candidate on a small mesh.
+template <class Message>
+void require(bool ok, const Message& what) {
+  if (!ok) throw InputError(what());
 }
 
 std::string number(double value) { return std::to_string(value); }
@@ -30,39 +34,50 @@ std::string number(double value) { return std::to_string(value); }
 
 void validate_generator_options(const GeneratorOptions& o) {
   if (o.mu)
-    require(std::isfinite(*o.mu) && *o.mu >= 0.0, "generator option mu = " + number(*o.mu) + ": must be finite and >= 0");
-  require(std::isfinite(o.inertia.tilt_step), "generator option tilt_step = " + number(o.inertia.tilt_step) + ": must be finite (radians)");
-  require(o.inertia.tilt_steps >= 0 && o.inertia.tilt_steps <= 90,
-          "generator option tilt_steps = " + std::to_string(o.inertia.tilt_steps) + ": must be in [0, 90]");
-  require(o.inertia.roll_steps >= 1 && o.inertia.roll_steps <= 360,
-          "generator option roll_steps = " + std::to_string(o.inertia.roll_steps) + ": must be in [1, 360]");
-  require(o.inertia.offset_steps >= 0 && o.inertia.offset_steps <= 100,
-          "generator option offset_steps = " + std::to_string(o.inertia.offset_steps) + ": must be in [0, 100]");
-  require(std::isfinite(o.inertia.offset_step) && o.inertia.offset_step >= 0.0,
-          "generator option offset_step = " + number(o.inertia.offset_step) + ": must be finite and >= 0");
-  require(o.borst.interior_attempts >= 1 && o.borst.interior_attempts <= 10000,
-          "generator option interior_attempts = " + std::to_string(o.borst.interior_attempts) + ": must be in [1, 10000]");
+    require(std::isfinite(*o.mu) && *o.mu >= 0.0,
+            [&] { return "generator option mu = " + number(*o.mu) + ": must be finite and >= 0"; });
+  require(std::isfinite(o.inertia.tilt_step),
+          [&] { return "generator option tilt_step = " + number(o.inertia.tilt_step) + ": must be finite (radians)"; });
+  require(o.inertia.tilt_steps >= 0 && o.inertia.tilt_steps <= 90, [&] {
+    return "generator option tilt_steps = " + std::to_string(o.inertia.tilt_steps) + ": must be in [0, 90]";
+  });
+  require(o.inertia.roll_steps >= 1 && o.inertia.roll_steps <= 360, [&] {
+    return "generator option roll_steps = " + std::to_string(o.inertia.roll_steps) + ": must be in [1, 360]";
+  });
+  require(o.inertia.offset_steps >= 0 && o.inertia.offset_steps <= 100, [&] {
+    return "generator option offset_steps = " + std::to_string(o.inertia.offset_steps) + ": must be in [0, 100]";
+  });
+  require(std::isfinite(o.inertia.offset_step) && o.inertia.offset_step >= 0.0, [&] {
+    return "generator option offset_step = " + number(o.inertia.offset_step) + ": must be finite and >= 0";
+  });
+  require(o.borst.interior_attempts >= 1 && o.borst.interior_attempts <= 10000, [&] {
+    return "generator option interior_attempts = " + std::to_string(o.borst.interior_attempts) +
+           ": must be in [1, 10000]";
+  });
   if (o.surface.approach_cone_half_angle)
     require(std::isfinite(*o.surface.approach_cone_half_angle) && *o.surface.approach_cone_half_angle >= 0.0 &&
                 *o.surface.approach_cone_half_angle < std::numbers::pi / 2.0,
-            "generator option approach_cone_half_angle = " + number(*o.surface.approach_cone_half_angle) +
-                ": must be in [0, pi/2) radians");
+            [&] {
+              return "generator option approach_cone_half_angle = " + number(*o.surface.approach_cone_half_angle) +
+                     ": must be in [0, pi/2) radians";
+            });
   require(o.touch_tolerance > 0.0 && o.touch_tolerance <= 1e-3,
-          "generator option touch_tolerance = " + number(o.touch_tolerance) + ": must be in (0, 1e-3]");
+          [&] { return "generator option touch_tolerance = " + number(o.touch_tolerance) + ": must be in (0, 1e-3]"; });
 }
 
 void validate_gripper_for_generation(const GripperDescription& g) {
   const std::string who = "gripper '" + g.name + "': ";
   require(std::isfinite(g.fingertip_radius) && g.fingertip_radius > 0.0,
-          who + "fingertip_radius = " + number(g.fingertip_radius) + ": must be finite and > 0");
+          [&] { return who + "fingertip_radius = " + number(g.fingertip_radius) + ": must be finite and > 0"; });
   if (g.kind == GripperKind::TwoFingerThreeContact)
     require(std::isfinite(g.finger_spacing) && g.finger_spacing > 0.0,
-            who + "finger_spacing = " + number(g.finger_spacing) + ": must be finite and > 0");
-  require(std::isfinite(g.mu) && g.mu >= 0.0, who + "mu = " + number(g.mu) + ": must be finite and >= 0");
+            [&] { return who + "finger_spacing = " + number(g.finger_spacing) + ": must be finite and > 0"; });
+  require(std::isfinite(g.mu) && g.mu >= 0.0,
+          [&] { return who + "mu = " + number(g.mu) + ": must be finite and >= 0"; });
   require(std::isfinite(g.max_opening) && g.max_opening > 0.0,
-          who + "max_opening = " + number(g.max_opening) + ": must be finite and > 0");
+          [&] { return who + "max_opening = " + number(g.max_opening) + ": must be finite and > 0"; });
   require(std::isfinite(g.min_opening) && g.min_opening >= 0.0 && g.min_opening <= g.max_opening,
-          who + "min_opening = " + number(g.min_opening) + ": must be finite and in [0, max_opening]");
+          [&] { return who + "min_opening = " + number(g.min_opening) + ": must be finite and in [0, max_opening]"; });
 }
 
 }  // namespace detail

@@ -9,3 +9,6 @@ inertigrasp_add_test(NAME repair_test SOURCES repair_test.cpp LIBS inertigrasp::
 inertigrasp_add_test(NAME grasp_object_test SOURCES grasp_object_test.cpp LIBS inertigrasp::geometry)
 inertigrasp_add_test(NAME features_test SOURCES features_test.cpp LIBS inertigrasp::geometry)
 inertigrasp_add_test(NAME simplify_test SOURCES simplify_test.cpp LIBS inertigrasp::geometry)
+# Reaches into repair's private stages (geometry/src/repair_internal.hpp) for
+# the differential test of the self-intersection count.
+inertigrasp_add_test(NAME self_intersections_test SOURCES self_intersections_test.cpp LIBS inertigrasp::geometry)

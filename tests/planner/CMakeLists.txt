@@ -12,6 +12,7 @@ inertigrasp_add_test(NAME random_generators_test SOURCES random_generators_test.
 inertigrasp_add_test(NAME refinement_test SOURCES refinement_test.cpp LIBS inertigrasp::planner)
 inertigrasp_add_test(NAME plan_test SOURCES plan_test.cpp LIBS inertigrasp::planner)
 inertigrasp_add_test(NAME plan_reuse_test SOURCES plan_reuse_test.cpp LIBS inertigrasp::planner)
+inertigrasp_add_test(NAME resolution_invariance_test SOURCES resolution_invariance_test.cpp LIBS inertigrasp::planner)
 inertigrasp_add_test(NAME early_rejection_test SOURCES early_rejection_test.cpp LIBS inertigrasp::planner)
 inertigrasp_add_test(NAME generator_options_json_test SOURCES generator_options_json_test.cpp LIBS inertigrasp::planner)
 inertigrasp_add_test(NAME robot_in_the_loop_test SOURCES robot_in_the_loop_test.cpp LIBS inertigrasp::planner)

@@ -1,15 +1,16 @@
-// Changing the resolution of a closed surface: fewer facets by edge
-// collapse, more by Loop subdivision. The seed paper ran its planner on
-// models of 12 to 1000 facets (its Table I); today's scans have 10^4 to 10^6.
-// The benchmark harness (bench/harness/) decimates the real objects to about
-// the paper's facet counts to reproduce Table I, and subdivides them to
-// measure how the planner scales with the facet count (experiments
-// table1 and scaling, docs/experiments.md).
+// Changing the resolution of a surface: fewer facets by edge collapse, more
+// by Loop subdivision (smooth) or midpoint subdivision (flat). The seed
+// paper ran its planner on models of 12 to 1000 facets (its Table I);
+// today's scans have 10^4 to 10^6. The benchmark harness (bench/harness/)
+// decimates the real objects to about the paper's facet counts to reproduce
+// Table I, and subdivides them to measure how the planner scales with the
+// facet count (experiments table1 and scaling, docs/experiments.md).
 //
-// Input: a closed, consistently oriented 2-manifold triangle mesh, e.g. a
-// GraspObject's repaired surface (geometry/grasp_object.hpp). Both functions
-// keep the mesh closed, manifold and oriented as it was (outward stays
-// outward). Units are unchanged. CGAL does the work (in the .cpp files only).
+// Input of the two CGAL functions: a closed, consistently oriented
+// 2-manifold triangle mesh, e.g. a GraspObject's repaired surface
+// (geometry/grasp_object.hpp); both keep it closed, manifold and oriented
+// as it was (outward stays outward). Units are unchanged. CGAL does their
+// work (in the .cpp files only).
 #pragma once
 
 #include <inertigrasp/geometry/triangle_mesh.hpp>
@@ -39,5 +40,16 @@ namespace inertigrasp::geometry {
 /// iterations is outside [0, 8], the result would exceed 2^27 triangles, or
 /// the mesh is empty, not closed, not manifold or not consistently oriented.
 [[nodiscard]] TriangleMesh subdivide_loop(const TriangleMesh& mesh, int iterations);
+
+/// `iterations` steps of flat midpoint subdivision: each step splits every
+/// triangle into four at its edge midpoints (neighbours share them), and
+/// nothing moves, so the surface, its volume and its features are those of
+/// the input at 4^iterations times the facets: the resolution sweep of
+/// bench/resolution_bench.cpp. Any triangle mesh is accepted (open, non-
+/// manifold); the midpoints are rounded to double, so a triangle's four
+/// children are coplanar to within that rounding. Throws InputError when
+/// iterations is outside [0, 8], the result would exceed 2^27 triangles or
+/// a triangle refers to a missing vertex.
+[[nodiscard]] TriangleMesh subdivide_midpoint(const TriangleMesh& mesh, int iterations);
 
 }  // namespace inertigrasp::geometry

@@ -9,6 +9,8 @@
 #include <inertigrasp/geometry/error.hpp>
 #include <inertigrasp/geometry/features.hpp>
 
+#include "closest_points.hpp"
+
 #include <embree3/rtcore.h>
 
 #include <algorithm>
@@ -19,6 +21,8 @@
 
 namespace inertigrasp::geometry {
 namespace {
+
+using detail::closest_on_segment;
 
 RTCDevice segment_device() {
   // Process-wide, never released: a device owns a thread pool.
@@ -37,13 +41,6 @@ float down(double x) {
 float up(double x) {
   const float f = static_cast<float>(x);
   return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
-}
-
-Eigen::Vector3d closest_on_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  const Eigen::Vector3d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  if (!(len2 > 0.0)) return a;
-  return a + std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) * ab;
 }
 
 struct Query {

@@ -13,6 +13,8 @@
 #include <inertigrasp/geometry/error.hpp>
 #include <inertigrasp/geometry/ray_scene.hpp>
 
+#include "closest_points.hpp"
+
 #include <embree3/rtcore.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -27,6 +29,8 @@
 
 namespace inertigrasp::geometry {
 namespace {
+
+using detail::closest_on_triangle;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -75,50 +79,6 @@ bool intersect_plane(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const E
   out.t = e2.dot(qvec) * inv;
   out.inside = out.u >= 0.0 && out.v >= 0.0 && out.u + out.v <= 1.0;
   return std::isfinite(out.t);
-}
-
-Eigen::Vector3d closest_on_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  const Eigen::Vector3d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  if (!(len2 > 0.0)) return a;
-  const double s = std::clamp((p - a).dot(ab) / len2, 0.0, 1.0);
-  return a + s * ab;
-}
-
-// Closest point to p on the closed triangle abc (Ericson 5.1.5 region tests),
-// with a fallback to the three edges for a zero-area triangle where the
-// barycentric division would be 0/0.
-Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                                    const Eigen::Vector3d& c) {
-  const Eigen::Vector3d ab = b - a, ac = c - a;
-  if (ab.cross(ac).squaredNorm() <= 1e-30 * ab.squaredNorm() * ac.squaredNorm() || ab.isZero() || ac.isZero()) {
-    // Degenerate (needle or point) triangle: the region tests below would
-    // divide 0 by 0. Nearest of its three edges instead.
-    std::array<Eigen::Vector3d, 3> q = {closest_on_segment(p, a, b), closest_on_segment(p, b, c),
-                                        closest_on_segment(p, c, a)};
-    std::size_t best = 0;
-    for (std::size_t i = 1; i < 3; ++i)
-      if ((q[i] - p).squaredNorm() < (q[best] - p).squaredNorm()) best = i;
-    return q[best];
-  }
-  const Eigen::Vector3d ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0.0 && d2 <= 0.0) return a;
-  const Eigen::Vector3d bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0.0 && d4 <= d3) return b;
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return a + (d1 / (d1 - d3)) * ab;
-  const Eigen::Vector3d cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0.0 && d5 <= d6) return c;
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return a + (d2 / (d2 - d6)) * ac;
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
-  const double denom = va + vb + vc;
-  const double v = vb / denom, w = vc / denom;
-  return a + v * ab + w * ac;
 }
 
 void check_point(const Eigen::Vector3d& p, const char* what) {
@@ -319,7 +279,9 @@ bool closest_point_callback(RTCPointQueryFunctionArguments* args) {
   const TriangleMesh& m = *q.mesh;
   const Eigen::Vector3d c = closest_on_triangle(q.p, m.corner(f, 0), m.corner(f, 1), m.corner(f, 2));
   const double d2 = (c - q.p).squaredNorm();
-  if (!(d2 < q.best_d2)) return false;
+  // Ties go to the smaller triangle index: the answer is the minimum of
+  // (d2, f), whatever the hint and the order of the search.
+  if (!(d2 < q.best_d2 || (d2 == q.best_d2 && f < q.best_f))) return false;
   q.best_d2 = d2;
   q.best_d = std::sqrt(d2);
   q.best_f = f;
@@ -459,6 +421,19 @@ std::optional<RayHit> RayScene::Impl::first_hit_unit(const Ray& ray) const {
 
 std::optional<ClosestPoint> RayScene::Impl::closest(const Eigen::Vector3d& p, double max_distance,
                                                     std::optional<std::uint32_t> hint) const {
+  // Seed with the exact closest point of the hint, else of the sampled
+  // triangle whose corner is nearest: a true candidate, so the answer is
+  // unchanged, only found with a smaller search.
+  std::uint32_t seed = seed_faces.front();
+  if (hint) {
+    seed = *hint;
+  } else {
+    double seed_d2 = kInf;
+    for (std::uint32_t f : seed_faces) {
+      const double d2 = (mesh.corner(f, 0) - p).squaredNorm();
+      if (d2 < seed_d2) seed_d2 = d2, seed = f;
+    }
+  }
   ClosestQuery q{&mesh, bounds.data(), triangle_of.data(), p, float_pad, max_distance};
   RTCPointQuery query;
   query.x = static_cast<float>(p.x());
@@ -470,19 +445,6 @@ std::optional<ClosestPoint> RayScene::Impl::closest(const Eigen::Vector3d& p, do
   q.pad = pad;
   query.radius = std::isinf(max_distance) ? std::numeric_limits<float>::infinity()
                                           : round_up(max_distance * (1.0 + 1e-6) + pad);
-  // Seed with the exact closest point of the hint, else of the sampled
-  // triangle whose corner is nearest: a true candidate, so the answer is
-  // unchanged, only found with a smaller sphere.
-  std::uint32_t seed = seed_faces.front();
-  if (hint) {
-    seed = *hint;
-  } else {
-    double seed_d2 = kInf;
-    for (std::uint32_t f : seed_faces) {
-      const double d2 = (mesh.corner(f, 0) - p).squaredNorm();
-      if (d2 < seed_d2) seed_d2 = d2, seed = f;
-    }
-  }
   const Eigen::Vector3d c = closest_on_triangle(p, mesh.corner(seed, 0), mesh.corner(seed, 1), mesh.corner(seed, 2));
   q.best_d2 = (c - p).squaredNorm();
   q.best_d = std::sqrt(q.best_d2);

@@ -528,6 +528,38 @@ TEST(RayScene, ConcurrentClosestPointsMatchSerial) {
   }
 }
 
+// Where several triangles are equally near (a query above a shared corner
+// or on a crease), the reported one is the smallest index among them,
+// whatever the hint and the search bound.
+TEST(RayScene, TiesGoToTheSmallestTriangleIndex) {
+  const TriangleMesh mesh = box_mesh({0, 0, 0}, {1, 1, 1});
+  const RayScene scene(mesh);
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(2, 0.5, 2), Eigen::Vector3d(0.5, 0.5, 0.5),
+                                   Eigen::Vector3d(1, 1, 1)}) {
+    std::uint32_t smallest = std::numeric_limits<std::uint32_t>::max();
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::uint32_t f = 0; f < mesh.num_triangles(); ++f) {
+      double a = 0, b = 0;
+      double best = std::numeric_limits<double>::infinity();
+      for (int i = 0; i <= 200; ++i)  // a fine barycentric grid: the corner, edge and face points are on it
+        for (int j = 0; i + j <= 200; ++j) {
+          a = i / 200.0, b = j / 200.0;
+          const Eigen::Vector3d q = mesh.corner(f, 0) + a * (mesh.corner(f, 1) - mesh.corner(f, 0)) +
+                                    b * (mesh.corner(f, 2) - mesh.corner(f, 0));
+          best = std::min(best, (q - p).norm());
+        }
+      if (best < nearest - 1e-12) nearest = best, smallest = f;
+    }
+    for (std::uint32_t hint = 0; hint < mesh.num_triangles(); ++hint) {
+      const auto c = scene.closest_point_within(p, 10.0, hint);
+      ASSERT_TRUE(c);
+      EXPECT_EQ(c->triangle, smallest) << p.transpose() << " hint " << hint;
+      EXPECT_NEAR(c->distance, nearest, 1e-12);
+    }
+    EXPECT_EQ(scene.closest_point(p).triangle, smallest);
+  }
+}
+
 TEST(RayScene, MovedSceneStillAnswers) {
   RayScene a(box_mesh({0, 0, 0}, {1, 1, 1}));
   RayScene b(std::move(a));

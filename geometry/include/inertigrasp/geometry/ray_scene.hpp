@@ -63,7 +63,7 @@ struct RayHit {
 
 struct ClosestPoint {
   Eigen::Vector3d point;   ///< closest point on the surface
-  std::uint32_t triangle;  ///< a triangle containing `point` (ties: any)
+  std::uint32_t triangle;  ///< a triangle containing `point` (ties: the smallest index)
   double distance;         ///< |query - point|
 };
 

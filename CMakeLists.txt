@@ -30,6 +30,7 @@ include(InertigraspDependencies)
 include(InertigraspHelpers)
 include(InertigraspSanitizers)  # ASan/UBSan, TSan, libFuzzer builds (off by default)
 
+add_subdirectory(core)
 add_subdirectory(geometry)
 add_subdirectory(wrench)
 add_subdirectory(closure)

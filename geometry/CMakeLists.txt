@@ -3,7 +3,6 @@
 # Each CGAL facility sits in its own translation unit (15-40 s, up to 1.5 GB
 # each to compile); no public header includes CGAL, Embree or assimp.
 add_library(inertigrasp_geometry
-  src/triangle_mesh.cpp
   # mass properties
   src/mass_properties.cpp
   src/mass_mirtich.cpp
@@ -45,6 +44,6 @@ add_library(inertigrasp::geometry ALIAS inertigrasp_geometry)
 target_include_directories(inertigrasp_geometry PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(inertigrasp_geometry
-  PUBLIC Eigen3::Eigen
+  PUBLIC inertigrasp::core Eigen3::Eigen
   PRIVATE assimp::assimp embree TBB::tbb CGAL::CGAL Threads::Threads)
 inertigrasp_warnings(inertigrasp_geometry)

@@ -29,5 +29,7 @@ add_library(inertigrasp_quality
 add_library(inertigrasp::quality ALIAS inertigrasp_quality)
 target_include_directories(inertigrasp_quality PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(inertigrasp_quality PUBLIC inertigrasp::wrench)
+# geometry PUBLIC: object_context.hpp builds the object-aware metrics' data
+# from a GraspObject.
+target_link_libraries(inertigrasp_quality PUBLIC inertigrasp::wrench inertigrasp::geometry)
 inertigrasp_warnings(inertigrasp_quality)

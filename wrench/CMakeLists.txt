@@ -15,7 +15,7 @@ add_library(inertigrasp::wrench ALIAS inertigrasp_wrench)
 target_include_directories(inertigrasp_wrench PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(inertigrasp_wrench
-  PUBLIC inertigrasp::geometry Eigen3::Eigen
+  PUBLIC inertigrasp::core Eigen3::Eigen
   # wrench hull libraries
   PRIVATE Qhull::qhull_r CGAL::CGAL CGAL::Eigen3_support
 )

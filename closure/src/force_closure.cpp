@@ -2,8 +2,8 @@
 #include "screening.hpp"
 
 #include <inertigrasp/closure/force_closure.hpp>
-#include <inertigrasp/geometry/error.hpp>
-#include <inertigrasp/geometry/registry.hpp>
+#include <inertigrasp/core/error.hpp>
+#include <inertigrasp/core/registry.hpp>
 
 #include <array>
 

@@ -1,6 +1,6 @@
 #include "screening.hpp"
 
-#include <inertigrasp/geometry/error.hpp>
+#include <inertigrasp/core/error.hpp>
 
 #include <cmath>
 #include <sstream>

@@ -5,7 +5,7 @@
 #include "../wrench/canonical_grasps.hpp"
 
 #include <inertigrasp/closure/force_closure.hpp>
-#include <inertigrasp/geometry/error.hpp>
+#include <inertigrasp/core/error.hpp>
 
 #include <gtest/gtest.h>
 

@@ -27,7 +27,7 @@
 #include "fuzz_contacts.hpp"
 
 #include <inertigrasp/closure/force_closure.hpp>
-#include <inertigrasp/geometry/error.hpp>
+#include <inertigrasp/core/error.hpp>
 
 #include <cmath>
 #include <cstddef>

@@ -1,6 +1,6 @@
 #include "canonical_grasps.hpp"
 
-#include <inertigrasp/geometry/error.hpp>
+#include <inertigrasp/core/error.hpp>
 #include <inertigrasp/wrench/grasp_matrix.hpp>
 #include <inertigrasp/wrench/primitive_wrenches.hpp>
 

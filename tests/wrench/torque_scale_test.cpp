@@ -1,4 +1,4 @@
-#include <inertigrasp/geometry/error.hpp>
+#include <inertigrasp/core/error.hpp>
 #include <inertigrasp/wrench/torque_scale.hpp>
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-#include <inertigrasp/geometry/error.hpp>
+#include <inertigrasp/core/error.hpp>
 #include <inertigrasp/wrench/friction_cone.hpp>
 
 #include <Eigen/Geometry>

@@ -1,4 +1,4 @@
-#include <inertigrasp/geometry/error.hpp>
+#include <inertigrasp/core/error.hpp>
 #include <inertigrasp/wrench/primitive_wrenches.hpp>
 
 #include <Eigen/Geometry>

@@ -4,7 +4,7 @@
 // With a size-tied rho, Q1 is invariant to scaling the object.
 #pragma once
 
-#include <inertigrasp/geometry/triangle_mesh.hpp>
+#include <inertigrasp/core/triangle_mesh.hpp>
 
 #include <Eigen/Core>
 

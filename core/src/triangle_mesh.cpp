@@ -1,5 +1,5 @@
-#include <inertigrasp/geometry/error.hpp>
-#include <inertigrasp/geometry/triangle_mesh.hpp>
+#include <inertigrasp/core/error.hpp>
+#include <inertigrasp/core/triangle_mesh.hpp>
 
 #include <limits>
 #include <string>

@@ -20,8 +20,13 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-option(INERTIGRASP_BUILD_TESTS "Build the GoogleTest suites" ON)
-option(INERTIGRASP_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# The libraries always build; each option below can be OFF on its own
+# (docs/package.md).
+option(INERTIGRASP_BUILD_TESTS "Build the test suites (GoogleTest, pytest, CLI tests)" ON)
+option(INERTIGRASP_BUILD_BENCH "Build the Google Benchmark programs and the experiment harness" ON)
+option(INERTIGRASP_BUILD_APPS "Build the inertigrasp command-line tool" ON)
+option(INERTIGRASP_BUILD_VIEWER "Bundle the browser viewer into the tool (needs Node.js and npm)" ON)
+option(INERTIGRASP_BUILD_PYTHON "Build the Python bindings (pybind11)" ON)
 set(INERTIGRASP_SHARED_MESHES "${CMAKE_CURRENT_SOURCE_DIR}/../shared/meshes"
     CACHE PATH "Folder of third-party test meshes (tests skip when absent)")
 
@@ -38,9 +43,17 @@ add_subdirectory(quality)
 add_subdirectory(robot)
 add_subdirectory(planner)
 add_subdirectory(simulation)  # executes the planner's grasps in MuJoCo
-add_subdirectory(apps)
-add_subdirectory(python)
+if(INERTIGRASP_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(INERTIGRASP_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
+# The benchmarks use the tests' mesh helpers (tests/support), not GoogleTest's runner.
+if(INERTIGRASP_BUILD_TESTS OR INERTIGRASP_BUILD_BENCH)
+  add_subdirectory(tests/support)
+endif()
 if(INERTIGRASP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

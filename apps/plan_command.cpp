@@ -167,6 +167,7 @@ void print_table(const geometry::GraspObject& object, const planner::PlanResult&
 }
 
 int run_plan(const PlanArgs& a) {
+  if (!a.html_file.empty()) require_viewer();  // before the planning it would waste
   const auto start = std::chrono::steady_clock::now();
   geometry::GraspObjectOptions object_options;
   object_options.import.scale = a.scale;

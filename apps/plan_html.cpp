@@ -99,8 +99,16 @@ std::string html_escape(std::string_view text) {
 
 }  // namespace
 
+void require_viewer() {
+  if (!viewer_built())
+    throw InputError(
+        "--html: this inertigrasp was built without the viewer (INERTIGRASP_BUILD_VIEWER=OFF, or no Node.js and npm "
+        "at configure time); reconfigure with both to write HTML pages");
+}
+
 std::string viewer_html(const nlohmann::json& plan, const geometry::TriangleMesh& object,
                         const std::vector<ViewerObstacle>& obstacles) {
+  require_viewer();
   nlohmann::json scene = {{"format", "inertigrasp-viewer 1"}, {"plan", plan}, {"object", mesh_json(object, "object")}};
   nlohmann::json obstacle_list = nlohmann::json::array();
   for (std::size_t i = 0; i < obstacles.size(); ++i) {

@@ -24,6 +24,10 @@ struct ViewerObstacle {
   geometry::TriangleMesh mesh;                             ///< in B, metres
 };
 
+/// Throws InputError naming `--html` when the tool was built without the
+/// viewer (apps/viewer/CMakeLists.txt); commands call it before their work.
+void require_viewer();
+
 /// The page as text. `object` is in the object frame O, metres. Throws
 /// InputError when a mesh has a non-finite vertex or an out-of-range index.
 [[nodiscard]] std::string viewer_html(const nlohmann::json& plan, const geometry::TriangleMesh& object,

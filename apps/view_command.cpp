@@ -67,6 +67,7 @@ std::filesystem::path locate(const std::string& name, const std::filesystem::pat
 }
 
 int run_view(const ViewArgs& a) {
+  require_viewer();
   std::ifstream in(a.json_file);
   if (!in) throw InputError(a.json_file + ": cannot read the plan JSON");
   nlohmann::json plan;

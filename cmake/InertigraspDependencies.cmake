@@ -7,10 +7,14 @@ find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(CGAL 5.5 REQUIRED)
 find_package(Threads REQUIRED)
-find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
+if(INERTIGRASP_BUILD_APPS OR INERTIGRASP_BUILD_BENCH)
+  find_package(CLI11 REQUIRED)  # the inertigrasp and inertigrasp-bench command lines
+endif()
+if(INERTIGRASP_BUILD_TESTS OR INERTIGRASP_BUILD_BENCH)
+  find_package(GTest REQUIRED)  # tests/support's helpers, which the benchmarks use too
+endif()
 if(INERTIGRASP_BUILD_TESTS)
-  find_package(GTest REQUIRED)
   include(GoogleTest)
 endif()
 if(INERTIGRASP_BUILD_BENCH)
@@ -37,14 +41,17 @@ find_package(console_bridge REQUIRED)  # console_bridge::console_bridge
 find_package(orocos_kdl 1.5 REQUIRED)  # orocos_kdl_LIBRARIES
 find_package(ompl 1.5 REQUIRED)        # OMPL_INCLUDE_DIRS, OMPL_LIBRARIES
 
-# The PNG encoder of `inertigrasp plan --png` (apps/png_writer.cpp).
-find_package(ZLIB REQUIRED)          # ZLIB::ZLIB
+if(INERTIGRASP_BUILD_APPS)
+  # The PNG encoder of `inertigrasp plan --png` (apps/png_writer.cpp).
+  find_package(ZLIB REQUIRED)          # ZLIB::ZLIB
+  # The grasp files of `inertigrasp batch` (apps/hdf5_file.cpp): HDF5's C API.
+  find_package(HDF5 REQUIRED COMPONENTS C)  # HDF5::HDF5 (Debian: libhdf5-dev, serial)
+endif()
 
-# The grasp files of `inertigrasp batch` (apps/hdf5_file.cpp): HDF5's C API.
-find_package(HDF5 REQUIRED COMPONENTS C)  # HDF5::HDF5 (Debian: libhdf5-dev, serial)
-
-# The results database of the benchmark harness (bench/harness/).
-find_package(SQLite3 REQUIRED)     # SQLite::SQLite3
+if(INERTIGRASP_BUILD_BENCH)
+  # The results database of the benchmark harness (bench/harness/).
+  find_package(SQLite3 REQUIRED)     # SQLite::SQLite3
+endif()
 
 # Physics simulation of planned grasps (simulation/): MuJoCo 2.2's C API
 # (Debian: libmujoco-dev) and Bullet's HACD convex decomposition (Debian:

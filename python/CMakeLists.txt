@@ -3,10 +3,6 @@
 # pure-Python files, laid out in <build>/python/inertigrasp/ so that putting
 # <build>/python on sys.path (scripts/setup writes a .pth file for that)
 # imports it. Built for /usr/bin/python3 (-DPython_EXECUTABLE).
-option(INERTIGRASP_BUILD_PYTHON "Build the Python bindings (pybind11)" ON)
-if(NOT INERTIGRASP_BUILD_PYTHON)
-  return()
-endif()
 find_package(Python 3.11 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG REQUIRED)
 

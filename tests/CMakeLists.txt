@@ -1,11 +1,5 @@
-# Test support: where the shared third-party meshes live, and helpers to skip
-# cleanly when they are absent.
-add_library(inertigrasp_test_support INTERFACE)
-target_include_directories(inertigrasp_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_compile_definitions(inertigrasp_test_support INTERFACE
-  INERTIGRASP_SHARED_MESHES="${INERTIGRASP_SHARED_MESHES}")
-target_link_libraries(inertigrasp_test_support INTERFACE GTest::gtest)
-
+# The test suites; inertigrasp_test_support comes from tests/support (the
+# top-level CMakeLists.txt adds it, for the benchmarks too).
 add_subdirectory(geometry)
 add_subdirectory(wrench)
 add_subdirectory(closure)
@@ -13,7 +7,9 @@ add_subdirectory(quality)
 add_subdirectory(robot)
 add_subdirectory(planner)
 add_subdirectory(simulation)
-add_subdirectory(apps)
+if(TARGET inertigrasp)  # the CLI (INERTIGRASP_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
 add_subdirectory(bench)
 add_subdirectory(reliability)
 add_subdirectory(python)  # pytest suites of the Python bindings

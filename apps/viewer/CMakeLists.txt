@@ -4,12 +4,28 @@
 # into one minified script, and cmake/EmbedFile.cmake turns the script and
 # page.html into C++ arrays (target inertigrasp_viewer_assets,
 # viewer_assets.hpp). Needs node and npm, and the npm registry once.
-find_program(INERTIGRASP_NPM npm)
-find_program(INERTIGRASP_NODE node)
-if(NOT INERTIGRASP_NPM OR NOT INERTIGRASP_NODE)
-  message(FATAL_ERROR
-    "inertigrasp viewer: node and npm are needed to build the viewer (found node: '${INERTIGRASP_NODE}', "
-    "npm: '${INERTIGRASP_NPM}'); install Node.js 20 with npm")
+#
+# Without them, or with INERTIGRASP_BUILD_VIEWER=OFF, the tool still builds:
+# the assets are empty (absent_viewer.cpp) and `--html` is refused with a
+# message saying why (plan_html.cpp).
+if(INERTIGRASP_BUILD_VIEWER)
+  find_program(INERTIGRASP_NPM npm)
+  find_program(INERTIGRASP_NODE node)
+  if(NOT INERTIGRASP_NPM OR NOT INERTIGRASP_NODE)
+    message(WARNING
+      "inertigrasp viewer: not built: node and npm are needed (found node: '${INERTIGRASP_NODE}', "
+      "npm: '${INERTIGRASP_NPM}'); install Node.js 20 with npm and reconfigure for `--html`")
+    set(viewer_absent TRUE)
+  endif()
+else()
+  message(STATUS "inertigrasp viewer: not built (INERTIGRASP_BUILD_VIEWER=OFF); the tool refuses `--html`")
+  set(viewer_absent TRUE)
+endif()
+if(viewer_absent)
+  unset(INERTIGRASP_VIEWER_NODE_MODULES CACHE)  # no viewer_test (tests/apps)
+  add_library(inertigrasp_viewer_assets STATIC absent_viewer.cpp)
+  target_include_directories(inertigrasp_viewer_assets INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}")
+  return()
 endif()
 
 set(viewer_npm_dir "${CMAKE_CURRENT_BINARY_DIR}/npm")

@@ -15,6 +15,10 @@ extern const std::size_t viewer_page_size;
 
 namespace inertigrasp::apps {
 
+/// False in a tool built without the viewer (apps/viewer/CMakeLists.txt):
+/// then the page and the script below are empty.
+inline bool viewer_built() { return embedded::viewer_script_size > 0; }
+
 /// apps/viewer/page.html: the markers @TITLE@, @SCENE@ and @SCRIPT@ once each.
 inline std::string_view viewer_page_template() {
   return {reinterpret_cast<const char*>(embedded::viewer_page), embedded::viewer_page_size};

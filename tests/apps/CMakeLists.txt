@@ -12,10 +12,12 @@ set_tests_properties(plan_cli_test PROPERTIES TIMEOUT 600)
 # The HTML viewer in headless Chromium (Debian's), driven by playwright-core
 # from the viewer's build-tree npm packages (apps/viewer); skipped (77) when
 # /usr/bin/chromium is absent. Screenshots land in viewer_test_output/.
-add_test(NAME viewer_test
-         COMMAND ${INERTIGRASP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer_test.js $<TARGET_FILE:inertigrasp>
-                 ${INERTIGRASP_VIEWER_NODE_MODULES} ${CMAKE_CURRENT_BINARY_DIR}/viewer_test_output)
-set_tests_properties(viewer_test PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+if(INERTIGRASP_VIEWER_NODE_MODULES)  # unset when the tool was built without the viewer
+  add_test(NAME viewer_test
+           COMMAND ${INERTIGRASP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer_test.js $<TARGET_FILE:inertigrasp>
+                   ${INERTIGRASP_VIEWER_NODE_MODULES} ${CMAKE_CURRENT_BINARY_DIR}/viewer_test_output)
+  set_tests_properties(viewer_test PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+endif()
 # `inertigrasp batch`: one process vs shards vs JSON lines byte-identical,
 # HDF5 layout and values against plan/inspect, interrupt + resume, broken
 # meshes, bad options (h5py from python3-h5py).

@@ -1,8 +1,8 @@
 # pytest suites of the Python bindings (python/), one CTest entry per file so
 # that ctest --parallel runs them side by side. They import the package from
 # the build tree (PYTHONPATH) and compare with the CLI ($INERTIGRASP_CLI).
-if(NOT TARGET inertigrasp_python)
-  return()  # configured with -DINERTIGRASP_BUILD_PYTHON=OFF
+if(NOT TARGET inertigrasp_python OR NOT TARGET inertigrasp)
+  return()  # configured with -DINERTIGRASP_BUILD_PYTHON=OFF or -DINERTIGRASP_BUILD_APPS=OFF
 endif()
 set(INERTIGRASP_PYTEST_FILES test_api.py test_geometry.py test_closure_quality.py test_plan.py)
 foreach(file ${INERTIGRASP_PYTEST_FILES})

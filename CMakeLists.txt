@@ -49,6 +49,7 @@ endif()
 if(INERTIGRASP_BUILD_PYTHON)
   add_subdirectory(python)
 endif()
+include(InertigraspInstall)  # install(), the exported targets, the package config, CPack
 
 # The benchmarks use the tests' mesh helpers (tests/support), not GoogleTest's runner.
 if(INERTIGRASP_BUILD_TESTS OR INERTIGRASP_BUILD_BENCH)

@@ -25,7 +25,10 @@ add_library(inertigrasp_closure
 add_library(inertigrasp::closure ALIAS inertigrasp_closure)
 target_include_directories(inertigrasp_closure PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+# The CGAL objects join as sources, not as a linked target, so that the
+# installed export (cmake/InertigraspInstall.cmake) needs no internal target.
+target_sources(inertigrasp_closure PRIVATE $<TARGET_OBJECTS:inertigrasp_closure_cgal>)
 target_link_libraries(inertigrasp_closure
   PUBLIC inertigrasp::wrench
-  PRIVATE inertigrasp_closure_cgal $<LINK_ONLY:CGAL::CGAL> GLPK::glpk)
+  PRIVATE $<LINK_ONLY:CGAL::CGAL> GLPK::glpk)
 inertigrasp_warnings(inertigrasp_closure)

@@ -24,12 +24,7 @@ endif()
 # Wrench-space hulls and linear programs (closure/, quality/).
 find_package(Qhull 8 REQUIRED)  # Qhull::qhull_r, the reentrant C API
 include(CGAL_Eigen3_support)    # CGAL::Eigen3_support, for the dD kernels
-# GLPK ships neither a CMake config nor a pkg-config file.
-find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
-find_library(GLPK_LIBRARY glpk REQUIRED)
-add_library(GLPK::glpk UNKNOWN IMPORTED)
-set_target_properties(GLPK::glpk PROPERTIES
-  IMPORTED_LOCATION "${GLPK_LIBRARY}" INTERFACE_INCLUDE_DIRECTORIES "${GLPK_INCLUDE_DIR}")
+# GLPK: InertigraspImportedTargets.cmake, below.
 
 # The planner: collision checking (FCL 0.7), local refinement (NLopt).
 find_package(fcl 0.7 REQUIRED)       # target fcl
@@ -57,8 +52,7 @@ endif()
 # (Debian: libmujoco-dev) and Bullet's HACD convex decomposition (Debian:
 # libbullet-extras-dev), which ships no CMake config.
 find_package(mujoco 2.2 REQUIRED)  # mujoco::mujoco
-find_path(HACD_INCLUDE_DIR hacdHACD.h PATH_SUFFIXES bullet/HACD REQUIRED)
-find_library(HACD_LIBRARY HACD REQUIRED)
-add_library(HACD::HACD UNKNOWN IMPORTED)
-set_target_properties(HACD::HACD PROPERTIES
-  IMPORTED_LOCATION "${HACD_LIBRARY}" INTERFACE_INCLUDE_DIRECTORIES "${HACD_INCLUDE_DIR}")
+
+# Targets for the libraries that export none (GLPK, HACD, KDL, OMPL), in a
+# file of their own that the installed package config includes too.
+include(InertigraspImportedTargets)

@@ -4,13 +4,8 @@
 # (OMPL) and straight tool motions. Environment collision comes from the
 # caller as a callback (configuration_check.hpp).
 
-# KDL and OMPL export no CMake target: wrap what their configs set (GLOBAL:
-# tests/robot and bench link them too).
-add_library(inertigrasp_kdl INTERFACE IMPORTED GLOBAL)
-set_target_properties(inertigrasp_kdl PROPERTIES INTERFACE_LINK_LIBRARIES "${orocos_kdl_LIBRARIES}")
-add_library(inertigrasp_ompl INTERFACE IMPORTED GLOBAL)
-set_target_properties(inertigrasp_ompl PROPERTIES
-  INTERFACE_INCLUDE_DIRECTORIES "${OMPL_INCLUDE_DIRS}" INTERFACE_LINK_LIBRARIES "${OMPL_LIBRARIES}")
+# KDL and OMPL export no CMake target: inertigrasp_kdl and inertigrasp_ompl
+# wrap what their configs set (cmake/InertigraspImportedTargets.cmake).
 
 # The built-in arms' URDF files as C++ arrays (cmake/EmbedFile.cmake).
 set(robot_embedded)

@@ -15,3 +15,4 @@ add_subdirectory(reliability)
 add_subdirectory(python)  # pytest suites of the Python bindings
 add_subdirectory(fuzz)  # fuzz targets' replay tests (and libFuzzer builds with INERTIGRASP_FUZZ)
 add_subdirectory(paper)  # plot/table scripts of the reproduction report (bench/plots)
+add_subdirectory(package)  # cmake --install, then the README's example built against it

@@ -54,21 +54,12 @@ endif()
 string(SUBSTRING "${rest}" 0 ${end} example)
 file(WRITE "${WORK_DIR}/readme_example.cpp" "${example}\n")
 
+# Empty values (no launcher, no sanitizer flags) leave CMake's defaults.
 set(configure "${CMAKE_COMMAND}" -S "${DOWNSTREAM}" -B "${downstream_build}" -G "${GENERATOR}"
-    "-DCMAKE_PREFIX_PATH=${prefix}" "-DCMAKE_CXX_COMPILER=${CXX}"
+    "-DCMAKE_PREFIX_PATH=${prefix}" "-DCMAKE_BUILD_TYPE=${BUILD_TYPE}"
+    "-DCMAKE_CXX_COMPILER=${CXX}" "-DCMAKE_CXX_COMPILER_LAUNCHER=${LAUNCHER}"
+    "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${LINK_FLAGS}"
     "-DEXAMPLE_SOURCE=${WORK_DIR}/readme_example.cpp")
-if(BUILD_TYPE)
-  list(APPEND configure "-DCMAKE_BUILD_TYPE=${BUILD_TYPE}")
-endif()
-if(LAUNCHER)
-  list(APPEND configure "-DCMAKE_CXX_COMPILER_LAUNCHER=${LAUNCHER}")
-endif()
-if(CXX_FLAGS)
-  list(APPEND configure "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}")
-endif()
-if(LINK_FLAGS)
-  list(APPEND configure "-DCMAKE_EXE_LINKER_FLAGS=${LINK_FLAGS}")
-endif()
 run("configuring the downstream project" ${configure})
 run("building the README's example" "${CMAKE_COMMAND}" --build "${downstream_build}")
 

@@ -7,10 +7,14 @@ find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(CGAL 5.5 REQUIRED)
 find_package(Threads REQUIRED)
-find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
+if(INERTIGRASP_BUILD_APPS OR INERTIGRASP_BUILD_BENCH)
+  find_package(CLI11 REQUIRED)  # the inertigrasp and inertigrasp-bench command lines
+endif()
+if(INERTIGRASP_BUILD_TESTS OR INERTIGRASP_BUILD_BENCH)
+  find_package(GTest REQUIRED)  # tests/support's helpers, which the benchmarks use too
+endif()
 if(INERTIGRASP_BUILD_TESTS)
-  find_package(GTest REQUIRED)
   include(GoogleTest)
 endif()
 if(INERTIGRASP_BUILD_BENCH)
@@ -20,12 +24,7 @@ endif()
 # Wrench-space hulls and linear programs (closure/, quality/).
 find_package(Qhull 8 REQUIRED)  # Qhull::qhull_r, the reentrant C API
 include(CGAL_Eigen3_support)    # CGAL::Eigen3_support, for the dD kernels
-# GLPK ships neither a CMake config nor a pkg-config file.
-find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
-find_library(GLPK_LIBRARY glpk REQUIRED)
-add_library(GLPK::glpk UNKNOWN IMPORTED)
-set_target_properties(GLPK::glpk PROPERTIES
-  IMPORTED_LOCATION "${GLPK_LIBRARY}" INTERFACE_INCLUDE_DIRECTORIES "${GLPK_INCLUDE_DIR}")
+# GLPK: InertigraspImportedTargets.cmake, below.
 
 # The planner: collision checking (FCL 0.7), local refinement (NLopt).
 find_package(fcl 0.7 REQUIRED)       # target fcl
@@ -37,21 +36,23 @@ find_package(console_bridge REQUIRED)  # console_bridge::console_bridge
 find_package(orocos_kdl 1.5 REQUIRED)  # orocos_kdl_LIBRARIES
 find_package(ompl 1.5 REQUIRED)        # OMPL_INCLUDE_DIRS, OMPL_LIBRARIES
 
-# The PNG encoder of `inertigrasp plan --png` (apps/png_writer.cpp).
-find_package(ZLIB REQUIRED)          # ZLIB::ZLIB
+if(INERTIGRASP_BUILD_APPS)
+  # The PNG encoder of `inertigrasp plan --png` (apps/png_writer.cpp).
+  find_package(ZLIB REQUIRED)          # ZLIB::ZLIB
+  # The grasp files of `inertigrasp batch` (apps/hdf5_file.cpp): HDF5's C API.
+  find_package(HDF5 REQUIRED COMPONENTS C)  # HDF5::HDF5 (Debian: libhdf5-dev, serial)
+endif()
 
-# The grasp files of `inertigrasp batch` (apps/hdf5_file.cpp): HDF5's C API.
-find_package(HDF5 REQUIRED COMPONENTS C)  # HDF5::HDF5 (Debian: libhdf5-dev, serial)
-
-# The results database of the benchmark harness (bench/harness/).
-find_package(SQLite3 REQUIRED)     # SQLite::SQLite3
+if(INERTIGRASP_BUILD_BENCH)
+  # The results database of the benchmark harness (bench/harness/).
+  find_package(SQLite3 REQUIRED)     # SQLite::SQLite3
+endif()
 
 # Physics simulation of planned grasps (simulation/): MuJoCo 2.2's C API
 # (Debian: libmujoco-dev) and Bullet's HACD convex decomposition (Debian:
 # libbullet-extras-dev), which ships no CMake config.
 find_package(mujoco 2.2 REQUIRED)  # mujoco::mujoco
-find_path(HACD_INCLUDE_DIR hacdHACD.h PATH_SUFFIXES bullet/HACD REQUIRED)
-find_library(HACD_LIBRARY HACD REQUIRED)
-add_library(HACD::HACD UNKNOWN IMPORTED)
-set_target_properties(HACD::HACD PROPERTIES
-  IMPORTED_LOCATION "${HACD_LIBRARY}" INTERFACE_INCLUDE_DIRECTORIES "${HACD_INCLUDE_DIR}")
+
+# Targets for the libraries that export none (GLPK, HACD, KDL, OMPL), in a
+# file of their own that the installed package config includes too.
+include(InertigraspImportedTargets)

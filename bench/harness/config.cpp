@@ -99,7 +99,8 @@ std::filesystem::path resolve_path(const std::string& written, const std::filesy
 
 ObjectSpec parse_object(const json& value, const Where& where, const std::filesystem::path& base_dir) {
   if (!value.is_object()) where.fail("expected an object {\"file\": ..., ...}, got " + value.dump());
-  refuse_unknown_keys(value, {"name", "file", "longest_side", "scale", "decimate_to", "subdivide"}, where);
+  refuse_unknown_keys(value, {"name", "file", "longest_side", "scale", "decimate_to", "subdivide", "subdivision"},
+                     where);
   ObjectSpec spec;
   if (!value.contains("file")) where.fail("missing \"file\"");
   spec.file_as_written = as_string(value["file"], where / "file");
@@ -114,8 +115,14 @@ ObjectSpec parse_object(const json& value, const Where& where, const std::filesy
   }
   if (value.contains("subdivide")) {
     const std::uint64_t steps = as_count(value["subdivide"], where / "subdivide");
-    if (steps > 8) (where / "subdivide").fail("expected 0 to 8 Loop steps");
+    if (steps > 8) (where / "subdivide").fail("expected 0 to 8 subdivision steps");
     spec.subdivide = static_cast<int>(steps);
+  }
+  if (value.contains("subdivision")) {
+    const std::string kind = as_string(value["subdivision"], where / "subdivision");
+    if (kind != "loop" && kind != "midpoint")
+      (where / "subdivision").fail("expected \"loop\" or \"midpoint\", got \"" + kind + "\"");
+    spec.flat_subdivision = kind == "midpoint";
   }
   return spec;
 }
@@ -217,6 +224,7 @@ json object_json(const ObjectSpec& o) {
   j["longest_side"] = o.longest_side ? json(*o.longest_side) : json(nullptr);
   j["scale"] = o.scale ? json(*o.scale) : json(nullptr);
   j["decimate_to"] = o.decimate_to ? json(*o.decimate_to) : json(nullptr);
+  if (o.flat_subdivision) j["subdivision"] = "midpoint";  // absent for Loop: older databases keep their keys
   return j;
 }
 

@@ -10,7 +10,8 @@
 //                    "file": "${SHARED_MESHES}/horse_gatech.ply",
 //                    "longest_side": 0.12 | "scale": 1.0,   metres / factor
 //                    "decimate_to": 600,         edge collapse to ~N triangles
-//                    "subdivide": 2 } ],         Loop steps after decimation
+//                    "subdivide": 2,             subdivision steps after decimation,
+//                    "subdivision": "loop" } ],  "loop" (default) or "midpoint" (flat)
 //     "grippers":   ["two-finger-three-contact"],   built-in name or JSON file
 //     "generators": ["inertia"],
 //     "closures":   ["li-geometric"],            the planner's filter test
@@ -73,6 +74,10 @@ struct ObjectSpec {
   std::optional<double> scale;
   std::optional<std::uint64_t> decimate_to;
   int subdivide = 0;
+  /// How `subdivide` splits: Loop's smoothing scheme (the default), or
+  /// flat midpoint splits that leave the surface where it is (the same
+  /// object at 4^k times the facets: the scaling experiment).
+  bool flat_subdivision = false;
 };
 
 struct ObstacleSpec {

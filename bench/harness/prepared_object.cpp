@@ -24,7 +24,9 @@ PreparedObject prepare_object(const ObjectSpec& spec) {
     if (spec.decimate_to || spec.subdivide > 0) {
       geometry::TriangleMesh mesh = object->mesh();
       if (spec.decimate_to) mesh = geometry::simplify_edge_collapse(mesh, *spec.decimate_to);
-      if (spec.subdivide > 0) mesh = geometry::subdivide_loop(mesh, spec.subdivide);
+      if (spec.subdivide > 0)
+        mesh = spec.flat_subdivision ? geometry::subdivide_midpoint(mesh, spec.subdivide)
+                                     : geometry::subdivide_loop(mesh, spec.subdivide);
       // Already scaled and repaired: analyse the new surface as it is. Edge
       // collapse keeps it closed, manifold and outward but may fold a few
       // faces through each other; with the self-intersection check on,
@@ -33,7 +35,9 @@ PreparedObject prepare_object(const ObjectSpec& spec) {
       // the closed, outward result is trusted as it is.
       geometry::GraspObjectOptions again;
       again.import.scale = 1.0;
-      again.repair.check_self_intersections = false;
+      // A flat subdivision of the repaired surface is that surface: its
+      // repair (self-intersection count included) is timed as a file's.
+      again.repair.check_self_intersections = spec.flat_subdivision && !spec.decimate_to;
       again.repair.wrap = geometry::WrapPolicy::Never;
       object = geometry::GraspObject::from_mesh(mesh, again, spec.name);
     }

@@ -1,8 +1,8 @@
 // The object of a configuration, ready to plan on: the mesh file read,
 // scaled, repaired (geometry/grasp_object.hpp), then decimated to about
 // decimate_to triangles (CGAL edge collapse) and subdivided `subdivide`
-// Loop steps (geometry/simplify.hpp), and analysed again. Every step is
-// part of preprocessing_seconds.
+// Loop or flat midpoint steps (geometry/simplify.hpp), and analysed again.
+// Every step is part of preprocessing_seconds.
 #pragma once
 
 #include "config.hpp"

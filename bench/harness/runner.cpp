@@ -72,7 +72,7 @@ std::string describe(const Configuration& c) {
   std::ostringstream s;
   s << c.object.name;
   if (c.object.decimate_to) s << "/" << *c.object.decimate_to;
-  if (c.object.subdivide > 0) s << "x4^" << c.object.subdivide;
+  if (c.object.subdivide > 0) s << "x4^" << c.object.subdivide << (c.object.flat_subdivision ? " flat" : "");
   s << " " << c.gripper << " " << c.generator << " " << c.closure << " " << c.metric
     << " budget=" << c.budget;
   if (c.stop_after) s << " stop=" << *c.stop_after;

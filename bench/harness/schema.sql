@@ -27,7 +27,7 @@ CREATE TABLE IF NOT EXISTS configurations (id INTEGER PRIMARY KEY,
   budget INTEGER NOT NULL, stop_after INTEGER, obstacle TEXT, refine TEXT, params_json TEXT NOT NULL,
   status TEXT NOT NULL,         -- 'ok' | 'skipped'
   skip_reason TEXT, preprocessing_seconds REAL,
-  subdivide INTEGER,            -- Loop subdivision steps after decimation (scaling experiment)
+  subdivide INTEGER,            -- subdivision steps after decimation, Loop or flat (params_json's "subdivision")
   UNIQUE(experiment_id, key));
 
 CREATE TABLE IF NOT EXISTS runs (id INTEGER PRIMARY KEY,

@@ -500,7 +500,7 @@ def scaling(conn, res):
         by_f[r["facets"]].append(pl.seconds_per_candidate(r))
         if r["preprocessing_seconds"] is not None:
             pre[r["facets"]] = r["preprocessing_seconds"]
-    t = [float(np.mean(by_f[f])) for f in facets]
+    t = [float(np.median(by_f[f])) for f in facets]  # over generators and repeats
     res.put("ScalingMinMicrosPerCandidate", 1e6 * t[0])
     res.put("ScalingMaxMicrosPerCandidate", 1e6 * t[-1])
     slope_c = pl.loglog_slope(facets, t)

@@ -3,7 +3,9 @@
 and preprocessing time against the number of facets, on log axes.
 
 Time per candidate = runs.planning_seconds / runs.candidates (wall clock of
-plan(), setup excluded), averaged over seeds; preprocessing =
+plan(), setup excluded): the median over seeds (for the deterministic
+inertia generator the seeds repeat the same work, so they are timing
+repeats), with the range over them as error bars; preprocessing =
 configurations.preprocessing_seconds (import, repair, decimation or
 subdivision, mass properties, ray scene: what the harness measured once per
 configuration). The fitted log-log slope (least squares) is printed in the
@@ -29,16 +31,19 @@ def draw(conn, exp_id, args):
             preprocessing[r["object_name"]][r["facets"]] = r["preprocessing_seconds"]
     objects = sorted({o for o, _ in per_candidate})
     fig, (ax1, ax2) = pl.plt.subplots(1, 2, figsize=(10, 3.8))
-    lines = ["series\tobject\tgenerator\tfacets\tseconds"]
+    lines = ["series\tobject\tgenerator\tfacets\tseconds\tmin_seconds\tmax_seconds"]
     for i, ((obj, gen), by_facets) in enumerate(sorted(per_candidate.items(),
                                                        key=lambda kv: (kv[0][0], pl.generator_sort_key(kv[0][1])))):
         f = sorted(by_facets)
-        t = [float(np.mean(by_facets[x])) for x in f]
+        t = [float(np.median(by_facets[x])) for x in f]
+        low = [1e6 * (v - min(by_facets[x])) for x, v in zip(f, t)]
+        high = [1e6 * (max(by_facets[x]) - v) for x, v in zip(f, t)]
         s = pl.loglog_slope(f, t)
-        ax1.plot(f, [1e6 * v for v in t], marker="o", color=pl.generator_color(gen, i),
-                 linestyle=["-", "--", ":", "-."][objects.index(obj) % 4],
-                 label=f"{obj}, {pl.generator_label(gen)}" + ("" if s is None else f" (slope {s:.2f})"))
-        lines += [f"per_candidate\t{obj}\t{gen}\t{x}\t{v:.6g}" for x, v in zip(f, t)]
+        ax1.errorbar(f, [1e6 * v for v in t], yerr=[low, high], marker="o", capsize=3,
+                     color=pl.generator_color(gen, i), linestyle=["-", "--", ":", "-."][objects.index(obj) % 4],
+                     label=f"{obj}, {pl.generator_label(gen)}" + ("" if s is None else f" (slope {s:.2f})"))
+        lines += [f"per_candidate\t{obj}\t{gen}\t{x}\t{v:.6g}\t{min(by_facets[x]):.6g}\t{max(by_facets[x]):.6g}"
+                  for x, v in zip(f, t)]
     ax1.set_xscale("log")
     ax1.set_yscale("log")
     ax1.set_xlabel("facets")
@@ -51,7 +56,7 @@ def draw(conn, exp_id, args):
             t = [by_facets[x] for x in f]
             s = pl.loglog_slope(f, t)
             ax2.plot(f, t, marker="s", color=f"C{i}", label=obj + ("" if s is None else f" (slope {s:.2f})"))
-            lines += [f"preprocessing\t{obj}\t\t{x}\t{v:.6g}" for x, v in zip(f, t)]
+            lines += [f"preprocessing\t{obj}\t\t{x}\t{v:.6g}\t\t" for x, v in zip(f, t)]
         ax2.set_xscale("log")
         ax2.set_yscale("log")
         ax2.legend(fontsize=7)

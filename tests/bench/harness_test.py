@@ -316,6 +316,8 @@ class BadConfigs(unittest.TestCase):
         self.expect_error(self.base(seeds=[1, 1]), "seeds", "repeated")
         self.expect_error(self.base(obstacles=[{"kind": "wall"}]), "obstacles[0].kind", "palm-box")
         self.expect_error(self.base(refine=[{"method": "newton"}]), "refine[0].method")
+        self.expect_error(self.base(objects=[{"file": "x.off", "subdivide": 1, "subdivision": "sqrt3"}]),
+                          "objects[0].subdivision", "midpoint")
 
     def test_generator_options_are_the_planners_json_form(self):
         self.expect_error(self.base(generator_options={"inertia": {"tilt_stepz": 2}}),

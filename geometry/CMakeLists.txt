@@ -27,6 +27,7 @@ add_library(inertigrasp_geometry
   src/repair_alpha_wrap.cpp
   src/repair_solid_agreement.cpp
   # queries
+  src/embree_support.cpp
   src/ray_scene_embree.cpp
   src/aabb_reference_cgal.cpp
   # features

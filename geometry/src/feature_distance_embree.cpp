@@ -10,6 +10,7 @@
 #include <inertigrasp/geometry/features.hpp>
 
 #include "closest_points.hpp"
+#include "embree_support.hpp"
 
 #include <embree3/rtcore.h>
 
@@ -24,24 +25,8 @@ namespace {
 
 using detail::closest_on_segment;
 
-RTCDevice segment_device() {
-  // Process-wide, never released: a device owns a thread pool.
-  static RTCDevice device = [] {
-    RTCDevice d = rtcNewDevice(nullptr);
-    if (d == nullptr) throw std::runtime_error("Embree: rtcNewDevice failed (unsupported CPU?)");
-    return d;
-  }();
-  return device;
-}
-
-float down(double x) {
-  const float f = static_cast<float>(x);
-  return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
-}
-float up(double x) {
-  const float f = static_cast<float>(x);
-  return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
-}
+using detail::round_down;
+using detail::round_up;
 
 struct Query {
   const std::vector<SegmentIndex::Segment>* segments;
@@ -66,7 +51,7 @@ bool segment_query(RTCPointQueryFunctionArguments* args) {
   q.best_point = c;
   // Float culling must not drop a segment the double distance would prefer:
   // the radius is the double distance plus the float rounding of the query.
-  const float radius = up(std::sqrt(d2) * (1.0 + 1e-6) + q.pad);
+  const float radius = round_up(std::sqrt(d2) * (1.0 + 1e-6) + q.pad);
   if (radius < args->query->radius) {
     args->query->radius = radius;
     return true;
@@ -78,12 +63,12 @@ void segment_bounds(const RTCBoundsFunctionArguments* args) {
   const auto& segments = *static_cast<const std::vector<SegmentIndex::Segment>*>(args->geometryUserPtr);
   const auto& s = segments[args->primID];
   // Rounded outward so the float box contains the double segment.
-  args->bounds_o->lower_x = down(std::min(s[0].x(), s[1].x()));
-  args->bounds_o->lower_y = down(std::min(s[0].y(), s[1].y()));
-  args->bounds_o->lower_z = down(std::min(s[0].z(), s[1].z()));
-  args->bounds_o->upper_x = up(std::max(s[0].x(), s[1].x()));
-  args->bounds_o->upper_y = up(std::max(s[0].y(), s[1].y()));
-  args->bounds_o->upper_z = up(std::max(s[0].z(), s[1].z()));
+  args->bounds_o->lower_x = round_down(std::min(s[0].x(), s[1].x()));
+  args->bounds_o->lower_y = round_down(std::min(s[0].y(), s[1].y()));
+  args->bounds_o->lower_z = round_down(std::min(s[0].z(), s[1].z()));
+  args->bounds_o->upper_x = round_up(std::max(s[0].x(), s[1].x()));
+  args->bounds_o->upper_y = round_up(std::max(s[0].y(), s[1].y()));
+  args->bounds_o->upper_z = round_up(std::max(s[0].z(), s[1].z()));
 }
 
 }  // namespace
@@ -109,7 +94,7 @@ SegmentIndex::SegmentIndex(std::vector<Segment> segments) : impl_(std::make_uniq
   for (const Segment& s : impl_->segments)
     impl_->max_abs = std::max({impl_->max_abs, s[0].cwiseAbs().maxCoeff(), s[1].cwiseAbs().maxCoeff()});
   if (impl_->segments.empty()) return;
-  RTCDevice device = segment_device();
+  RTCDevice device = detail::shared_embree_device();
   impl_->scene = rtcNewScene(device);
   RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
   if (impl_->scene == nullptr || geom == nullptr)

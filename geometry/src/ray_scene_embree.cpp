@@ -14,6 +14,7 @@
 #include <inertigrasp/geometry/ray_scene.hpp>
 
 #include "closest_points.hpp"
+#include "embree_support.hpp"
 
 #include <embree3/rtcore.h>
 #include <tbb/blocked_range.h>
@@ -31,6 +32,8 @@ namespace inertigrasp::geometry {
 namespace {
 
 using detail::closest_on_triangle;
+using detail::round_down;
+using detail::round_up;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -44,16 +47,6 @@ void check_embree(RTCDevice device, const char* during) {
   if (rtcGetDeviceError(device) != RTC_ERROR_NONE) throw_embree(device, during);
 }
 
-// One device for the process: creating a device spins up Embree's thread
-// pool, far too costly per mesh. Never released (lives until exit).
-RTCDevice shared_device() {
-  static RTCDevice device = [] {
-    RTCDevice d = rtcNewDevice(nullptr);
-    if (d == nullptr) throw std::runtime_error("Embree: rtcNewDevice failed (unsupported CPU?)");
-    return d;
-  }();
-  return device;
-}
 
 // Double-precision ray/triangle intersection. Returns false for a ray parallel
 // to (or a triangle without) a plane. u, v, t are filled in either way they
@@ -86,15 +79,6 @@ void check_point(const Eigen::Vector3d& p, const char* what) {
     throw InputError(std::string(what) + ": query point must be finite with |coordinates| < 1e18 (Embree's float range)");
 }
 
-float round_down(double x) {
-  const float f = static_cast<float>(x);
-  return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
-}
-
-float round_up(double x) {
-  const float f = static_cast<float>(x);
-  return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
-}
 
 }  // namespace
 
@@ -516,7 +500,7 @@ RayScene::RayScene(TriangleMesh mesh, BuildQuality quality) : impl_(std::make_un
     s.bounds[k] = build_bound(a, b, c);
   }
 
-  s.device = shared_device();
+  s.device = detail::shared_embree_device();
   s.scene = rtcNewScene(s.device);
   if (s.scene == nullptr) throw_embree(s.device, "rtcNewScene");
   // ROBUST: watertight traversal, no float shortcuts that drop hits on edges.

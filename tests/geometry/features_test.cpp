@@ -7,6 +7,8 @@
 
 #include <shared_meshes.hpp>
 
+#include "analytic_meshes.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -24,14 +26,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-TriangleMesh box_mesh(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
-  TriangleMesh m;
-  for (int i = 0; i < 8; ++i)
-    m.vertices.emplace_back((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(), (i & 4) ? hi.z() : lo.z());
-  m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
-  return m;
-}
+using test::box_mesh;  // tests/support/analytic_meshes.hpp
 
 // Regular n-gon prism (a faceted cylinder) of radius r around z, z in [0, h]:
 // each side is a quad split in two, each cap a fan around its centre.

@@ -24,6 +24,7 @@ add_executable(inertigrasp
   view_command.cpp
   plan_html.cpp
   simulate_command.cpp
+  grasp_physics.cpp
 )
 target_link_libraries(inertigrasp PRIVATE inertigrasp::geometry inertigrasp::closure inertigrasp::quality inertigrasp::planner inertigrasp::simulation CLI11::CLI11 nlohmann_json::nlohmann_json
   assimp::assimp ZLIB::ZLIB)

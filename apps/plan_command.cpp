@@ -2,6 +2,7 @@
 // paper's Table I columns and writes the plan as JSON (schema: docs/cli.md).
 #include "cli_checks.hpp"
 #include "commands.hpp"
+#include "grasp_physics.hpp"
 #include "json_conversions.hpp"
 #include "plan_html.hpp"
 #include "plan_output.hpp"
@@ -42,6 +43,8 @@ struct PlanArgs {
   std::size_t glb_grasps = 3;
   std::string png_file;
   std::string html_file;
+  bool simulate = false;
+  PhysicsArgs physics;
   bool quiet = false;
 };
 
@@ -184,21 +187,32 @@ int run_plan(const PlanArgs& a) {
   const planner::PlanResult result = planner.plan(options);
   const double total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  // `--json -` writes the JSON to stdout, so the table stays out of it.
+  // `--json -` writes the JSON to stdout, so the tables stay out of it.
   const bool json_to_stdout = a.json_file == "-";
   if (!a.quiet && !json_to_stdout) print_table(*object, result, total_seconds);
+  nlohmann::json plan_json = plan_to_json(planner, result, total_seconds);
+  plan_json["physics_object"] = physics_object_json(a.physics);
+  if (a.simulate) {
+    // Every grasp written, in the gripper alone (the plan's obstacles and
+    // table are not simulated: simulation.md).
+    std::vector<planner::Grasp> grasps;
+    for (const planner::PlannedGrasp& g : result.grasps) grasps.push_back(g.grasp);
+    PhysicsArgs physics = a.physics;
+    physics.threads = a.planning.threads;
+    add_physics(plan_json, *object, planner.gripper(), grasps, physics, a.quiet || json_to_stdout, a.file, start);
+  }
   if (json_to_stdout) {
-    std::cout << plan_to_json(planner, result, total_seconds).dump(2) << '\n';
+    std::cout << plan_json.dump(2) << '\n';
   } else if (!a.json_file.empty()) {
     std::ofstream out(a.json_file);
     if (!out) throw InputError(a.json_file + ": cannot write the JSON output");
-    out << plan_to_json(planner, result, total_seconds).dump(2) << '\n';
+    out << plan_json.dump(2) << '\n';
   }
   if (!a.html_file.empty()) {
     std::vector<ViewerObstacle> obstacles;
     for (const planner::Obstacle& o : planner.collision_world().environment().obstacles)
       obstacles.push_back({o.name, o.X_OB, o.mesh});
-    write_viewer_html(plan_to_json(planner, result, total_seconds), object->mesh(), obstacles, a.html_file);
+    write_viewer_html(plan_json, object->mesh(), obstacles, a.html_file);
   }
   if (!a.glb_file.empty() || !a.png_file.empty()) {
     const std::vector<ScenePart> scene = plan_scene(planner, result, a.glb_file.empty() ? 1 : a.glb_grasps);
@@ -239,7 +253,17 @@ CommandRun add_plan_command(CLI::App& app) {
   cmd->add_option("--png", a->png_file, "Write a ray-traced 640x480 picture of the best grasp");
   cmd->add_option("--html", a->html_file,
                   "Write a self-contained browser page: object, obstacles, gripper, contacts, cones, grasp list");
-  cmd->add_flag("--quiet", a->quiet, "Do not print the table");
+  cmd->add_flag("--simulate", a->simulate,
+                "Execute every grasp in MuJoCo (close, lift, shake): `physics` per grasp, as `simulate` adds");
+  auto* density = cmd->add_option("--density", a->physics.density,
+                                  "Object density for --simulate, kg/m^3 (default 1000; recorded in the plan)")
+                      ->check(finite_real(RealBound::Positive));
+  cmd->add_option("--mass", a->physics.mass, "Object mass for --simulate, kg, instead of a density")
+      ->check(finite_real(RealBound::Positive))
+      ->excludes(density);
+  cmd->add_option("--decomposition-cache", a->physics.cache,
+                  "Folder keeping the object's convex decomposition between runs (--simulate)");
+  cmd->add_flag("--quiet", a->quiet, "Do not print the tables");
   return [a] { return run_plan(*a); };
 }
 

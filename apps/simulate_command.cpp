@@ -10,6 +10,7 @@
 // Obstacles and the table of the plan's environment are not simulated.
 #include "cli_checks.hpp"
 #include "commands.hpp"
+#include "grasp_physics.hpp"
 
 #include <inertigrasp/geometry/error.hpp>
 #include <inertigrasp/geometry/grasp_object.hpp>
@@ -36,13 +37,9 @@ namespace {
 struct SimulateArgs {
   std::string plan_file;
   std::optional<std::size_t> grasps;
-  std::optional<double> density;
-  std::optional<double> mass;
+  PhysicsArgs physics;
   std::string gripper;
-  std::string cache;
   std::string json_file;
-  int threads = 0;
-  int trajectory_every = 0;
   bool quiet = false;
 };
 
@@ -140,150 +137,6 @@ planner::Grasp read_grasp(const PlanReader& r, const Json& g, std::size_t index,
   return grasp;
 }
 
-Json optional_number(const std::optional<double>& x) { return x ? Json(*x) : Json(); }
-
-Json to_json(const simulation::Trial& t) {
-  Json trajectory = Json::array();
-  for (const simulation::HandFramePose& p : t.trajectory)
-    trajectory.push_back({p.time, p.p_HO.x(), p.p_HO.y(), p.p_HO.z(), p.q_HO.w(), p.q_HO.x(), p.q_HO.y(), p.q_HO.z()});
-  Json physics = {{"success", t.success},
-          {"status", simulation::to_string(t.status)},
-          {"reason", t.reason},
-          {"slip_translation", t.slip_translation},
-          {"slip_rotation", t.slip_rotation},
-          {"time_of_loss", optional_number(t.time_of_loss)},
-          {"phase_of_loss", t.phase_of_loss ? Json(simulation::to_string(*t.phase_of_loss)) : Json()},
-          {"contacts_at_end", t.contacts_at_end},
-          {"finger_contacts_at_end", t.finger_contacts_at_end},
-          {"grip_force", t.grip_force},
-          {"finger_normal_forces", t.finger_normal_forces},
-          {"fingers_stalled", t.fingers_stalled},
-          {"close_seconds", t.close_seconds},
-          {"shake_acceleration", t.shake_acceleration},
-          {"hand_tracking_error", t.hand_tracking_error},
-          {"mass", t.mass},
-          {"sim_seconds", t.sim_seconds},
-          {"seconds", t.seconds},
-          {"steps", t.steps},
-          {"pairs_per_step", t.pairs_per_step}};
-  if (!t.trajectory.empty()) physics["trajectory"] = trajectory;
-  return physics;
-}
-
-Json vector_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-
-/// Every setting the trials ran with (simulation_options.hpp), and the object's.
-Json settings_json(const simulation::Simulator& sim, const SimulateArgs& a, double seconds) {
-  const simulation::SimulationOptions& o = sim.options();
-  const simulation::SolverSettings& s = o.solver;
-  const simulation::HandSettings& h = o.hand;
-  const simulation::ProtocolOptions& p = o.protocol;
-  const simulation::PreparedObject& object = sim.object();
-  const auto& d = object.decomposition();
-  Json hausdorff;
-  if (const auto& hd = object.hausdorff())
-    hausdorff = {{"lower", hd->lower},   {"upper", hd->upper},
-                 {"uncovered", hd->uncovered.upper}, {"excess", hd->excess.upper},
-                 {"seconds", hd->seconds}};
-  return {
-      {"engine", "MuJoCo " + simulation::mujoco_version()},
-      {"frames", "W = the grasp frame G at time 0; gravity and shakes in G; SI units"},
-      {"object",
-       {{"mass", object.mass().mass},
-        {"density", object.mass().density},
-        {"density_given", optional_number(a.density)},
-        {"mass_given", optional_number(a.mass)},
-        {"center_of_mass", vector_json(object.mass().center_of_mass)},
-        {"size", object.size()},
-        {"decomposition",
-         {{"method", "hacd"},
-          {"pieces", d.pieces.size()},
-          {"input_triangles", d.input_triangles},
-          {"decomposed_triangles", d.decomposed_triangles},
-          {"splits", d.splits},
-          {"from_cache", object.from_cache()},
-          {"dropped_pieces", d.dropped_pieces},
-          {"seconds", d.seconds},
-          {"hausdorff", hausdorff}}}}},
-      {"solver",
-       {{"timestep", s.timestep},
-        {"integrator", "euler"},
-        {"cone", "elliptic"},
-        {"solver", "newton"},
-        {"iterations", s.iterations},
-        {"tolerance", s.tolerance},
-        {"noslip_iterations", s.noslip_iterations},
-        {"noslip_tolerance", s.noslip_tolerance},
-        {"impratio", s.impratio},
-        {"contact_solref", s.contact_solref},
-        {"contact_solimp", s.contact_solimp},
-        {"coupling_solref", s.coupling_solref},
-        {"contact_margin", s.contact_margin},
-        {"prune_far_pieces", s.prune_far_pieces}}},
-      {"hand",
-       {{"drive", simulation::to_string(h.drive)},
-        {"palm_mass", h.palm_mass},
-        {"finger_mass", h.finger_mass},
-        {"finger_armature", h.finger_armature},
-        {"closing_speed", h.closing_speed},
-        {"opening_clearance", h.opening_clearance},
-        {"travel_past_contact", h.travel_past_contact},
-        {"drive_frequency", h.drive_frequency},
-        {"drive_damping_ratio", h.drive_damping_ratio}}},
-      {"protocol",
-       {{"grip_force", p.grip_force},
-        {"close_time", p.close_time},
-        {"stall_speed", p.stall_speed},
-        {"stall_time", p.stall_time},
-        {"settle_time", p.settle_time},
-        {"gravity_G", vector_json(p.gravity_G)},
-        {"gravity_ramp_time", p.gravity_ramp_time},
-        {"gravity_hold_time", p.gravity_hold_time},
-        {"lift_height", p.lift_height},
-        {"lift_time", p.lift_time},
-        {"shake_amplitude", p.shake_amplitude},
-        {"shake_frequency", p.shake_frequency},
-        {"shake_cycles", p.shake_cycles},
-        {"twist_amplitude", p.twist_amplitude},
-        {"hold_time", p.hold_time},
-        {"max_translation", p.max_translation},
-        {"max_rotation", p.max_rotation},
-        {"peak_linear_acceleration", simulation::peak_linear_acceleration(p)},
-        {"peak_angular_acceleration", simulation::peak_angular_acceleration(p)}}},
-      {"trajectory",
-       {{"every_steps", o.trajectory_every},
-        {"format", "per grasp physics.trajectory: [t, x, y, z, qw, qx, qy, qz], the object frame in the hand frame H"}}},
-      {"compile_seconds", sim.compile_seconds()},
-      {"total_seconds", seconds}};
-}
-
-void print_table(const std::vector<simulation::Trial>& trials, const simulation::Simulator& sim) {
-  const auto& d = sim.object().decomposition();
-  std::cout << std::setprecision(4) << "object mass " << sim.object().mass().mass << " kg, " << d.pieces.size()
-            << (d.pieces.size() == 1 ? " convex piece" : " convex pieces");
-  if (const auto& h = sim.object().hausdorff()) std::cout << " (Hausdorff <= " << h->upper * 1e3 << " mm)";
-  std::cout << "\n" << std::left << std::setw(7) << "grasp" << std::setw(10) << "held" << std::right << std::setw(12)
-            << "slip mm" << std::setw(12) << "slip deg" << std::setw(10) << "lost at" << std::setw(10) << "phase"
-            << std::setw(10) << "contacts" << "\n";
-  std::size_t held = 0;
-  for (std::size_t i = 0; i < trials.size(); ++i) {
-    const simulation::Trial& t = trials[i];
-    held += t.success ? 1 : 0;
-    std::ostringstream lost;
-    if (t.time_of_loss) lost << std::fixed << std::setprecision(3) << *t.time_of_loss;
-    const std::string verdict = t.status != simulation::TrialStatus::Completed ? simulation::to_string(t.status)
-                                : t.success                                   ? "yes"
-                                                                              : "no";
-    std::cout << std::left << std::setw(7) << i << std::setw(10) << verdict << std::right << std::fixed
-              << std::setprecision(2) << std::setw(12) << t.slip_translation * 1e3 << std::setw(12)
-              << t.slip_rotation * 180.0 / 3.14159265358979 << std::setw(10) << (lost.str().empty() ? "-" : lost.str())
-              << std::setw(10) << (t.phase_of_loss ? simulation::to_string(*t.phase_of_loss) : "-") << std::setw(10)
-              << t.contacts_at_end << "\n";
-    std::cout.unsetf(std::ios::fixed);
-  }
-  std::cout << held << " of " << trials.size() << " grasps held\n";
-}
-
 int run_simulate(const SimulateArgs& a) {
   const auto start = std::chrono::steady_clock::now();
   PlanReader reader(a.plan_file);
@@ -314,25 +167,23 @@ int run_simulate(const SimulateArgs& a) {
                      std::to_string(object->mesh().num_triangles()) + " facets, the plan was made on " +
                      std::to_string(object_json["facets"].get<std::size_t>()) + " (the file changed since planning)");
 
-  simulation::ObjectPhysicsOptions physics;
-  physics.density = a.density;
-  physics.mass = a.mass;
-  physics.cache_directory = a.cache;
-  simulation::SimulationOptions options;
-  options.trajectory_every = a.trajectory_every;
-  const simulation::Simulator simulator(simulation::PreparedObject::prepare(*object, physics), gripper, options);
-  for (std::size_t i = 0; i < grasps.size(); ++i) try {
-      simulator.check(grasps[i]);
-    } catch (const InputError& e) {
-      throw InputError(reader.file() + ": grasps[" + std::to_string(i) + "]: " + e.what());
-    }
-  const std::vector<simulation::Trial> trials = simulator.run(grasps, a.threads);
-  for (std::size_t i = 0; i < trials.size(); ++i) grasps_json[i]["physics"] = to_json(trials[i]);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  plan["simulation"] = settings_json(simulator, a, seconds);
-
+  // The density or mass of the plan file (plan --density/--mass), unless
+  // given here.
+  PhysicsArgs physics = a.physics;
+  if (!physics.density && !physics.mass && plan.contains("physics_object")) {
+    const Json& recorded = plan["physics_object"];
+    const std::string where = "physics_object";
+    if (recorded.contains("mass") && !recorded["mass"].is_null())
+      physics.mass = reader.number(recorded["mass"], where + ".mass");
+    else if (recorded.contains("density") && !recorded["density"].is_null())
+      physics.density = reader.number(recorded["density"], where + ".density");
+    if (!(physics.mass.value_or(1.0) > 0.0) || !(physics.density.value_or(1.0) > 0.0))
+      throw InputError(reader.file() + ": physics_object has a density or mass <= 0");
+  }
   const bool json_to_stdout = a.json_file == "-";
-  if (!a.quiet && !json_to_stdout) print_table(trials, simulator);
+  add_physics(plan, *object, gripper, grasps, physics, a.quiet || json_to_stdout, reader.file(), start);
+  plan["physics_object"] = physics_object_json(physics);
+
   if (json_to_stdout) {
     std::cout << plan.dump(2) << '\n';
   } else if (!a.json_file.empty()) {
@@ -351,16 +202,16 @@ CommandRun add_simulate_command(CLI::App& app) {
   cmd->add_option("PLAN", a->plan_file, "Plan JSON written by `inertigrasp plan --json`")->required();
   cmd->add_option("--grasps", a->grasps, "Simulate the first K grasps (default: all)")
       ->check(integer_between(0, 1'000'000));
-  auto* density = cmd->add_option("--density", a->density, "Object density, kg/m^3 (default 1000)")
+  auto* density = cmd->add_option("--density", a->physics.density, "Object density, kg/m^3 (default 1000)")
                       ->check(finite_real(RealBound::Positive));
-  cmd->add_option("--mass", a->mass, "Object mass, kg, instead of a density")
+  cmd->add_option("--mass", a->physics.mass, "Object mass, kg, instead of a density")
       ->check(finite_real(RealBound::Positive))
       ->excludes(density);
   cmd->add_option("--gripper", a->gripper, "Gripper name or JSON file (default: the plan's, by name)");
-  cmd->add_option("--decomposition-cache", a->cache,
+  cmd->add_option("--decomposition-cache", a->physics.cache,
                   "Folder keeping each object's convex decomposition between runs");
-  cmd->add_option("--threads", a->threads, "Threads (0: all)")->check(integer_between(0, 1024));
-  cmd->add_option("--trajectory", a->trajectory_every,
+  cmd->add_option("--threads", a->physics.threads, "Threads (0: all)")->check(integer_between(0, 1024));
+  cmd->add_option("--trajectory", a->physics.trajectory_every,
                   "Record the object's pose in the hand every N steps (physics.trajectory; 0: none)")
       ->check(integer_between(0, 1'000'000));
   cmd->add_option("--json", a->json_file, "Write the plan with `physics` per grasp as JSON (- for stdout)");

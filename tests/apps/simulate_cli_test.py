@@ -5,7 +5,9 @@ shake_acceleration, mass, sim_seconds, seconds) in SI units, the object's
 mass from --density or --mass, --trajectory, the top-level `simulation` record, the same
 physics on a second run (wall-clock seconds aside), a relative object file
 found beside the plan, the decomposition cache, and one-line errors with exit code 2 for a missing
-object file, malformed grasps, a file that is not a plan and bad options.
+object file, malformed grasps, a file that is not a plan and bad options;
+and `plan --simulate --density D`, whose physics `simulate` reproduces from
+the density the plan file records.
 Run by CTest: simulate_cli_test.py TOOL."""
 import copy
 import json
@@ -130,6 +132,38 @@ with tempfile.TemporaryDirectory() as tmp:
         a.pop("seconds"), b.pop("seconds")
         check(a == b, "physics differ with the decomposition from the cache")
         check(len(os.listdir(cache)) == 1, f"cache holds {os.listdir(cache)}")
+
+    # plan --simulate: the same physics as simulate on the same plan; the
+    # density is recorded in the plan file and simulate takes it from there.
+    box_volume = 0.05 * 0.07 * 0.06
+    r = run("plan", "box.off", "--gripper", "parallel-jaw", "--grasps", "3", "--threads", "1", "--simulate",
+            "--density", "400", "--json", "simulated_plan.json", cwd=tmp)
+    check(r.returncode == 0, f"plan --simulate exited {r.returncode}: {r.stderr}")
+    check("grasps held" in r.stdout, f"plan --simulate printed no physics table: {r.stdout}")
+    if r.returncode == 0:
+        with open(os.path.join(tmp, "simulated_plan.json")) as f:
+            simulated = json.load(f)
+        check(simulated["physics_object"] == {"density": 400.0, "mass": None},
+              f"physics_object {simulated.get('physics_object')}")
+        check(all(all(k in g.get("physics", {}) for k in STABLE_KEYS) for g in simulated["grasps"]),
+              "plan --simulate: a grasp without the stable physics keys")
+        check(all(abs(g["physics"]["mass"] - 400 * box_volume) < 1e-9 for g in simulated["grasps"]),
+              f"plan --simulate masses {[g['physics']['mass'] for g in simulated['grasps']]}")
+        again = run("simulate", os.path.join(tmp, "simulated_plan.json"), "--json", "-", "--threads", "1")
+        check(again.returncode == 0, f"simulate of a simulated plan exited {again.returncode}: {again.stderr}")
+        if again.returncode == 0:
+            redone = json.loads(again.stdout)
+            for i, (g, h) in enumerate(zip(simulated["grasps"], redone["grasps"])):
+                a, b = dict(g["physics"]), dict(h["physics"])
+                a.pop("seconds"), b.pop("seconds")
+                check(a == b, f"grasp {i}: plan --simulate and simulate (recorded density) differ")
+        default = run("plan", "box.off", "--gripper", "parallel-jaw", "--grasps", "1", "--json", "-", cwd=tmp)
+        check(json.loads(default.stdout)["physics_object"] == {"density": 1000.0, "mass": None},
+              "plan without --density does not record the default density")
+        check("physics" not in json.loads(default.stdout)["grasps"][0], "plan without --simulate simulated")
+    expect_input_error("plan density and mass", run("plan", os.path.join(tmp, "box.off"), "--simulate",
+                                                     "--density", "1", "--mass", "1"))
+    expect_input_error("plan negative mass", run("plan", os.path.join(tmp, "box.off"), "--simulate", "--mass", "-1"))
 
     # Bad plans: one line, exit 2.
     def broken(name, edit):

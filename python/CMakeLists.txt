@@ -16,12 +16,14 @@ pybind11_add_module(inertigrasp_python MODULE
   src/closure.cpp
   src/quality.cpp
   src/planner.cpp
+  src/simulation.cpp
 )
 set_target_properties(inertigrasp_python PROPERTIES
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/inertigrasp)
 target_link_libraries(inertigrasp_python PRIVATE
-  inertigrasp::geometry inertigrasp::wrench inertigrasp::closure inertigrasp::quality inertigrasp::planner)
+  inertigrasp::geometry inertigrasp::wrench inertigrasp::closure inertigrasp::quality inertigrasp::planner
+  inertigrasp::simulation)
 inertigrasp_warnings(inertigrasp_python)
 
 # The pure-Python half, copied next to the extension (re-copied when edited).

@@ -14,7 +14,10 @@ Bindings of the C++ library (pybind11; module ``inertigrasp._core``):
 - planner: ``plan(object, gripper, environment, max_grasps=10, ...)`` or
   ``Planner(...).plan(...)`` with every ``PlanOptions`` field as a keyword,
   ``gripper(name_or_file)``, ``Environment``, ``Obstacle``; results as numpy
-  arrays (``PlanResult.poses`` N x 4 x 4, ``contacts`` N x k x 3, ...).
+  arrays (``PlanResult.poses`` N x 4 x 4, ``contacts`` N x k x 3, ...);
+- simulation: ``simulate(object, result, gripper, density=..., mass=...)``
+  executes the plan's grasps in MuJoCo (close, lift, shake) and returns one
+  dict per grasp (``success``, ``slip_translation``, ...).
 
 Conventions: object frame of the mesh file after scaling, metres; contact
 normals point into the object; wrenches (f, tau / rho) about the centre of

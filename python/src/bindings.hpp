@@ -45,6 +45,7 @@ void bind_wrench(py::module_& m);
 void bind_closure(py::module_& m);
 void bind_quality(py::module_& m);
 void bind_planner(py::module_& m);
+void bind_simulation(py::module_& m);
 
 /// Sets attributes of `target` from `values`; a dict value for an attribute
 /// that is itself an options object (has `_fields`) is applied to it

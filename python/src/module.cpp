@@ -55,4 +55,5 @@ PYBIND11_MODULE(_core, m) {
   ip::bind_closure(m);
   ip::bind_quality(m);
   ip::bind_planner(m);
+  ip::bind_simulation(m);
 }

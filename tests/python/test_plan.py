@@ -297,3 +297,28 @@ def test_refinement_options_reach_the_planner_like_the_cli(cli, box_off, tmp_pat
         np.testing.assert_array_equal(result.poses[i], np.array(g["X_OG"]))
         if g["refinement"] is not None:
             assert result.grasps[i].refinement.evaluations == g["refinement"]["evaluations"]
+
+
+def test_simulate_matches_the_cli_physics(cli, box_off, tmp_path):
+    """ig.simulate gives the physics `plan --simulate` writes for the same
+    plan (wall-clock seconds aside), at the given density."""
+    out = tmp_path / "plan.json"
+    subprocess.run([cli, "plan", str(box_off), "--grasps", "2", "--threads", "1", "--simulate", "--density", "700",
+                    "--json", str(out), "--quiet"], check=True, timeout=300)
+    expected = json.loads(out.read_text())
+    obj = box_object(box_off)
+    result = ig.plan(obj, max_grasps=2, threads=1)
+    trials = ig.simulate(obj, result, "two-finger-three-contact", density=700, threads=1)
+    assert len(trials) == len(expected["grasps"]) == 2
+    volume = BOX_SIZE[0] * BOX_SIZE[1] * BOX_SIZE[2]
+    for trial, grasp in zip(trials, expected["grasps"]):
+        physics = grasp["physics"]
+        for key in ("success", "slip_translation", "slip_rotation", "grip_force", "shake_acceleration", "mass",
+                    "sim_seconds", "status", "reason", "contacts_at_end"):
+            assert trial[key] == physics[key], key
+        assert trial["mass"] == pytest.approx(700 * volume, rel=1e-12)
+    assert len(ig.simulate(obj, result, grasps=1, mass=0.3)) == 1
+    with pytest.raises(ig.InputError):
+        ig.simulate(obj, result, density=-1)
+    with pytest.raises(ig.InputError):
+        ig.simulate(obj, result, density=700, mass=0.3)

@@ -489,32 +489,54 @@ def metrics(conn, res):
 
 
 def scaling(conn, res):
+    """Per series (object x generator): the median time per candidate over
+    the repeats at each resolution, its log-log slope and its ratio from the
+    coarsest to the finest level; quoted as the median over the series with
+    the range. Objects differ in their facet counts, so series are never
+    pooled by facet count."""
     exp_id = pl.experiment_id(conn, "scaling")
     runs = pl.timed_runs(conn, exp_id, "scaling runs")
+    per_series = defaultdict(lambda: defaultdict(list))  # (object, generator) -> facets -> [s]
+    pre = defaultdict(dict)  # object -> facets -> s
+    for r in runs:
+        per_series[(r["object_name"], r["generator"])][r["facets"]].append(pl.seconds_per_candidate(r))
+        if r["preprocessing_seconds"] is not None:
+            pre[r["object_name"]][r["facets"]] = r["preprocessing_seconds"]
     facets = sorted({r["facets"] for r in runs})
     res.put("ScalingMinFacets", facets[0])
     res.put("ScalingMaxFacets", facets[-1])
-    by_f = defaultdict(list)
-    pre = {}
-    for r in runs:
-        by_f[r["facets"]].append(pl.seconds_per_candidate(r))
-        if r["preprocessing_seconds"] is not None:
-            pre[r["facets"]] = r["preprocessing_seconds"]
-    t = [float(np.median(by_f[f])) for f in facets]  # over generators and repeats
-    res.put("ScalingMinMicrosPerCandidate", 1e6 * t[0])
-    res.put("ScalingMaxMicrosPerCandidate", 1e6 * t[-1])
-    slope_c = pl.loglog_slope(facets, t)
+    res.put("ScalingObjects", len({o for o, _ in per_series}))
+    res.put("ScalingRepeats", min(len(v) for by_f in per_series.values() for v in by_f.values()))
+    slopes, ratios, facet_ratios, first, last = [], [], [], [], []
+    for by_f in per_series.values():
+        f = sorted(by_f)
+        t = [float(np.median(by_f[x])) for x in f]
+        s = pl.loglog_slope(f, t)
+        if s is not None:
+            slopes.append(s)
+        if len(f) > 1 and t[0] > 0:
+            ratios.append(t[-1] / t[0])
+            facet_ratios.append(f[-1] / f[0])
+        first.append(t[0])
+        last.append(t[-1])
+    res.put("ScalingSeries", len(per_series))
+    res.put("ScalingMinMicrosPerCandidate", 1e6 * float(np.median(first)))
+    res.put("ScalingMaxMicrosPerCandidate", 1e6 * float(np.median(last)))
+    slope_c = float(np.median(slopes)) if slopes else None
     res.put("ScalingCandidateSlope", slope_c, 2)
+    res.put("ScalingCandidateSlopeMin", min(slopes) if slopes else None, 2)
+    res.put("ScalingCandidateSlopeMax", max(slopes) if slopes else None, 2)
     if slope_c is not None:
         res.put("ScalingCandidateVerdict", "nearly independent of the facet count" if slope_c < 0.15 else
                 "sublinear in the facet count, but not constant" if slope_c < 0.85 else "about linear in the facet count"
                 if slope_c < 1.15 else "superlinear in the facet count")
-    res.put("ScalingCandidateRatio", t[-1] / t[0] if t[0] > 0 else None, 2)
-    res.put("ScalingFacetRatio", facets[-1] / facets[0], 2)
+    res.put("ScalingCandidateRatio", float(np.median(ratios)) if ratios else None, 2)
+    res.put("ScalingFacetRatio", float(np.median(facet_ratios)) if facet_ratios else None, 2)
     if pre:
-        f = sorted(pre)
-        res.put("ScalingPreprocSlope", pl.loglog_slope(f, [pre[x] for x in f]), 2)
-        res.put("ScalingMaxPreprocSeconds", pre[f[-1]])
+        pre_slopes = [pl.loglog_slope(sorted(by_f), [by_f[x] for x in sorted(by_f)]) for by_f in pre.values()]
+        pre_slopes = [s for s in pre_slopes if s is not None]
+        res.put("ScalingPreprocSlope", float(np.median(pre_slopes)) if pre_slopes else None, 2)
+        res.put("ScalingMaxPreprocSeconds", max(v for by_f in pre.values() for v in by_f.values()))
 
 
 def obstacles(conn, res):

@@ -239,6 +239,23 @@ struct RayScene::Impl {
   std::optional<ClosestPoint> closest(const Eigen::Vector3d& p, double max_distance,
                                       std::optional<std::uint32_t> hint) const;
   bool any_within(const Eigen::Vector3d& p, double max_distance) const;
+
+  // The float query point is off by up to an ulp of |p|: the scene's float
+  // rounding plus that.
+  double query_pad(const Eigen::Vector3d& p) const {
+    return float_pad + 4.0 * std::numeric_limits<float>::epsilon() * p.cwiseAbs().maxCoeff();
+  }
+  // Embree's query sphere about p: max_distance, padded and rounded up.
+  static RTCPointQuery float_query(const Eigen::Vector3d& p, double max_distance, double pad) {
+    RTCPointQuery query;
+    query.x = static_cast<float>(p.x());
+    query.y = static_cast<float>(p.y());
+    query.z = static_cast<float>(p.z());
+    query.time = 0.0f;
+    query.radius = std::isinf(max_distance) ? std::numeric_limits<float>::infinity()
+                                            : round_up(max_distance * (1.0 + 1e-6) + pad);
+    return query;
+  }
 };
 
 namespace {
@@ -419,16 +436,9 @@ std::optional<ClosestPoint> RayScene::Impl::closest(const Eigen::Vector3d& p, do
     }
   }
   ClosestQuery q{&mesh, bounds.data(), triangle_of.data(), p, float_pad, max_distance};
-  RTCPointQuery query;
-  query.x = static_cast<float>(p.x());
-  query.y = static_cast<float>(p.y());
-  query.z = static_cast<float>(p.z());
-  query.time = 0.0f;
-  // The float query point is off by up to an ulp of |p|: pad for it as well.
-  const double pad = float_pad + 4.0 * std::numeric_limits<float>::epsilon() * p.cwiseAbs().maxCoeff();
+  const double pad = query_pad(p);
   q.pad = pad;
-  query.radius = std::isinf(max_distance) ? std::numeric_limits<float>::infinity()
-                                          : round_up(max_distance * (1.0 + 1e-6) + pad);
+  RTCPointQuery query = float_query(p, max_distance, pad);
   const Eigen::Vector3d c = closest_on_triangle(p, mesh.corner(seed, 0), mesh.corner(seed, 1), mesh.corner(seed, 2));
   q.best_d2 = (c - p).squaredNorm();
   q.best_d = std::sqrt(q.best_d2);
@@ -446,14 +456,7 @@ std::optional<ClosestPoint> RayScene::Impl::closest(const Eigen::Vector3d& p, do
 
 bool RayScene::Impl::any_within(const Eigen::Vector3d& p, double max_distance) const {
   WithinQuery q{&mesh, bounds.data(), triangle_of.data(), p, max_distance};
-  RTCPointQuery query;
-  query.x = static_cast<float>(p.x());
-  query.y = static_cast<float>(p.y());
-  query.z = static_cast<float>(p.z());
-  query.time = 0.0f;
-  const double pad = float_pad + 4.0 * std::numeric_limits<float>::epsilon() * p.cwiseAbs().maxCoeff();
-  query.radius = std::isinf(max_distance) ? std::numeric_limits<float>::infinity()
-                                          : round_up(max_distance * (1.0 + 1e-6) + pad);
+  RTCPointQuery query = float_query(p, max_distance, query_pad(p));
   RTCPointQueryContext context;
   rtcInitPointQueryContext(&context);
   rtcPointQuery(scene, &query, &context, within_callback, &q);

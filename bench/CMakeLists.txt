@@ -80,7 +80,7 @@ target_compile_definitions(inertigrasp_bench_harness PRIVATE
   INERTIGRASP_BENCH_CONFIGURE_COMMIT="${INERTIGRASP_CONFIGURE_COMMIT}")
 target_link_libraries(inertigrasp_bench_harness
   PUBLIC inertigrasp::planner nlohmann_json::nlohmann_json
-  PRIVATE SQLite::SQLite3 TBB::tbb)
+  PRIVATE inertigrasp::simulation SQLite::SQLite3 TBB::tbb)
 inertigrasp_warnings(inertigrasp_bench_harness)
 add_executable(inertigrasp-bench harness/main.cpp)
 target_link_libraries(inertigrasp-bench PRIVATE inertigrasp_bench_harness CLI11::CLI11)

@@ -35,7 +35,7 @@ struct Where {
 const std::set<std::string> kAxisKeys = {"objects",  "grippers",   "generators", "closures",          "metrics",
                                          "budgets",  "stop_after", "obstacles",  "refine",            "seeds",
                                          "generator_options", "compare_closures", "compare_metrics", "compare_limits",
-                                         "description"};
+                                         "simulate", "description"};
 
 void refuse_unknown_keys(const json& object, const std::set<std::string>& known, const Where& where) {
   for (const auto& [key, value] : object.items()) {
@@ -256,8 +256,12 @@ json Configuration::parameters() const {
   j["generator_options"] = generator_options;
   j["compare_closures"] = compare_closures;
   j["compare_metrics"] = compare_metrics;
-  // Only when set, so that keys of configurations without limits stay as before.
+  // Only when set, so that keys of configurations without them stay as before.
   if (!compare_limits.empty()) j["compare_limits"] = compare_limits;
+  if (simulate)
+    j["simulate"] = {{"grasps", simulate->grasps},
+                     {"density", simulate->density ? json(*simulate->density) : json(nullptr)},
+                     {"mass", simulate->mass ? json(*simulate->mass) : json(nullptr)}};
   return j;
 }
 
@@ -388,6 +392,21 @@ Experiment parse_experiment(const std::string& text, const std::string& source,
     }
   }
 
+  std::optional<SimulateSpec> simulate;
+  if (effective.contains("simulate") && !effective["simulate"].is_null()) {
+    const json& value = effective["simulate"];
+    const Where where = root / "simulate";
+    if (!value.is_object()) where.fail("expected null or an object {\"grasps\": K, \"density\": D}, got " + value.dump());
+    refuse_unknown_keys(value, {"grasps", "density", "mass"}, where);
+    SimulateSpec spec;
+    if (value.contains("grasps")) spec.grasps = as_count(value["grasps"], where / "grasps");
+    if (spec.grasps == 0) (where / "grasps").fail("expected >= 1");
+    if (value.contains("density")) spec.density = as_positive(value["density"], where / "density");
+    if (value.contains("mass")) spec.mass = as_positive(value["mass"], where / "mass");
+    if (spec.density && spec.mass) where.fail("give density or mass, not both");
+    simulate = spec;
+  }
+
   std::set<std::string> keys;
   for (const ObjectSpec& object : objects)
     for (const std::string& gripper : grippers)
@@ -409,6 +428,7 @@ Experiment parse_experiment(const std::string& text, const std::string& source,
                     c.obstacle = obstacle;
                     c.refine = refine;
                     c.generator_options = generator_options;
+                    c.simulate = simulate;
                     c.compare_closures = compare_closures;
                     c.compare_metrics = compare_metrics;
                     c.compare_limits = compare_limits;

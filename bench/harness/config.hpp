@@ -29,6 +29,8 @@
 //     "compare_closures": ["li-geometric", "lp-margin"] | ["all"],
 //     "compare_metrics":  ["epsilon-l1/fast", ...] | ["all"],
 //     "compare_limits":   {"hull-exact": 4},     per id: evaluate on the first N only
+//     "simulate": {"grasps": 5, "density": 1000},  the best K grasps of each run in MuJoCo
+//                                                (or "mass": M, kg): the physics table
 //     "sizes": { "tiny": { <any key above but experiment/sizes> }, "paper": {...}, "full": {...} } }
 //
 // Every axis accepts one value or a list. Paths: ${SHARED_MESHES} and
@@ -88,6 +90,15 @@ struct ObstacleSpec {
   double height = 0.0;
 };
 
+/// `"simulate": {"grasps": K, "density": D | "mass": M}`: the best K
+/// grasps of every run executed in MuJoCo (simulation/), into the physics
+/// table. One set for the experiment, not an axis.
+struct SimulateSpec {
+  std::uint64_t grasps = 5;
+  std::optional<double> density;  ///< kg/m^3; neither: simulation::default_density
+  std::optional<double> mass;     ///< kg
+};
+
 struct RefineSpec {
   std::string method = "cobyla";
   int evaluations = 60;
@@ -105,6 +116,7 @@ struct Configuration {
   nlohmann::json generator_options = nlohmann::json::object();
   std::vector<std::string> compare_closures, compare_metrics;
   std::map<std::string, std::uint64_t> compare_limits;  ///< id -> at most this many candidates per run
+  std::optional<SimulateSpec> simulate;
   /// Canonical JSON of every field above (sorted keys): the configuration's
   /// identity in the database.
   [[nodiscard]] nlohmann::json parameters() const;

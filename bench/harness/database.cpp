@@ -273,6 +273,15 @@ std::int64_t Database::write_run(const RunRecord& run) {
     refinement.bind(10, r.stop_reason);
     refinement.run_and_reset();
   }
+  Statement physics(db_,
+                    "INSERT INTO physics (run_id, idx, success, status, slip_translation, slip_rotation, grip_force, "
+                    "shake_acceleration, mass, sim_seconds, seconds) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11)");
+  for (const PhysicsRow& p : run.physics) {
+    physics.bind(1, run_id).bind(2, p.idx).bind(3, static_cast<std::int64_t>(p.success)).bind(4, p.status);
+    physics.bind(5, p.slip_translation).bind(6, p.slip_rotation).bind(7, p.grip_force);
+    physics.bind(8, p.shake_acceleration).bind(9, p.mass).bind(10, p.sim_seconds).bind(11, p.seconds);
+    physics.run_and_reset();
+  }
   transaction.commit();
   return run_id;
 }

@@ -72,6 +72,14 @@ struct RefinementRow {
   std::string stop_reason;
 };
 
+struct PhysicsRow {
+  std::int64_t idx = 0;  ///< the grasp's candidate index
+  bool success = false;
+  std::string status;  ///< simulation::TrialStatus
+  double slip_translation = 0.0, slip_rotation = 0.0, grip_force = 0.0, shake_acceleration = 0.0, mass = 0.0;
+  double sim_seconds = 0.0, seconds = 0.0;
+};
+
 /// One run and everything recorded with it.
 struct RunRecord {
   std::int64_t configuration_id = 0;
@@ -89,6 +97,7 @@ struct RunRecord {
   std::vector<ClosureDecisionRow> closure_decisions;
   std::vector<MetricValueRow> metric_values;
   std::vector<RefinementRow> refinements;
+  std::vector<PhysicsRow> physics;
 };
 
 class Database {

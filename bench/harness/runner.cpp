@@ -10,6 +10,7 @@
 #include <inertigrasp/planner/plan.hpp>
 #include <inertigrasp/quality/object_context.hpp>
 #include <inertigrasp/quality/quality_metric.hpp>
+#include <inertigrasp/simulation/simulator.hpp>
 
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -193,6 +194,32 @@ void record_comparisons(const Configuration& c, const geometry::GraspObject& obj
   for (auto& v : values) run.metric_values.insert(run.metric_values.end(), v.begin(), v.end());
 }
 
+/// The best c.simulate->grasps grasps of the run executed in MuJoCo, in
+/// rank order; `physical` is the object's decomposition and mass at the
+/// configured density, prepared on first use and kept for the object.
+void record_physics(const Configuration& c, const geometry::GraspObject& object, const planner::Planner& planner,
+                    const planner::PlanResult& result, int threads,
+                    std::shared_ptr<const simulation::PreparedObject>& physical, RunRecord& run) {
+  if (!c.simulate || result.grasps.empty()) return;
+  if (!physical) {
+    simulation::ObjectPhysicsOptions physics;
+    physics.density = c.simulate->density;
+    physics.mass = c.simulate->mass;
+    physical = simulation::PreparedObject::prepare(object, physics);
+  }
+  std::vector<planner::Grasp> grasps;
+  for (std::size_t i = 0; i < result.grasps.size() && i < c.simulate->grasps; ++i)
+    grasps.push_back(result.grasps[i].grasp);
+  const simulation::Simulator simulator(physical, planner.gripper(), {});
+  const std::vector<simulation::Trial> trials = simulator.run(grasps, threads);
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    const simulation::Trial& t = trials[i];
+    run.physics.push_back({static_cast<std::int64_t>(result.grasps[i].candidate), t.success,
+                           simulation::to_string(t.status), t.slip_translation, t.slip_rotation, t.grip_force,
+                           t.shake_acceleration, t.mass, t.sim_seconds, t.seconds});
+  }
+}
+
 /// Built once per (object, gripper, obstacle) and reused over seeds and
 /// the other parameters.
 struct PlannerSlot {
@@ -213,6 +240,8 @@ RunnerSummary run_experiment(const Experiment& experiment, Database& database, c
 
   std::string object_key;
   PreparedObject prepared;
+  // The simulated object, per object and physics setting (decomposed once).
+  std::shared_ptr<const simulation::PreparedObject> physical;
   PlannerSlot slot;
   const std::size_t total = experiment.configurations.size();
   for (std::size_t ci = 0; ci < total; ++ci) {
@@ -240,6 +269,7 @@ RunnerSummary run_experiment(const Experiment& experiment, Database& database, c
     if (this_object != object_key) {
       slot = PlannerSlot{};
       prepared = prepare_object(c.object);
+      physical.reset();
       object_key = this_object;
     }
     ConfigurationRow row;
@@ -312,6 +342,7 @@ RunnerSummary run_experiment(const Experiment& experiment, Database& database, c
           const planner::PlanResult result = slot.planner->plan(plan_options(c, seed, options.threads));
           record_plan(result, run);
           record_comparisons(c, *prepared.object, result, arena, run);
+          record_physics(c, *prepared.object, *slot.planner, result, options.threads, physical, run);
           std::ostringstream s;
           s << result.stats.candidates << " candidates, " << result.stats.force_closure_grasps << " FC";
           if (run.best_quality) s << ", best " << *run.best_quality;

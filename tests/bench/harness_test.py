@@ -5,7 +5,8 @@ from the shared meshes (skipped when the folder is absent) and a missing
 file, x {inertia, surface-random} x {no refinement, cobyla} x seeds {0, 1},
 budget 40, comparing li-geometric and lp-margin on every candidate that
 reached the closure stage and epsilon-l1/fast and gws-volume on every
-force-closure grasp (gws-volume on the first three only, compare_limits).
+force-closure grasp (gws-volume on the first three only, compare_limits),
+and the best grasp of every run executed in MuJoCo at 500 kg/m^3 (simulate).
 
     harness_test.py BENCH_BINARY TINY_JSON SHARED_MESHES_DIR
 """
@@ -41,7 +42,7 @@ def counts(db):
     try:
         return {t: con.execute(f"SELECT count(*) FROM {t}").fetchone()[0]
                 for t in ("experiments", "configurations", "runs", "candidates", "closure_decisions",
-                          "metric_values", "refinements")}
+                          "metric_values", "refinements", "physics")}
     finally:
         con.close()
 
@@ -268,6 +269,28 @@ class Resumption(unittest.TestCase):
             self.assertEqual(content(db), content(Reference.db))
 
 
+class Physics(TinyDatabase):
+    def test_the_best_grasp_of_every_run_is_simulated(self):
+        runs = self.q("SELECT r.id, c.object_name, r.force_closure_grasps FROM runs r "
+                      "JOIN configurations c ON c.id = r.configuration_id WHERE r.status = 'ok'")
+        self.assertTrue(runs)
+        simulated = 0
+        for run in runs:
+            rows = self.q("SELECT * FROM physics WHERE run_id = ?", run["id"])
+            best = self.q("SELECT idx FROM candidates WHERE run_id = ? AND stage = 'accepted' "
+                          "ORDER BY score DESC, idx LIMIT 1", run["id"])
+            self.assertEqual(len(rows), len(best), f"run {run['id']}")
+            for row in rows:
+                self.assertEqual(row["idx"], best[0]["idx"])
+                self.assertIn(row["success"], (0, 1))
+                self.assertEqual(row["status"], "completed")
+                self.assertGreater(row["sim_seconds"], 0)
+                if run["object_name"] == "box":  # 4 x 6 x 8 cm at 500 kg/m^3
+                    self.assertAlmostEqual(row["mass"], 500 * 0.04 * 0.06 * 0.08, delta=1e-9)
+                simulated += 1
+        self.assertGreater(simulated, 0)
+
+
 class BadConfigs(unittest.TestCase):
     def expect_error(self, config_text, *needles, extra=()):
         with tempfile.TemporaryDirectory() as d:
@@ -318,6 +341,9 @@ class BadConfigs(unittest.TestCase):
         self.expect_error(self.base(refine=[{"method": "newton"}]), "refine[0].method")
         self.expect_error(self.base(objects=[{"file": "x.off", "subdivide": 1, "subdivision": "sqrt3"}]),
                           "objects[0].subdivision", "midpoint")
+        self.expect_error(self.base(simulate={"grasps": 0}), "simulate.grasps", ">= 1")
+        self.expect_error(self.base(simulate={"density": 1, "mass": 1}), "simulate", "not both")
+        self.expect_error(self.base(simulate={"grasp": 2}), "simulate.grasp", "unknown key")
 
     def test_generator_options_are_the_planners_json_form(self):
         self.expect_error(self.base(generator_options={"inertia": {"tilt_stepz": 2}}),

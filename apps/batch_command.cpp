@@ -179,6 +179,10 @@ CommandRun add_batch_command(CLI::App& app) {
   add_plan_settings_options(*cmd, s);
   cmd->add_option("--threads-per-object", s.threads, "Planner threads per object (0: all)")
       ->check(integer_between(0, 1024));
+  cmd->add_option("--simulate", s.simulate_grasps,
+                  "Execute the best K grasps of each object in MuJoCo: grasps/qualities/physics_success "
+                  "and grasps/physics/slip_* (0: none)")
+      ->check(integer_between(0, 1000000));
   return [a] { return run_batch(*a); };
 }
 

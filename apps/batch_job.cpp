@@ -9,6 +9,7 @@
 #include <inertigrasp/geometry/grasp_object.hpp>
 #include <inertigrasp/planner/plan.hpp>
 #include <inertigrasp/quality/quality_metric.hpp>
+#include <inertigrasp/simulation/simulator.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -59,6 +60,7 @@ std::vector<std::pair<std::string, Hdf5Scalar>> option_attributes(const BatchPla
   };
   if (s.mu) a.emplace_back("mu", *s.mu);
   if (s.table_height) a.emplace_back("table_height", *s.table_height);
+  if (s.simulate_grasps > 0) a.emplace_back("simulate_grasps", static_cast<I>(s.simulate_grasps));
   if (s.refine) {
     a.emplace_back("refine_method", s.refine_method);
     a.emplace_back("refine_evaluations", I{s.refine_evaluations});
@@ -161,6 +163,18 @@ ObjectOutcome run_object_job(const ManifestEntry& entry, const BatchPlanSettings
     metadata.file = entry.file;
     metadata.attributes = option_attributes(settings, planner, result);
     metadata.report_metrics = settings.report_metrics;
+    if (settings.simulate_grasps > 0 && !result.grasps.empty()) {
+      simulation::ObjectPhysicsOptions physics;
+      physics.density = entry.density;
+      physics.mass = entry.mass;
+      const simulation::Simulator simulator(simulation::PreparedObject::prepare(*object, physics), planner.gripper(),
+                                            {});
+      std::vector<planner::Grasp> grasps;
+      for (std::size_t i = 0; i < result.grasps.size() && i < settings.simulate_grasps; ++i)
+        grasps.push_back(result.grasps[i].grasp);
+      for (const simulation::Trial& t : simulator.run(grasps, settings.threads))
+        metadata.physics.push_back({t.success, t.slip_translation, t.slip_rotation});
+    }
     const std::filesystem::path partial = final_file.string() + ".partial";
     write_grasp_file(partial, planner, result, metadata);
     std::filesystem::rename(partial, final_file);

@@ -22,6 +22,9 @@ namespace inertigrasp::apps {
 /// for a dataset: no obstacles, no pictures). Defaults as `plan`'s, except
 /// `grasps` (0: keep every force-closure grasp).
 struct BatchPlanSettings : PlanSettings {
+  /// The best K grasps of each object executed in MuJoCo (--simulate K;
+  /// 0: none), at the manifest's density or mass, else 1000 kg/m^3.
+  std::size_t simulate_grasps = 0;
   BatchPlanSettings() {
     grasps = 0;   // a dataset keeps every force-closure grasp
     threads = 1;  // per object (--threads-per-object); results do not depend on it

@@ -93,6 +93,20 @@ void write_grasp_file(const std::filesystem::path& file, const planner::Planner&
     h5.attribute(path, "metric", id);
   }
 
+  if (!metadata.physics.empty()) {
+    std::vector<double> success(n, nan), slip_translation(n, nan), slip_rotation(n, nan);
+    for (std::size_t i = 0; i < std::min<std::size_t>(n, metadata.physics.size()); ++i) {
+      success[i] = metadata.physics[i].success ? 1.0 : 0.0;
+      slip_translation[i] = metadata.physics[i].slip_translation;
+      slip_rotation[i] = metadata.physics[i].slip_rotation;
+    }
+    h5.dataset("/grasps/qualities/physics_success", {n}, success);
+    h5.attribute("/grasps/qualities/physics_success", "metric", std::string("physics_success"));
+    h5.group("/grasps/physics");
+    h5.dataset("/grasps/physics/slip_translation", {n}, slip_translation);
+    h5.dataset("/grasps/physics/slip_rotation", {n}, slip_rotation);
+  }
+
   h5.group("/object");
   h5.dataset("/object/file", metadata.file);
   h5.dataset("/object/name", metadata.name);

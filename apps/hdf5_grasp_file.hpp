@@ -21,6 +21,10 @@
 //   /grasps/fingertip_centers N x k x 3 float64
 //   /grasps/friction        N x k float64, mu per contact
 //   /grasps/candidate       N uint64, index in the generator's sequence
+//   /grasps/qualities/physics_success  N float64 (batch --simulate K only): 1 when the
+//                           grasp held through the MuJoCo lift and shake, 0 when not,
+//                           NaN beyond the K simulated (simulation.md)
+//   /grasps/physics/slip_translation, slip_rotation  N float64 (m, rad; NaN beyond K)
 //   /object/file            string, the file as written in the manifest (relative to it,
 //                           unless the manifest gave an absolute path)
 //   /object/name            string
@@ -59,6 +63,13 @@ struct GraspFileMetadata {
   std::vector<std::pair<std::string, Hdf5Scalar>> attributes;
   /// Canonical ids of the report metrics (one quality dataset each).
   std::vector<std::string> report_metrics;
+  /// The simulated outcome of the first physics.size() grasps (batch
+  /// --simulate); empty: no physics datasets.
+  struct Physics {
+    bool success = false;
+    double slip_translation = 0.0, slip_rotation = 0.0;
+  };
+  std::vector<Physics> physics;
 };
 
 /// Writes the layout above to `file` (created or truncated). Throws

@@ -269,6 +269,28 @@ def bad_inputs(manifest, folder):
     check(not os.path.exists(out) or not h5_files(out), "bad inputs wrote files")
 
 
+def simulated_objects(manifest, rows, names, folder, plain):
+    """--simulate 2: physics_success (0/1) and slips for the best 2 grasps of
+    each object, NaN for the rest; every other dataset as without it; the
+    box with density 500 simulated at that density."""
+    out = os.path.join(folder, "out_simulated")
+    r = batch(manifest, out, "--simulate", "2", "--only", "0")
+    check(r.returncode == 0, f"--simulate: exit {r.returncode}: {r.stderr}")
+    if r.returncode != 0:
+        return
+    path = os.path.join(out, names[0] + ".h5")
+    with h5py.File(path, "r") as f, h5py.File(os.path.join(plain, names[0] + ".h5"), "r") as g:
+        success = f["grasps/qualities/physics_success"][()]
+        slip = f["grasps/physics/slip_translation"][()]
+        check(success.shape == (5,) and set(success[:2]) <= {0.0, 1.0} and np.all(np.isnan(success[2:])),
+              f"{path}: physics_success {success}")
+        check(np.all(slip[:2] >= 0) and np.all(np.isnan(slip[2:])), f"{path}: slip_translation {slip}")
+        check(np.array_equal(f["grasps/transforms"][()], g["grasps/transforms"][()]),
+              f"{path}: --simulate changed the grasps")
+        check(text(f.attrs["simulate_grasps"]) == "2", f"{path}: simulate_grasps attribute")
+        check("physics_success" not in g["grasps/qualities"], "a file without --simulate has physics_success")
+
+
 def main():
     with tempfile.TemporaryDirectory() as folder:
         manifest, rows, note = fx.make_dataset(folder)
@@ -307,6 +329,7 @@ def main():
         for k in (0, 2, 5):
             check_against_plan(folder, one, rows[k], names[k])
 
+        simulated_objects(manifest, rows, names, folder, one)
         interrupted_run(manifest, os.path.join(folder, "out_interrupted"), one)
         crashed_child(manifest, os.path.join(folder, "out_crash"), one)
         broken_objects(folder)

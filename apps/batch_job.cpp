@@ -23,7 +23,10 @@
 namespace inertigrasp::apps {
 namespace {
 
-constexpr const char* kClearance = "clearance";  // the planner's report metric (plan.hpp)
+// The planner's own report metrics (plan.hpp), not registry ids.
+bool planner_report_metric(const std::string& id) {
+  return id == "clearance" || id == "robust-force-closure" || id == "robust-epsilon" || id == "robust-epsilon-q05";
+}
 
 std::string canonical_metric(const std::string& id) { return std::string(quality::quality_metric(id).id()); }
 
@@ -88,7 +91,7 @@ void validate_batch_settings(BatchPlanSettings& s) {
   if (!s.closure.empty()) (void)closure::force_closure_test(s.closure);
   s.metric = canonical_metric(s.metric);
   for (auto& id : s.report_metrics)
-    if (id != kClearance) id = canonical_metric(id);
+    if (!planner_report_metric(id)) id = canonical_metric(id);
   if (s.threads < 0) throw InputError("--threads-per-object must be >= 0");
   if (s.table_height && !std::isfinite(*s.table_height)) throw InputError("--table-height must be finite");
   const planner::PlanOptions o = to_plan_options(s);  // --rho and --refine-method

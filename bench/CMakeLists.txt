@@ -107,3 +107,10 @@ add_executable(resolution_bench resolution_bench.cpp)
 target_compile_definitions(resolution_bench PRIVATE INERTIGRASP_CGAL_DATA="${INERTIGRASP_CGAL_DATA}")
 target_link_libraries(resolution_bench PRIVATE inertigrasp::planner benchmark::benchmark TBB::tbb)
 inertigrasp_warnings(resolution_bench)
+
+# Quality under uncertainty: 100 samples per grasp (planner/robust_quality.hpp).
+add_executable(robust_quality_bench robust_quality_bench.cpp)
+target_compile_definitions(robust_quality_bench PRIVATE INERTIGRASP_SHARED_MESHES="${INERTIGRASP_SHARED_MESHES}"
+                                                        INERTIGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(robust_quality_bench PRIVATE inertigrasp::planner benchmark::benchmark)
+inertigrasp_warnings(robust_quality_bench)

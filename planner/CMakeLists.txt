@@ -26,6 +26,7 @@ add_library(inertigrasp_planner
   src/candidate_evaluator.cpp
   src/robot_filter.cpp
   src/refinement.cpp
+  src/robust_quality.cpp
 )
 add_library(inertigrasp::planner ALIAS inertigrasp_planner)
 target_include_directories(inertigrasp_planner PUBLIC

@@ -8,6 +8,7 @@
 #include <inertigrasp/geometry/error.hpp>
 #include <inertigrasp/geometry/registry.hpp>
 #include <inertigrasp/planner/reachability.hpp>
+#include <inertigrasp/planner/robust_quality.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -81,11 +82,25 @@ ResolvedIds resolve_ids(const PlanOptions& options, const GripperDescription& gr
       ids.report_clearance = true;
       continue;
     }
+    bool* robust = id == kRobustForceClosure ? &ids.report_robust_force_closure
+                   : id == kRobustEpsilon    ? &ids.report_robust_epsilon
+                   : id == kRobustEpsilonQ05 ? &ids.report_robust_epsilon_q05
+                                             : nullptr;
+    if (robust) {
+      *robust = true;
+      continue;
+    }
     const quality::QualityMetric* m = quality::find_quality_metric(id);
     if (m == nullptr)
       throw InputError(unknown_id_message("quality metric", id, registry_ids(quality::quality_metrics()),
-                                          ", and the planner's " + std::string(kClearance)));
+                                          ", and the planner's " + std::string(kClearance) + ", " +
+                                              std::string(kRobustForceClosure) + ", " + std::string(kRobustEpsilon) +
+                                              ", " + std::string(kRobustEpsilonQ05)));
     ids.report_metrics.push_back(m);
+  }
+  if (ids.report_robust_force_closure || ids.report_robust_epsilon || ids.report_robust_epsilon_q05) {
+    validate(options.robust);
+    ids.robust_epsilon = &quality::quality_metric("epsilon-l1/fast");
   }
   return ids;
 }
@@ -119,6 +134,16 @@ double CandidateEvaluator::add_report_metrics(PlannedGrasp& planned) const {
     const double distance = world_.clearance(gripper_, planned.grasp).distance;
     seconds += seconds_since(start);
     if (std::isfinite(distance)) planned.metrics.emplace(std::string(kClearance), distance);
+  }
+  if (ids_.robust_epsilon) {
+    const RobustQuality r = robust_quality(setup_, planned.grasp, *ids_.closure, *ids_.robust_epsilon,
+                                           quality_options_.conventions, quality_options_.object, options_.robust,
+                                           planned.candidate);
+    seconds += r.seconds;
+    if (ids_.report_robust_force_closure)
+      planned.metrics.emplace(std::string(kRobustForceClosure), r.force_closure_probability);
+    if (ids_.report_robust_epsilon) planned.metrics.emplace(std::string(kRobustEpsilon), r.expected_epsilon);
+    if (ids_.report_robust_epsilon_q05) planned.metrics.emplace(std::string(kRobustEpsilonQ05), r.epsilon_q05);
   }
   return seconds;
 }

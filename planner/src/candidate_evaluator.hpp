@@ -27,6 +27,12 @@ class RobotFilter;
 /// the planner computes it (CollisionWorld::clearance) as a report metric.
 inline constexpr std::string_view kClearance = "clearance";
 
+/// The robust report metrics (robust_quality.hpp): they re-place the
+/// fingertips, which the contact-based registry cannot.
+inline constexpr std::string_view kRobustForceClosure = "robust-force-closure";
+inline constexpr std::string_view kRobustEpsilon = "robust-epsilon";
+inline constexpr std::string_view kRobustEpsilonQ05 = "robust-epsilon-q05";
+
 /// The registry members a plan uses, looked up once per plan() call.
 struct ResolvedIds {
   const GraspGenerator* generator = nullptr;
@@ -35,6 +41,8 @@ struct ResolvedIds {
   const quality::QualityMetric* metric = nullptr;
   std::vector<const quality::QualityMetric*> report_metrics;
   bool report_clearance = false;
+  bool report_robust_force_closure = false, report_robust_epsilon = false, report_robust_epsilon_q05 = false;
+  const quality::QualityMetric* robust_epsilon = nullptr;  ///< epsilon-l1/fast when any robust metric is asked
 };
 
 /// Throws InputError for an unknown id (one wording for every registry) or

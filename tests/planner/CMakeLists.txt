@@ -10,6 +10,7 @@ inertigrasp_add_test(NAME inertia_generator_test SOURCES inertia_generator_test.
 inertigrasp_add_test(NAME random_generators_test SOURCES random_generators_test.cpp LIBS inertigrasp::planner)
 # pipeline
 inertigrasp_add_test(NAME refinement_test SOURCES refinement_test.cpp LIBS inertigrasp::planner)
+inertigrasp_add_test(NAME robust_quality_test SOURCES robust_quality_test.cpp LIBS inertigrasp::planner)
 inertigrasp_add_test(NAME plan_test SOURCES plan_test.cpp LIBS inertigrasp::planner)
 inertigrasp_add_test(NAME plan_reuse_test SOURCES plan_reuse_test.cpp LIBS inertigrasp::planner)
 inertigrasp_add_test(NAME resolution_invariance_test SOURCES resolution_invariance_test.cpp LIBS inertigrasp::planner)

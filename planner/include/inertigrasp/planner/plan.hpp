@@ -18,6 +18,7 @@
 #include <inertigrasp/planner/gripper.hpp>
 #include <inertigrasp/planner/refinement.hpp>
 #include <inertigrasp/planner/robot_setup.hpp>
+#include <inertigrasp/planner/robust_quality.hpp>
 #include <inertigrasp/wrench/primitive_wrenches.hpp>
 #include <inertigrasp/wrench/torque_scale.hpp>
 
@@ -48,9 +49,14 @@ struct PlanOptions {
   /// Ranking metric id (higher or lower is better, as the metric says).
   std::string metric = "epsilon-l1/fast";
   /// Further metrics computed for every accepted grasp (reported, not
-  /// ranked): registry ids, and "clearance" (distance from the gripper body
-  /// to the obstacles and the table; absent when there are none).
+  /// ranked): registry ids, "clearance" (distance from the gripper body
+  /// to the obstacles and the table; absent when there are none), and
+  /// "robust-force-closure", "robust-epsilon", "robust-epsilon-q05"
+  /// (robust_quality.hpp: the probability of force closure, the expected
+  /// epsilon-l1 and its lower 5 % quantile under the errors of `robust`).
   std::vector<std::string> report_metrics;
+  /// The errors and sample count of the robust report metrics.
+  RobustOptions robust;
   wrench::ConeOptions cone;
   wrench::TorqueScalePolicy rho_policy = wrench::TorqueScalePolicy::MaxRadius;
   std::optional<double> rho;  ///< a given length instead of the policy

@@ -15,8 +15,6 @@
 #include <inertigrasp/geometry/error.hpp>
 #include <inertigrasp/geometry/grasp_object.hpp>
 #include <inertigrasp/planner/gripper.hpp>
-#include <inertigrasp/simulation/protocol.hpp>
-#include <inertigrasp/simulation/simulator.hpp>
 
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
@@ -25,11 +23,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <sstream>
 
 namespace inertigrasp::apps {
 namespace {

@@ -166,6 +166,19 @@ def seconds_per_candidate(run):
     return run["planning_seconds"] / run["candidates"]
 
 
+def scaling_series(runs):
+    """The scaling experiment's runs grouped for its plot and its numbers:
+    ({(object, generator): {facets: [seconds per candidate, one per run]}},
+    {object: {facets: preprocessing seconds}})."""
+    per_candidate = defaultdict(lambda: defaultdict(list))
+    preprocessing = defaultdict(dict)
+    for r in runs:
+        per_candidate[(r["object_name"], r["generator"])][r["facets"]].append(seconds_per_candidate(r))
+        if r["preprocessing_seconds"] is not None:
+            preprocessing[r["object_name"]][r["facets"]] = r["preprocessing_seconds"]
+    return per_candidate, preprocessing
+
+
 def first_fc_counts(runs):
     """Candidates to the first force-closure grasp of each run that found
     one: runs.first_force_closure_candidate is 0-based, so + 1 (the first

@@ -496,12 +496,7 @@ def scaling(conn, res):
     pooled by facet count."""
     exp_id = pl.experiment_id(conn, "scaling")
     runs = pl.timed_runs(conn, exp_id, "scaling runs")
-    per_series = defaultdict(lambda: defaultdict(list))  # (object, generator) -> facets -> [s]
-    pre = defaultdict(dict)  # object -> facets -> s
-    for r in runs:
-        per_series[(r["object_name"], r["generator"])][r["facets"]].append(pl.seconds_per_candidate(r))
-        if r["preprocessing_seconds"] is not None:
-            pre[r["object_name"]][r["facets"]] = r["preprocessing_seconds"]
+    per_series, pre = pl.scaling_series(runs)
     facets = sorted({r["facets"] for r in runs})
     res.put("ScalingMinFacets", facets[0])
     res.put("ScalingMaxFacets", facets[-1])

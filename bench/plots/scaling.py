@@ -14,8 +14,6 @@ legend (plotlib.loglog_slope): 0 means independent of the facet count, 1 linear.
 Writes scaling.{png,pdf} and scaling.tsv.
 """
 
-from collections import defaultdict
-
 import numpy as np
 
 import plotlib as pl
@@ -23,12 +21,7 @@ import plotlib as pl
 
 def draw(conn, exp_id, args):
     runs = pl.timed_runs(conn, exp_id, "finished runs with facets and candidates")
-    per_candidate = defaultdict(lambda: defaultdict(list))  # (object, generator) -> facets -> [s]
-    preprocessing = defaultdict(dict)  # object -> facets -> s
-    for r in runs:
-        per_candidate[(r["object_name"], r["generator"])][r["facets"]].append(pl.seconds_per_candidate(r))
-        if r["preprocessing_seconds"] is not None:
-            preprocessing[r["object_name"]][r["facets"]] = r["preprocessing_seconds"]
+    per_candidate, preprocessing = pl.scaling_series(runs)
     objects = sorted({o for o, _ in per_candidate})
     fig, (ax1, ax2) = pl.plt.subplots(1, 2, figsize=(10, 3.8))
     lines = ["series\tobject\tgenerator\tfacets\tseconds\tmin_seconds\tmax_seconds"]

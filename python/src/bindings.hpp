@@ -31,10 +31,18 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <memory>
 #include <cctype>
 #include <string>
 #include <utility>
 #include <vector>
+
+namespace inertigrasp::geometry {
+class GraspObject;
+}
+namespace inertigrasp::planner {
+struct GripperDescription;
+}
 
 namespace inertigrasp::python {
 
@@ -46,6 +54,12 @@ void bind_closure(py::module_& m);
 void bind_quality(py::module_& m);
 void bind_planner(py::module_& m);
 void bind_simulation(py::module_& m);
+
+// Arguments shared by the planner and simulation bindings (planner.cpp).
+/// A gripper given as a built-in name, a file path or a GripperDescription.
+planner::GripperDescription gripper_from(const py::object& gripper);
+/// A GraspObject argument, TypeError naming "object" otherwise.
+std::shared_ptr<const geometry::GraspObject> object_from(const py::object& object);
 
 /// Sets attributes of `target` from `values`; a dict value for an attribute
 /// that is itself an options object (has `_fields`) is applied to it

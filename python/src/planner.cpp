@@ -37,21 +37,21 @@ namespace inertigrasp::python {
 
 using namespace planner;
 
-namespace {
-
 GripperDescription gripper_from(const py::object& gripper) {
   if (py::isinstance<py::str>(gripper)) return gripper_by_name_or_file(gripper.cast<std::string>());
   if (py::hasattr(gripper, "__fspath__")) return gripper_by_name_or_file(py::str(gripper).cast<std::string>());
   return cast_argument<GripperDescription>(gripper, "gripper");
 }
 
-Environment environment_from(const py::object& environment) {
-  return environment.is_none() ? Environment{} : cast_argument<Environment>(environment, "environment");
-}
-
 std::shared_ptr<const geometry::GraspObject> object_from(const py::object& object) {
   if (!py::isinstance<geometry::GraspObject>(object)) check_argument_type<geometry::GraspObject>(object, "object");
   return object.cast<std::shared_ptr<geometry::GraspObject>>();
+}
+
+namespace {
+
+Environment environment_from(const py::object& environment) {
+  return environment.is_none() ? Environment{} : cast_argument<Environment>(environment, "environment");
 }
 
 /// Runs the plan with the GIL released; see the header comment for the hook.

@@ -44,13 +44,8 @@ void bind_simulation(py::module_& m) {
       [](const py::object& object, const planner::PlanResult& result, const py::object& gripper,
          std::optional<std::size_t> grasps, std::optional<double> density, std::optional<double> mass,
          const std::string& decomposition_cache, int threads) {
-        if (!py::isinstance<geometry::GraspObject>(object))
-          check_argument_type<geometry::GraspObject>(object, "object");
-        const auto& target = object.cast<const geometry::GraspObject&>();
-        const planner::GripperDescription hand =
-            py::isinstance<py::str>(gripper) || py::hasattr(gripper, "__fspath__")
-                ? planner::gripper_by_name_or_file(py::str(gripper).cast<std::string>())
-                : cast_argument<planner::GripperDescription>(gripper, "gripper");
+        const std::shared_ptr<const geometry::GraspObject> target = object_from(object);
+        const planner::GripperDescription hand = gripper_from(gripper);
         const std::size_t count = std::min(grasps.value_or(result.grasps.size()), result.grasps.size());
         std::vector<planner::Grasp> to_run;
         for (std::size_t i = 0; i < count; ++i) to_run.push_back(result.grasps[i].grasp);
@@ -61,7 +56,7 @@ void bind_simulation(py::module_& m) {
         std::vector<simulation::Trial> trials;
         {
           py::gil_scoped_release release;
-          const simulation::Simulator simulator(simulation::PreparedObject::prepare(target, physics), hand, {});
+          const simulation::Simulator simulator(simulation::PreparedObject::prepare(*target, physics), hand, {});
           for (const planner::Grasp& g : to_run) simulator.check(g);
           trials = simulator.run(to_run, threads);
         }

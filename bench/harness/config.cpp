@@ -7,6 +7,7 @@
 #include <inertigrasp/planner/generator_options_json.hpp>
 #include <inertigrasp/planner/gripper.hpp>
 #include <inertigrasp/planner/refinement.hpp>
+#include <inertigrasp/planner/robust_quality.hpp>
 #include <inertigrasp/quality/quality_metric.hpp>
 
 #include <algorithm>
@@ -186,20 +187,23 @@ std::string joined(const std::vector<std::string>& ids) {
   return text;
 }
 
+/// The ids of `value` (one or a list), each in `known`; with `all` set the
+/// word "all" is accepted too and stands for every id of *all.
 std::vector<std::string> parse_ids(const json& value, const Where& where, std::string_view family,
-                                   const std::vector<std::string>& known, bool allow_all) {
+                                   const std::vector<std::string>& known,
+                                   const std::vector<std::string>* all = nullptr) {
   std::vector<std::string> ids;
   const std::vector<json> items = as_list(value);
   for (std::size_t i = 0; i < items.size(); ++i) {
     std::string id = as_string(items[i], where[i]);
-    if (allow_all && id == "all") {
-      for (const std::string& k : known)
+    if (all != nullptr && id == "all") {
+      for (const std::string& k : *all)
         if (std::find(ids.begin(), ids.end(), k) == ids.end()) ids.push_back(k);
       continue;
     }
     if (id == "epsilon-l1") id = "epsilon-l1/fast";  // the registry's alias
     if (std::find(known.begin(), known.end(), id) == known.end())
-      where[i].fail(unknown_id_message(family, id, known, allow_all ? ", or all" : ""));
+      where[i].fail(unknown_id_message(family, id, known, all != nullptr ? ", or all" : ""));
     if (std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
   }
   return ids;
@@ -217,6 +221,11 @@ std::string parse_gripper(const json& value, const Where& where, const std::file
                e.what());
   }
   return file.string();
+}
+
+bool is_robust_metric(const std::string& id) {
+  return std::find(planner::robust_metric_ids.begin(), planner::robust_metric_ids.end(), id) !=
+         planner::robust_metric_ids.end();
 }
 
 json object_json(const ObjectSpec& o) {
@@ -258,10 +267,21 @@ json Configuration::parameters() const {
   j["compare_metrics"] = compare_metrics;
   // Only when set, so that keys of configurations without them stay as before.
   if (!compare_limits.empty()) j["compare_limits"] = compare_limits;
-  if (simulate)
+  if (simulate) {
     j["simulate"] = {{"grasps", simulate->grasps},
                      {"density", simulate->density ? json(*simulate->density) : json(nullptr)},
                      {"mass", simulate->mass ? json(*simulate->mass) : json(nullptr)}};
+    if (simulate->select == SimulateSpec::Select::Reached) j["simulate"]["select"] = "reached";
+  }
+  if (std::any_of(compare_metrics.begin(), compare_metrics.end(), is_robust_metric)) {
+    const planner::RobustOptions r;
+    j["robust"] = {{"samples", r.samples},
+                   {"seed", r.seed},
+                   {"sigma_translation", r.sigma_translation},
+                   {"sigma_rotation", r.sigma_rotation},
+                   {"sigma_mu", r.sigma_mu},
+                   {"sigma_center_of_mass", r.sigma_center_of_mass}};
+  }
   return j;
 }
 
@@ -324,15 +344,13 @@ Experiment parse_experiment(const std::string& text, const std::string& source,
   }
   const std::vector<std::string> generators =
       parse_ids(effective.value("generators", json("inertia")), root / "generators", "generator",
-                registry_ids(planner::grasp_generators()), false);
+                registry_ids(planner::grasp_generators()));
   const std::vector<std::string> closure_ids = registry_ids(closure::force_closure_tests());
   const std::vector<std::string> metric_ids = registry_ids(quality::quality_metrics());
   const std::vector<std::string> closures =
-      parse_ids(effective.value("closures", json("li-geometric")), root / "closures", "force-closure test", closure_ids,
-                false);
+      parse_ids(effective.value("closures", json("li-geometric")), root / "closures", "force-closure test", closure_ids);
   const std::vector<std::string> metrics =
-      parse_ids(effective.value("metrics", json("epsilon-l1/fast")), root / "metrics", "quality metric", metric_ids,
-                false);
+      parse_ids(effective.value("metrics", json("epsilon-l1/fast")), root / "metrics", "quality metric", metric_ids);
   std::vector<std::uint64_t> budgets;
   {
     const std::vector<json> items = axis("budgets", 0);
@@ -371,12 +389,17 @@ Experiment parse_experiment(const std::string& text, const std::string& source,
   check_generator_options(generator_options, root / "generator_options");
   const std::vector<std::string> compare_closures =
       effective.contains("compare_closures")
-          ? parse_ids(effective["compare_closures"], root / "compare_closures", "force-closure test", closure_ids, true)
+          ? parse_ids(effective["compare_closures"], root / "compare_closures", "force-closure test", closure_ids,
+                      &closure_ids)
           : std::vector<std::string>{};
+  // "all" is the registry; the robust estimates (a hundred contact searches
+  // each) are named one by one.
+  std::vector<std::string> comparable_metrics = metric_ids;
+  for (std::string_view id : planner::robust_metric_ids) comparable_metrics.emplace_back(id);
   const std::vector<std::string> compare_metrics =
-      effective.contains("compare_metrics")
-          ? parse_ids(effective["compare_metrics"], root / "compare_metrics", "quality metric", metric_ids, true)
-          : std::vector<std::string>{};
+      effective.contains("compare_metrics") ? parse_ids(effective["compare_metrics"], root / "compare_metrics",
+                                                        "quality metric", comparable_metrics, &metric_ids)
+                                            : std::vector<std::string>{};
 
   std::map<std::string, std::uint64_t> compare_limits;
   if (effective.contains("compare_limits")) {
@@ -397,8 +420,13 @@ Experiment parse_experiment(const std::string& text, const std::string& source,
     const json& value = effective["simulate"];
     const Where where = root / "simulate";
     if (!value.is_object()) where.fail("expected null or an object {\"grasps\": K, \"density\": D}, got " + value.dump());
-    refuse_unknown_keys(value, {"grasps", "density", "mass"}, where);
+    refuse_unknown_keys(value, {"grasps", "density", "mass", "select"}, where);
     SimulateSpec spec;
+    if (value.contains("select")) {
+      const std::string select = as_string(value["select"], where / "select");
+      if (select == "reached") spec.select = SimulateSpec::Select::Reached;
+      else if (select != "best") (where / "select").fail("'" + select + "' (accepted: best, reached)");
+    }
     if (value.contains("grasps")) spec.grasps = as_count(value["grasps"], where / "grasps");
     if (spec.grasps == 0) (where / "grasps").fail("expected >= 1");
     if (value.contains("density")) spec.density = as_positive(value["density"], where / "density");

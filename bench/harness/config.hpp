@@ -30,7 +30,9 @@
 //     "compare_metrics":  ["epsilon-l1/fast", ...] | ["all"],
 //     "compare_limits":   {"hull-exact": 4},     per id: evaluate on the first N only
 //     "simulate": {"grasps": 5, "density": 1000},  the best K grasps of each run in MuJoCo
-//                                                (or "mass": M, kg): the physics table
+//                                                (or "mass": M, kg): the physics table;
+//                 "select": "reached"            instead the first K candidates that
+//                                                reached the closure stage, FC or not
 //     "sizes": { "tiny": { <any key above but experiment/sizes> }, "paper": {...}, "full": {...} } }
 //
 // Every axis accepts one value or a list. Paths: ${SHARED_MESHES} and
@@ -46,7 +48,14 @@
 //   table     the support plane z = (lowest point of the object) + `height`.
 // compare_closures: every listed test is evaluated on each candidate that
 // reached the planner's closure stage; compare_metrics: every listed metric
-// on each force-closure grasp; both timed per evaluation. compare_limits
+// on each force-closure grasp (and on every simulated candidate with
+// simulate.select "reached", so that each trial has every metric's value;
+// epsilon is 0 off force closure, a metric that cannot decide is stored as
+// NULL); both timed per evaluation. Besides the registry's metrics
+// ("all"), compare_metrics accepts the planner's robust estimates
+// "robust-force-closure", "robust-epsilon", "robust-epsilon-q05"
+// (planner/robust_quality.hpp, default RobustOptions, the configuration's
+// closure test; the options are recorded as the parameters' "robust"). compare_limits
 // caps an expensive one (hull-exact takes about a second per grasp) at the
 // first N eligible candidates of each run, in index order, so that the
 // others still see every candidate and the agreement on those N is complete.
@@ -90,11 +99,17 @@ struct ObstacleSpec {
   double height = 0.0;
 };
 
-/// `"simulate": {"grasps": K, "density": D | "mass": M}`: the best K
+/// `"simulate": {"grasps": K, "density": D | "mass": M, "select": S}`: K
 /// grasps of every run executed in MuJoCo (simulation/), into the physics
 /// table. One set for the experiment, not an axis.
 struct SimulateSpec {
+  /// Best: the K best-ranked force-closure grasps. Reached: the first K
+  /// candidates (index order) that passed reachability and collision,
+  /// whatever the closure test said: the sample on which a metric's power
+  /// to predict physical success is measured.
+  enum class Select { Best, Reached };
   std::uint64_t grasps = 5;
+  Select select = Select::Best;
   std::optional<double> density;  ///< kg/m^3; neither: simulation::default_density
   std::optional<double> mass;     ///< kg
 };

@@ -15,6 +15,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -45,6 +46,19 @@ planner::GeneratorOptions generator_options(const json& j, std::uint64_t seed) {
   return planner::generator_options_from_json(j.dump(), "generator_options", base);
 }
 
+bool simulates_reached(const Configuration& c) {
+  return c.simulate && c.simulate->select == SimulateSpec::Select::Reached;
+}
+
+/// The candidates of `result` that reached the closure stage (their grasp
+/// recorded), in index order.
+std::vector<const planner::CandidateRecord*> reached_candidates(const planner::PlanResult& result) {
+  std::vector<const planner::CandidateRecord*> reached;
+  for (const planner::CandidateRecord& r : result.candidates)
+    if (r.grasp) reached.push_back(&r);
+  return reached;
+}
+
 planner::PlanOptions plan_options(const Configuration& c, std::uint64_t seed, int threads) {
   planner::PlanOptions o;
   o.generator = c.generator;
@@ -64,7 +78,7 @@ planner::PlanOptions plan_options(const Configuration& c, std::uint64_t seed, in
   }
   o.threads = threads;
   o.record_candidates = true;
-  o.record_candidate_grasps = !c.compare_closures.empty() || !c.compare_metrics.empty();
+  o.record_candidate_grasps = !c.compare_closures.empty() || !c.compare_metrics.empty() || simulates_reached(c);
   return o;
 }
 
@@ -133,36 +147,81 @@ void record_plan(const planner::PlanResult& result, RunRecord& run) {
   }
 }
 
+/// The planner's robust estimates (robust_quality.hpp) as metric rows; one
+/// estimate gives all three, each row carrying its whole time.
+class RobustRows {
+ public:
+  RobustRows(const Configuration& c, const geometry::GraspObject& object, const planner::Planner& planner,
+             const planner::PlanResult& result, const quality::QualityOptions& quality_options)
+      : quality_options_(quality_options) {
+    for (const std::string& id : c.compare_metrics)
+      if (std::find(planner::robust_metric_ids.begin(), planner::robust_metric_ids.end(), id) !=
+          planner::robust_metric_ids.end())
+        ids_.push_back(id);
+    if (ids_.empty()) return;
+    setup_.emplace(object, planner.gripper(), result.generation);
+    test_ = &closure::force_closure_test(c.closure);
+    epsilon_ = &quality::quality_metric("epsilon-l1/fast");
+  }
+  [[nodiscard]] bool wanted(const std::string& id) const {
+    return std::find(ids_.begin(), ids_.end(), id) != ids_.end();
+  }
+  void append(const planner::CandidateRecord& r, std::vector<MetricValueRow>& rows) const {
+    if (ids_.empty()) return;
+    const planner::RobustQuality q = planner::robust_quality(*setup_, *r.grasp, *test_, *epsilon_,
+                                                             quality_options_.conventions, quality_options_.object,
+                                                             options_, r.index);
+    for (const std::string& id : ids_) {
+      const double value = id == planner::robust_force_closure_id ? q.force_closure_probability
+                           : id == planner::robust_epsilon_id     ? q.expected_epsilon
+                                                                  : q.epsilon_q05;
+      rows.push_back({static_cast<std::int64_t>(r.index), id, value, q.seconds});
+    }
+  }
+
+ private:
+  std::vector<std::string> ids_;
+  std::optional<planner::GenerationSetup> setup_;
+  const closure::ForceClosureTest* test_ = nullptr;
+  const quality::QualityMetric* epsilon_ = nullptr;
+  quality::QualityOptions quality_options_;
+  planner::RobustOptions options_;  // the defaults, as recorded in Configuration::parameters()
+};
+
 /// Every compare_closures test on each candidate that reached the closure
-/// stage, every compare_metrics metric on each accepted one; results in
-/// candidate order whatever the thread count.
-void record_comparisons(const Configuration& c, const geometry::GraspObject& object,
+/// stage; every compare_metrics metric on each accepted one and, with
+/// simulate.select "reached", on each candidate that will be simulated;
+/// results in candidate order whatever the thread count.
+void record_comparisons(const Configuration& c, const geometry::GraspObject& object, const planner::Planner& planner,
                         const planner::PlanResult& result, tbb::task_arena& arena, RunRecord& run) {
   if (c.compare_closures.empty() && c.compare_metrics.empty()) return;
-  std::vector<const planner::CandidateRecord*> reached;
-  for (const planner::CandidateRecord& r : result.candidates)
-    if (r.grasp) reached.push_back(&r);
+  const std::vector<const planner::CandidateRecord*> reached = reached_candidates(result);
 
   std::vector<const closure::ForceClosureTest*> tests;
   for (const std::string& id : c.compare_closures) tests.push_back(closure::find_force_closure_test(id));
   std::vector<const quality::QualityMetric*> metrics;
-  for (const std::string& id : c.compare_metrics) metrics.push_back(quality::find_quality_metric(id));
+  for (const std::string& id : c.compare_metrics)
+    if (const quality::QualityMetric* m = quality::find_quality_metric(id)) metrics.push_back(m);
   auto limit_of = [&](std::string_view id) {
     const auto it = c.compare_limits.find(std::string(id));
     return it == c.compare_limits.end() ? std::numeric_limits<std::uint64_t>::max() : it->second;
   };
-  // Ordinal of each reached candidate among the accepted ones (for the
-  // metrics' limits), fixed before the parallel loop so that the limited
-  // evaluations are the first ones in index order for any thread count.
-  std::vector<std::uint64_t> accepted_ordinal(reached.size(), 0);
+  // Which reached candidates the metrics see, and the ordinal of each among
+  // them (for the metrics' limits), fixed before the parallel loop so that
+  // the limited evaluations are the first ones in index order for any
+  // thread count.
+  const std::uint64_t simulated = simulates_reached(c) ? c.simulate->grasps : 0;
+  constexpr std::uint64_t kNotScored = std::numeric_limits<std::uint64_t>::max();
+  std::vector<std::uint64_t> metric_ordinal(reached.size(), kNotScored);
   for (std::uint64_t i = 0, n = 0; i < reached.size(); ++i)
-    if (reached[i]->stage == planner::CandidateStage::Accepted) accepted_ordinal[i] = n++;
+    if (reached[i]->stage == planner::CandidateStage::Accepted || i < simulated) metric_ordinal[i] = n++;
 
   closure::ClosureOptions closure_options;
   closure_options.conventions = result.conventions;
   std::optional<quality::ObjectContext> context;
-  if (!metrics.empty()) context = quality::make_object_context(object, result.conventions);
+  if (!c.compare_metrics.empty()) context = quality::make_object_context(object, result.conventions);
   const quality::QualityOptions quality_options{result.conventions, context ? &*context : nullptr};
+  const RobustRows robust(c, object, planner, result, quality_options);
 
   std::vector<std::vector<ClosureDecisionRow>> decisions(reached.size());
   std::vector<std::vector<MetricValueRow>> values(reached.size());
@@ -179,44 +238,58 @@ void record_comparisons(const Configuration& c, const geometry::GraspObject& obj
         if (closed.status == closure::ClosureStatus::Decided) decision = closed.force_closure;
         decisions[i].push_back({idx, std::string(test->id()), decision, seconds, closure::to_string(closed.status)});
       }
-      if (r.stage != planner::CandidateStage::Accepted) return;
+      if (metric_ordinal[i] == kNotScored) return;
       for (const quality::QualityMetric* metric : metrics) {
-        if (accepted_ordinal[i] >= limit_of(metric->id())) continue;
+        if (metric_ordinal[i] >= limit_of(metric->id())) continue;
         const auto start = Clock::now();
         const quality::QualityResult q = metric->evaluate(r.grasp->contacts, quality_options);
         const double seconds = seconds_of(Clock::now() - start);
         values[i].push_back({idx, std::string(metric->id()), q.decided() ? std::optional<double>(q.value) : std::nullopt,
                              seconds});
       }
+      robust.append(r, values[i]);
     });
   });
   for (auto& d : decisions) run.closure_decisions.insert(run.closure_decisions.end(), d.begin(), d.end());
   for (auto& v : values) run.metric_values.insert(run.metric_values.end(), v.begin(), v.end());
 }
 
-/// The best c.simulate->grasps grasps of the run executed in MuJoCo, in
-/// rank order; `physical` is the object's decomposition and mass at the
-/// configured density, prepared on first use and kept for the object.
+/// c.simulate->grasps grasps of the run executed in MuJoCo: the best ones
+/// in rank order, or the first reached candidates in index order;
+/// `physical` is the object's decomposition and mass at the configured
+/// density, prepared on first use and kept for the object.
 void record_physics(const Configuration& c, const geometry::GraspObject& object, const planner::Planner& planner,
                     const planner::PlanResult& result, int threads,
                     std::shared_ptr<const simulation::PreparedObject>& physical, RunRecord& run) {
-  if (!c.simulate || result.grasps.empty()) return;
+  if (!c.simulate) return;
+  std::vector<planner::Grasp> grasps;
+  std::vector<std::uint64_t> indices;
+  if (simulates_reached(c)) {
+    for (const planner::CandidateRecord* r : reached_candidates(result)) {
+      if (grasps.size() == c.simulate->grasps) break;
+      grasps.push_back(*r->grasp);
+      indices.push_back(r->index);
+    }
+  } else {
+    for (std::size_t i = 0; i < result.grasps.size() && i < c.simulate->grasps; ++i) {
+      grasps.push_back(result.grasps[i].grasp);
+      indices.push_back(result.grasps[i].candidate);
+    }
+  }
+  if (grasps.empty()) return;
   if (!physical) {
     simulation::ObjectPhysicsOptions physics;
     physics.density = c.simulate->density;
     physics.mass = c.simulate->mass;
     physical = simulation::PreparedObject::prepare(object, physics);
   }
-  std::vector<planner::Grasp> grasps;
-  for (std::size_t i = 0; i < result.grasps.size() && i < c.simulate->grasps; ++i)
-    grasps.push_back(result.grasps[i].grasp);
   const simulation::Simulator simulator(physical, planner.gripper(), {});
   const std::vector<simulation::Trial> trials = simulator.run(grasps, threads);
   for (std::size_t i = 0; i < trials.size(); ++i) {
     const simulation::Trial& t = trials[i];
-    run.physics.push_back({static_cast<std::int64_t>(result.grasps[i].candidate), t.success,
-                           simulation::to_string(t.status), t.slip_translation, t.slip_rotation, t.grip_force,
-                           t.shake_acceleration, t.mass, t.sim_seconds, t.seconds});
+    run.physics.push_back({static_cast<std::int64_t>(indices[i]), t.success, simulation::to_string(t.status),
+                           t.slip_translation, t.slip_rotation, t.grip_force, t.shake_acceleration, t.mass,
+                           t.sim_seconds, t.seconds});
   }
 }
 
@@ -341,7 +414,7 @@ RunnerSummary run_experiment(const Experiment& experiment, Database& database, c
         try {
           const planner::PlanResult result = slot.planner->plan(plan_options(c, seed, options.threads));
           record_plan(result, run);
-          record_comparisons(c, *prepared.object, result, arena, run);
+          record_comparisons(c, *prepared.object, *slot.planner, result, arena, run);
           record_physics(c, *prepared.object, *slot.planner, result, options.threads, physical, run);
           std::ostringstream s;
           s << result.stats.candidates << " candidates, " << result.stats.force_closure_grasps << " FC";

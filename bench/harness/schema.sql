@@ -69,9 +69,10 @@ CREATE TABLE IF NOT EXISTS refinements (run_id INTEGER NOT NULL REFERENCES runs(
   improved INTEGER, infeasible INTEGER, stop_reason TEXT,
   PRIMARY KEY (run_id, idx));
 
--- The best `simulate.grasps` grasps of a run executed in MuJoCo (the
--- config's "simulate"; simulation/, docs/simulation.md): the physical
--- outcome of each, by candidate index. SI units.
+-- `simulate.grasps` grasps of a run executed in MuJoCo (the config's
+-- "simulate"; simulation/, docs/simulation.md): the best-ranked ones, or
+-- with "select": "reached" the first candidates past collision, force
+-- closure or not. The physical outcome of each, by candidate index. SI units.
 CREATE TABLE IF NOT EXISTS physics (run_id INTEGER NOT NULL REFERENCES runs(id), idx INTEGER NOT NULL,
   success INTEGER NOT NULL,     -- 1 held through lift and shake, 0 not
   status TEXT NOT NULL,         -- 'completed' or why the trial could not run

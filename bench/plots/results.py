@@ -27,6 +27,7 @@ from collections import defaultdict
 import numpy as np
 
 import plotlib as pl
+import prediction
 import table1 as table1_mod
 
 GENERATOR_KEYS = {"inertia": "Inertia", "borst-random": "Borst", "surface-random": "Surface"}
@@ -598,7 +599,8 @@ def main():
     sections = [("meta", lambda: meta(conn, res, args.out)), ("table1", lambda: table1(conn, res, args.paper_table)),
                 ("generator_compare", lambda: generators(conn, res)), ("closure_compare", lambda: closure(conn, res)),
                 ("metric_compare", lambda: metrics(conn, res)), ("scaling", lambda: scaling(conn, res)),
-                ("obstacles", lambda: obstacles(conn, res)), ("refinement", lambda: refinement(conn, res))]
+                ("obstacles", lambda: obstacles(conn, res)), ("refinement", lambda: refinement(conn, res)),
+                ("physics_prediction", lambda: prediction.results(conn, res))]
     for name, section in sections:
         try:
             section()

@@ -29,9 +29,9 @@ inline constexpr std::string_view kClearance = "clearance";
 
 /// The robust report metrics (robust_quality.hpp): they re-place the
 /// fingertips, which the contact-based registry cannot.
-inline constexpr std::string_view kRobustForceClosure = "robust-force-closure";
-inline constexpr std::string_view kRobustEpsilon = "robust-epsilon";
-inline constexpr std::string_view kRobustEpsilonQ05 = "robust-epsilon-q05";
+inline constexpr std::string_view kRobustForceClosure = robust_force_closure_id;
+inline constexpr std::string_view kRobustEpsilon = robust_epsilon_id;
+inline constexpr std::string_view kRobustEpsilonQ05 = robust_epsilon_q05_id;
 
 /// The registry members a plan uses, looked up once per plan() call.
 struct ResolvedIds {

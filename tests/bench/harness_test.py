@@ -291,6 +291,66 @@ class Physics(TinyDatabase):
         self.assertGreater(simulated, 0)
 
 
+class PhysicsOfReachedCandidates(unittest.TestCase):
+    """simulate.select "reached": the first K candidates past collision are
+    executed, force closure or not, and every compare metric (the planner's
+    robust estimates included) is evaluated on each of them."""
+    K = 6
+    METRICS = ["epsilon-l1/fast", "robust-force-closure", "robust-epsilon-q05"]
+
+    @classmethod
+    def setUpClass(cls):
+        cls.directory = tempfile.TemporaryDirectory()
+        config = os.path.join(cls.directory.name, "reached.json")
+        box = os.path.join(os.path.dirname(os.path.abspath(TINY)), "meshes", "box_4x6x8cm.off")
+        with open(config, "w") as f:
+            json.dump({"experiment": "reached", "objects": [{"name": "box", "file": box}],
+                       "generators": ["surface-random"], "budgets": [60], "seeds": [3],
+                       "compare_metrics": cls.METRICS,
+                       "simulate": {"grasps": cls.K, "select": "reached", "density": 500}}, f)
+        db = os.path.join(cls.directory.name, "reached.sqlite")
+        run_bench(config, db)
+        cls.con = sqlite3.connect(db)
+        cls.con.row_factory = sqlite3.Row
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.con.close()
+        cls.directory.cleanup()
+
+    def test_the_first_reached_candidates_are_simulated_and_scored(self):
+        (run,) = self.con.execute("SELECT id FROM runs WHERE status = 'ok'").fetchall()
+        reached = [r["idx"] for r in self.con.execute(
+            "SELECT idx FROM candidates WHERE run_id = ? AND stage IN ('closure', 'quality', 'accepted') "
+            "ORDER BY idx", (run["id"],))]
+        self.assertGreaterEqual(len(reached), self.K)
+        stages = {r["idx"]: r["stage"] for r in self.con.execute(
+            "SELECT idx, stage FROM candidates WHERE run_id = ?", (run["id"],))}
+        simulated = [r["idx"] for r in self.con.execute(
+            "SELECT idx FROM physics WHERE run_id = ? ORDER BY idx", (run["id"],))]
+        self.assertEqual(simulated, reached[:self.K])
+        # Random contacts on a box: the sample holds grasps the closure test refused.
+        self.assertTrue(any(stages[i] == "closure" for i in simulated), [stages[i] for i in simulated])
+        for idx in simulated:
+            values = {r["metric"]: r["value"] for r in self.con.execute(
+                "SELECT metric, value FROM metric_values WHERE run_id = ? AND idx = ?", (run["id"], idx))}
+            self.assertEqual(sorted(values), sorted(self.METRICS), idx)
+            p = values["robust-force-closure"]
+            self.assertTrue(0.0 <= p <= 1.0, p)
+            self.assertGreaterEqual(values["robust-epsilon-q05"], 0.0)
+            if stages[idx] == "closure":  # not force closure: epsilon is 0 (or undecided)
+                self.assertIn(values["epsilon-l1/fast"], (None, 0.0))
+            else:
+                self.assertGreater(values["epsilon-l1/fast"], 0.0)
+
+    def test_the_robust_options_are_recorded_with_the_configuration(self):
+        (c,) = self.con.execute("SELECT key FROM configurations").fetchall()
+        key = json.loads(c["key"])
+        self.assertEqual(key["simulate"]["select"], "reached")
+        self.assertEqual(key["robust"]["samples"], 100)
+        self.assertGreater(key["robust"]["sigma_translation"], 0)
+
+
 class BadConfigs(unittest.TestCase):
     def expect_error(self, config_text, *needles, extra=()):
         with tempfile.TemporaryDirectory() as d:
@@ -344,6 +404,9 @@ class BadConfigs(unittest.TestCase):
         self.expect_error(self.base(simulate={"grasps": 0}), "simulate.grasps", ">= 1")
         self.expect_error(self.base(simulate={"density": 1, "mass": 1}), "simulate", "not both")
         self.expect_error(self.base(simulate={"grasp": 2}), "simulate.grasp", "unknown key")
+        self.expect_error(self.base(simulate={"select": "worst"}), "simulate.select", "reached")
+        self.expect_error(self.base(compare_metrics=["robust-epsilon-q10"]), "compare_metrics[0]",
+                          "robust-epsilon-q05")
 
     def test_generator_options_are_the_planners_json_form(self):
         self.expect_error(self.base(generator_options={"inertia": {"tilt_stepz": 2}}),

@@ -12,6 +12,11 @@ set_tests_properties(paper_plots_synthetic_test PROPERTIES TIMEOUT 600)
 add_test(NAME paper_plotlib_test
          COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plotlib_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(paper_plotlib_test PROPERTIES TIMEOUT 120)
+# The physics-prediction analysis (bench/plots/prediction.py): ROC AUC against
+# hand-worked values and SciPy, and its scripts on a database of known answer.
+add_test(NAME paper_prediction_test
+         COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/prediction_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(paper_prediction_test PROPERTIES TIMEOUT 300)
 if(INERTIGRASP_BUILD_BENCH)
   add_test(NAME paper_plots_tiny_test
            COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plots_test.py tiny ${PROJECT_SOURCE_DIR}

@@ -18,9 +18,19 @@
 #include <inertigrasp/planner/generator.hpp>
 #include <inertigrasp/quality/quality_metric.hpp>
 
+#include <array>
 #include <cstdint>
+#include <string_view>
 
 namespace inertigrasp::planner {
+
+/// The report-metric ids of the three estimates of RobustQuality
+/// (PlanOptions::report_metrics; the benchmark harness's compare_metrics).
+inline constexpr std::string_view robust_force_closure_id = "robust-force-closure";  ///< force_closure_probability
+inline constexpr std::string_view robust_epsilon_id = "robust-epsilon";              ///< expected_epsilon
+inline constexpr std::string_view robust_epsilon_q05_id = "robust-epsilon-q05";      ///< epsilon_q05
+inline constexpr std::array<std::string_view, 3> robust_metric_ids{robust_force_closure_id, robust_epsilon_id,
+                                                                   robust_epsilon_q05_id};
 
 struct RobustOptions {
   int samples = 100;                    ///< Monte Carlo samples per grasp, in [1, 100000]

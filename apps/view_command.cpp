@@ -2,7 +2,9 @@
 // written by `inertigrasp plan --json` (plan_html.hpp). The object and the
 // obstacles are read again from the files the JSON names (relative names
 // from the current directory, else from the JSON's directory), the object
-// scaled by the recorded object.scale and repaired as `plan` does.
+// scaled by the recorded object.scale and repaired as `plan` does. A
+// grasp's physics.trajectory (`simulate --trajectory N`), which the page
+// replays, is checked row by row.
 #include "commands.hpp"
 #include "plan_html.hpp"
 
@@ -13,9 +15,11 @@
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
 
 namespace inertigrasp::apps {
@@ -56,6 +60,47 @@ Eigen::Isometry3d pose_from_rows(const nlohmann::json& rows, const std::string& 
   return X;
 }
 
+/// How far from 1 a trajectory quaternion's norm may be: `simulate` writes
+/// unit quaternions to 17 digits, so more is an edited or foreign row.
+constexpr double quaternion_norm_tolerance = 1e-6;
+
+/// Row `where` of physics.trajectory: [t, x, y, z, qw, qx, qy, qz], finite,
+/// t >= 0 and after `previous_time`, the quaternion unit. Returns t.
+double check_trajectory_row(const nlohmann::json& row, double previous_time, const std::string& where) {
+  if (!row.is_array() || row.size() != 8)
+    throw InputError(where + ": expected 8 numbers [t, x, y, z, qw, qx, qy, qz]");
+  std::array<double, 8> v{};
+  for (std::size_t k = 0; k < 8; ++k) {
+    if (!row[k].is_number() || !std::isfinite(row[k].get<double>()))
+      throw InputError(where + ": entry " + std::to_string(k) + " is not a finite number");
+    v[k] = row[k].get<double>();
+  }
+  if (v[0] < 0.0) throw InputError(where + ": time " + std::to_string(v[0]) + " is before the trial's start");
+  if (!(v[0] > previous_time))
+    throw InputError(where + ": time " + std::to_string(v[0]) + " is not after the previous row's " +
+                     std::to_string(previous_time) + " (times must increase)");
+  const double norm = std::hypot(std::hypot(v[4], v[5]), std::hypot(v[6], v[7]));
+  if (std::abs(norm - 1.0) > quaternion_norm_tolerance)
+    throw InputError(where + ": quaternion (qw, qx, qy, qz) has norm " + std::to_string(norm) +
+                     " (accepted: within 1e-6 of 1)");
+  return v[0];
+}
+
+/// A grasp's physics.trajectory, when it has one: a non-empty list of
+/// valid rows (what the page replays).
+void check_trajectory(const nlohmann::json& grasp, const std::string& where) {
+  if (!grasp.contains("physics")) return;
+  const nlohmann::json& physics = grasp["physics"];
+  if (!physics.is_object()) throw InputError(where + ".physics: not an object");
+  if (!physics.contains("trajectory")) return;
+  const nlohmann::json& rows = physics["trajectory"];
+  if (!rows.is_array() || rows.empty())
+    throw InputError(where + ".physics.trajectory: expected a non-empty list of rows");
+  double time = -std::numeric_limits<double>::infinity();
+  for (std::size_t r = 0; r < rows.size(); ++r)
+    time = check_trajectory_row(rows[r], time, where + ".physics.trajectory[" + std::to_string(r) + "]");
+}
+
 /// A file the JSON names: as written when it exists from here, else next to
 /// the JSON file.
 std::filesystem::path locate(const std::string& name, const std::filesystem::path& json_file) {
@@ -88,6 +133,7 @@ int run_view(const ViewArgs& a) {
     require(grasps[i], "gripper_body", T::object, where);
     require(grasps[i], "contacts", T::array, where);
     pose_from_rows(require(grasps[i], "X_OG", T::array, where), where + ".X_OG");
+    check_trajectory(grasps[i], where);
   }
   require(plan, "conventions", T::object, a.json_file);
   const auto& environment = require(plan, "environment", T::object, a.json_file);

@@ -41,7 +41,8 @@ add_custom_command(
   COMMENT "npm ci: three, esbuild, playwright-core for the viewer"
   VERBATIM)
 
-set(viewer_sources src/main.js src/scene_data.js src/scene_objects.js src/friction_cone.js src/camera_framing.js)
+set(viewer_sources src/main.js src/scene_data.js src/scene_objects.js src/friction_cone.js src/camera_framing.js
+                   src/trajectory_replay.js src/replay_control.js)
 add_custom_command(
   OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/viewer.bundle.js"
   COMMAND "${CMAKE_COMMAND}" "-DNODE=${INERTIGRASP_NODE}" "-DNPM_DIR=${viewer_npm_dir}"

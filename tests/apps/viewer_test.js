@@ -18,7 +18,15 @@
 // - a plan without grasps renders the object alone (read from a file named
 //   "odd<!--<script>name.off": the inlined JSON is escaped); `view` of a missing
 //   file, of JSON without gripper_body, or naming a missing mesh exits 2 with
-//   one line naming the problem.
+//   one line naming the problem;
+// - the trial replay: `simulate --trajectory 20 --grasps 1` on the plan and
+//   `view` of it show the replay control for the simulated grasp only;
+//   replayAt(t) puts the object at X_OG * X_HO(t) (the trajectory row at a
+//   row's time, lerp and slerp between rows, the rest pose at 0: computed
+//   here from the JSON), the play button and the slider move it, and a row
+//   edited to a large offset moves the object by exactly that offset and
+//   changes the picture; malformed rows make `view` exit 2 with one line
+//   naming the grasp and the row.
 // Usage (CTest): node viewer_test.js TOOL NODE_MODULES OUTPUT_DIR
 // Exits 77 (skipped) when /usr/bin/chromium is absent.
 'use strict';
@@ -67,6 +75,34 @@ function apply(X, p) {
 }
 
 const near = (a, b, tol) => a.length === b.length && a.every((x, i) => Math.abs(x - b[i]) <= tol);
+
+/// Row-major 4x4 products and poses, written here independently of the page.
+function matMul(A, B) {
+  return A.map((row) => [0, 1, 2, 3].map((c) => row.reduce((acc, x, k) => acc + x * B[k][c], 0)));
+}
+function poseMatrix(p, q) {
+  const n = Math.hypot(...q);
+  const [w, x, y, z] = q.map((v) => v / n);
+  return [[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y), p[0]],
+          [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x), p[1]],
+          [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y), p[2]],
+          [0, 0, 0, 1]];
+}
+/// Shortest-arc slerp of (w, x, y, z) quaternions.
+function slerp(a, b, s) {
+  let dot = a.reduce((acc, x, i) => acc + x * b[i], 0);
+  const bb = dot < 0 ? b.map((x) => -x) : b;
+  dot = Math.abs(dot);
+  if (dot > 1 - 1e-12) return a.map((x, i) => x + s * (bb[i] - x));
+  const th = Math.acos(dot);
+  return a.map((x, i) => (Math.sin((1 - s) * th) * x + Math.sin(s * th) * bb[i]) / Math.sin(th));
+}
+/// The object's pose in the scene (frame O at rest) at a trajectory row
+/// [t, x, y, z, qw, qx, qy, qz] = X_HO: X_OG * X_HO, flattened row-major.
+function rowPose(X_OG, row) {
+  return matMul(X_OG, poseMatrix(row.slice(1, 4), row.slice(4, 8))).flat();
+}
+const IDENTITY = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
 
 /// The wrench module's pinned friction cone edges, written again from
 /// docs/algorithms.md section 4 (independent of the viewer's friction_cone.js):
@@ -195,6 +231,110 @@ async function openPage(context, file) {
   return { page, requests, consoleErrors };
 }
 
+/// The trial replay (see the header): simulates the plan's first grasp with
+/// a trajectory, views it, and checks the control and the object's poses.
+async function checkReplay(context, plan, tmp, write, canvas) {
+  const planFile = write('replay_plan.json', JSON.stringify(plan));
+  const simulatedFile = path.join(tmp, 'simulated.json');
+  const simulated = run('simulate', planFile, '--trajectory', '20', '--grasps', '1', '--json', simulatedFile, '--quiet');
+  check(simulated.code === 0, `simulate --trajectory: exit ${simulated.code} ${simulated.stderr}`);
+  if (simulated.code !== 0) return;
+  const sim = JSON.parse(fs.readFileSync(simulatedFile, 'utf8'));
+  const g = sim.grasps[0], rows = g.physics && g.physics.trajectory;
+  check(Array.isArray(rows) && rows.length >= 3 && sim.grasps.slice(1).every((o) => !o.physics),
+        'simulate --grasps 1 --trajectory 20: a trajectory on grasp 0 alone');
+  if (!Array.isArray(rows) || rows.length < 3) return;
+  const last = rows[rows.length - 1];
+  // The frames against the simulator: the trial starts the object at
+  // X_HO = X_OG^-1 and the fingers reach it only later, so the first row
+  // (20 steps in) puts the object at its rest pose.
+  check(near(rowPose(g.X_OG, rows[0]), IDENTITY, 1e-6),
+        `X_OG * the first row ${rowPose(g.X_OG, rows[0])} is not the rest pose (the hand frame is not G at time 0?)`);
+  const html = path.join(tmp, 'replay.html');
+  const viewed = run('view', simulatedFile, '--html', html);
+  check(viewed.code === 0, `view of a simulated plan: exit ${viewed.code} ${viewed.stderr}`);
+  if (viewed.code !== 0) return;
+
+  const { page, consoleErrors } = await openPage(context, html);
+  const viewer = (f, arg) => page.evaluate(f, arg);
+  await viewer(() => window.inertigraspViewer.select(0));
+  const shown = await viewer(() => ({ error: window.inertigraspViewer.error,
+                                      hidden: document.getElementById('replay').hidden,
+                                      duration: window.inertigraspViewer.trajectoryDuration(),
+                                      outcome: document.getElementById('replay-outcome').textContent }));
+  check(shown.error === null && consoleErrors.length === 0, `replay page: ${shown.error} ${consoleErrors.join(' | ')}`);
+  check(!shown.hidden && shown.duration === last[0], `replay control: ${JSON.stringify(shown)} (duration ${last[0]})`);
+  const slip = `${(1000 * g.physics.slip_translation).toFixed(2)} mm`;
+  check(shown.outcome.startsWith(g.physics.success ? 'held' : 'lost at') && shown.outcome.includes(slip),
+        `replay outcome "${shown.outcome}" (success ${g.physics.success}, slip ${slip})`);
+
+  // Poses: rest at 0, each row at its time, lerp/slerp between rows.
+  const at = (t) => viewer((time) => window.inertigraspViewer.replayAt(time), t);
+  const rest = await at(0);
+  check(rest && near(rest, IDENTITY, 1e-12), `replayAt(0) ${rest} is not the rest pose`);
+  const end = await at(last[0]);
+  check(end && near(end, rowPose(g.X_OG, last), 1e-6), `replayAt(t_end) ${end}, expected ${rowPose(g.X_OG, last)}`);
+  const k = Math.floor(rows.length / 2), s = 0.3;
+  const a = rows[k], b = rows[k + 1];
+  const between = [a[0] + s * (b[0] - a[0]), ...a.slice(1, 4).map((x, i) => x + s * (b[i + 1] - x)),
+                   ...slerp(a.slice(4, 8), b.slice(4, 8), s)];
+  const mid = await at(between[0]);
+  check(mid && near(mid, rowPose(g.X_OG, between), 1e-6), `replayAt between rows ${k} and ${k + 1}: ${mid}`);
+  const clock = await viewer(() => document.getElementById('replay-clock').textContent);
+  check(/^t = \d+\.\d{3} s \/ \d+\.\d{3} s · [a-z-]+$/.test(clock), `replay clock "${clock}"`);
+
+  // The play button advances the time; the slider sets it.
+  await at(0);
+  await page.click('#replay-play');
+  await page.waitForTimeout(400);
+  const played = await viewer(() => ({ t: window.inertigraspViewer.replayTime,
+                                       label: document.getElementById('replay-play').textContent }));
+  await page.click('#replay-play');
+  check(played.t > 0 && played.label === 'pause', `after play: ${JSON.stringify(played)}`);
+  const slid = await viewer((t) => {
+    const slider = document.getElementById('replay-time');
+    slider.value = String(t);
+    slider.dispatchEvent(new Event('input'));
+    return { t: window.inertigraspViewer.replayTime, matrix: window.inertigraspViewer.objectMatrix() };
+  }, rows[1][0]);
+  check(Math.abs(slid.t - rows[1][0]) < 1e-12 && near(slid.matrix, rowPose(g.X_OG, rows[1]), 1e-6),
+        `the slider at row 1's time: ${JSON.stringify(slid)}`);
+
+  // A grasp without a trajectory: no control, the object at rest.
+  await viewer(() => window.inertigraspViewer.select(1));
+  const other = await viewer(() => ({ hidden: document.getElementById('replay').hidden,
+                                      duration: window.inertigraspViewer.trajectoryDuration(),
+                                      at: window.inertigraspViewer.replayAt(0.5),
+                                      matrix: window.inertigraspViewer.objectMatrix() }));
+  check(other.hidden && other.duration === null && other.at === null && near(other.matrix, IDENTITY, 0),
+        `grasp without a trajectory: ${JSON.stringify(other)}`);
+  await page.close();
+
+  // The last row moved by a large offset in the hand frame: the object
+  // moves by exactly R_OG * offset, and the picture changes.
+  const offset = [0.03, -0.02, 0.015];
+  const edited = JSON.parse(JSON.stringify(sim));
+  const editedLast = edited.grasps[0].physics.trajectory[rows.length - 1];
+  for (let i = 0; i < 3; ++i) editedLast[i + 1] += offset[i];
+  const editedHtml = path.join(tmp, 'replay_edited.html');
+  const editedRun = run('view', write('replay_edited.json', JSON.stringify(edited)), '--html', editedHtml);
+  check(editedRun.code === 0, `view of an edited trajectory: exit ${editedRun.code} ${editedRun.stderr}`);
+  if (editedRun.code !== 0) return;
+  const opened = await openPage(context, editedHtml);
+  await opened.page.evaluate(() => window.inertigraspViewer.select(0));
+  const still = decodePng(await opened.page.screenshot({ path: path.join(outputDir, 'viewer_replay_start.png') }));
+  const moved = await opened.page.evaluate((t) => window.inertigraspViewer.replayAt(t), last[0]);
+  const movedShot = decodePng(await opened.page.screenshot({ path: path.join(outputDir, 'viewer_replay_end.png') }));
+  check(moved && near(moved, rowPose(g.X_OG, editedLast), 1e-6), `edited row: replayAt(t_end) ${moved}`);
+  const shift = moved ? [3, 7, 11].map((i) => moved[i] - end[i]) : [];
+  const expectedShift = [0, 1, 2].map((r) => g.X_OG[r].slice(0, 3).reduce((acc, x, c) => acc + x * offset[c], 0));
+  check(near(shift, expectedShift, 1e-6), `the edited row moved the object by ${shift}, expected ${expectedShift}`);
+  const changed = differingPixels(still, movedShot);
+  console.log(`replay: the edited row's offset changed ${changed} pixels`);
+  check(changed > 500, `the object's replayed offset changed only ${changed} pixels`);
+  await opened.page.close();
+}
+
 async function main() {
   fs.mkdirSync(outputDir, { recursive: true });
   const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'inertigrasp-viewer-'));
@@ -296,6 +436,9 @@ async function main() {
     const { page, requests, consoleErrors } = await openPage(context, viewHtml);
     const state = await page.evaluate(() => ({ ...window.inertigraspViewer }));
     check(state.error === null, `viewer error: ${state.error}`);
+    const noReplay = await page.evaluate(() => ({ hidden: document.getElementById('replay').hidden,
+                                                  duration: window.inertigraspViewer.trajectoryDuration() }));
+    check(noReplay.hidden && noReplay.duration === null, `a plan without trajectories shows a replay: ${JSON.stringify(noReplay)}`);
     check(consoleErrors.length === 0, `console errors: ${consoleErrors.join(' | ')}`);
     check(requests.every((u) => u.startsWith('file://')) && requests.length === 1,
           `the page loaded more than itself: ${requests.join(', ')}`);
@@ -490,6 +633,8 @@ async function main() {
       check(c.blueFraction > 0.1, `empty plan: the object's blue covers ${c.blueFraction} of the centre`);
       await opened.page.close();
     }
+
+    await checkReplay(context, plan, tmp, write, canvas);
   } finally {
     await context.close();
     fs.rmSync(userDataDir, { recursive: true, force: true });
@@ -510,6 +655,23 @@ async function main() {
   bad('missing mesh', ['view', write('nomesh.json', JSON.stringify(noMesh)), '--html', path.join(tmp, 'x.html')],
       /gone\.off/);
   bad('not JSON', ['view', write('broken.json', '{"object": '), '--html', path.join(tmp, 'x.html')], /not valid JSON/);
+  const simulatedFile = path.join(tmp, 'simulated.json');
+  if (fs.existsSync(simulatedFile)) {
+    const simulated = JSON.parse(fs.readFileSync(simulatedFile, 'utf8'));
+    const badRow = (what, edit, pattern) => {
+      const broken = JSON.parse(JSON.stringify(simulated));
+      edit(broken.grasps[0].physics.trajectory);
+      bad(what, ['view', write('badrow.json', JSON.stringify(broken)), '--html', path.join(tmp, 'x.html')], pattern);
+    };
+    badRow('a trajectory row of 7 numbers', (rows) => rows[3].pop(),
+           /badrow\.json grasps\[0\]\.physics\.trajectory\[3\]: expected 8 numbers/);
+    badRow('a trajectory row with a string', (rows) => (rows[2][5] = 'x'),
+           /grasps\[0\]\.physics\.trajectory\[2\]: entry 5 is not a finite number/);
+    badRow('a trajectory time that does not increase', (rows) => (rows[4][0] = rows[3][0]),
+           /grasps\[0\]\.physics\.trajectory\[4\]: time .* is not after the previous row's/);
+    badRow('a non-unit trajectory quaternion', (rows) => (rows[1][4] *= 1.001),
+           /grasps\[0\]\.physics\.trajectory\[1\]: quaternion .* has norm/);
+  }
   fs.rmSync(tmp, { recursive: true, force: true });
 }
 

@@ -17,18 +17,28 @@
 //   distance each needs) and project(points) (object-frame points to the
 //   camera's normalised device coordinates, inside the view when x and y
 //   are in [-1, 1]).
+// A grasp with physics.trajectory (`simulate --trajectory N`) gets the
+// replay control (replay_control.js, frames in trajectory_replay.js):
+//   trajectoryDuration() (s, null without a trajectory), replayAt(t) (moves
+//   the object to time t of the trial; its scene-frame matrix, 16 numbers
+//   row-major, null without a trajectory), replayTime, objectMatrix() (the
+//   object's matrix now, the identity at rest) and replayPlay(on).
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 
 import { graspsByQuality, readScene } from './scene_data.js';
 import { boundedCorners, clipBox, framingDistance } from './camera_framing.js';
+import { replayControl } from './replay_control.js';
+import { readTrack } from './trajectory_replay.js';
 import { COLORS, GRIPPER_OPACITY, SOLID_OPACITY, contactsGroup, disposeGroup, gripperGroup, inertiaFrame, matrixFromRows,
          setGroupOpacity, tablePlane, triangleMesh }
   from './scene_objects.js';
 
 const state = { ready: false, error: null, graspCount: 0, order: [], selected: -1, frames: 0,
                 select: () => {}, gripperMatrix: () => null, partNames: () => [], cone: () => null,
-                ghosts: false, setGhosts: () => {}, ghostMatrices: () => ({}), opacities: () => ({}), project: () => [] };
+                ghosts: false, setGhosts: () => {}, ghostMatrices: () => ({}), opacities: () => ({}), project: () => [],
+                trajectoryDuration: () => null, replayAt: () => null, replayTime: 0, objectMatrix: () => null,
+                replayPlay: () => {} };
 window.inertigraspViewer = state;
 
 function fail(message) {
@@ -44,6 +54,13 @@ function formatNumber(x) {
   if (x === 0) return '0';
   const a = Math.abs(x);
   return a >= 1e4 || a < 1e-3 ? x.toExponential(3) : x.toPrecision(4);
+}
+
+/// Matrix4.elements is column-major; the plan's matrices (and the page's
+/// interface) are row-major.
+function rowMajor(matrix) {
+  const e = matrix.elements;
+  return [0, 1, 2, 3].flatMap((r) => [e[r], e[r + 4], e[r + 8], e[r + 12]]);
 }
 
 function cell(row, text, className) {
@@ -116,8 +133,15 @@ function main() {
   const sun = new THREE.DirectionalLight(0xffffff, 1.6);
   scene.add(sun);
 
+  // What is rigid with the object (its mesh, inertial frame and the planned
+  // contacts on it) hangs under one group that a trial's replay moves; at
+  // rest its matrix is the identity (the scene frame is the object's).
+  const objectPose = new THREE.Group();
+  objectPose.name = 'object pose';
+  objectPose.matrixAutoUpdate = false;
+  scene.add(objectPose);
   const objectMesh = triangleMesh(object.positions, object.indices, COLORS.object, 'object');
-  scene.add(objectMesh);
+  objectPose.add(objectMesh);
   const sphere = objectMesh.geometry.boundingSphere;
   const radius = Math.max(sphere.radius, 1e-6);
   objectMesh.geometry.computeBoundingBox();
@@ -132,7 +156,7 @@ function main() {
     scene.add(mesh);
   }
   if (plan.object.center_of_mass && plan.object.principal_axes)
-    scene.add(inertiaFrame(plan.object.center_of_mass, plan.object.principal_axes, radius * 0.7, radius * 0.02));
+    objectPose.add(inertiaFrame(plan.object.center_of_mass, plan.object.principal_axes, radius * 0.7, radius * 0.02));
   const tableHeight = plan.environment ? plan.environment.table_height : null;
 
   // Camera: z_O up (the table's normal), looking at the object's bounding
@@ -163,6 +187,12 @@ function main() {
     state.frames += 1;
   };
 
+  const tracks = plan.grasps.map((g, i) => readTrack(g, i));
+  const replay = replayControl(document, (matrix) => {
+    objectPose.matrix.copy(matrix);
+    objectPose.matrixWorldNeedsUpdate = true;
+  }, render);
+
   const rows = [];
   const tbody = document.querySelector('#grasp-list tbody');
   for (const [rank, index] of order.entries()) {
@@ -187,20 +217,30 @@ function main() {
     }
     for (const group of [gripper, contacts])
       if (group) {
-        scene.remove(group);
+        group.removeFromParent();
         disposeGroup(group);
       }
     gripper = gripperGroup(g.gripper_body);
     gripper.matrix.copy(matrixFromRows(g.X_OG));
     contacts = contactsGroup(g.contacts, plan.conventions, coneHeight, markerRadius);
-    scene.add(gripper, contacts);
+    scene.add(gripper);
+    objectPose.add(contacts);
     if (state.selected >= 0 && rows[state.selected]) rows[state.selected].classList.remove('selected');
     rows[index].classList.add('selected');
     state.selected = index;
     showDetails(plan, index);
+    replay.load(tracks[index], g.physics, plan.simulation);
     drawGhosts();
     render();
   };
+  state.trajectoryDuration = () => (replay.track ? replay.track.duration : null);
+  state.replayAt = (t) => {
+    const m = replay.seek(t);
+    return m ? rowMajor(m) : null;
+  };
+  Object.defineProperty(state, 'replayTime', { get: () => replay.time, enumerable: true });
+  state.objectMatrix = () => rowMajor(objectPose.matrix);
+  state.replayPlay = (on) => (on ? replay.play() : replay.pause());
 
   // "Show all grasps": every other grasp's gripper as a faint ghost, the
   // selected one then nearly opaque so that it stands out among them.
@@ -244,18 +284,12 @@ function main() {
     const out = {};
     if (ghosts)
       for (const ghost of ghosts.children) {
-        const e = ghost.matrix.elements;
-        out[Number(ghost.name.split(' ')[1])] = [0, 1, 2, 3].flatMap((r) => [e[r], e[r + 4], e[r + 8], e[r + 12]]);
+        out[Number(ghost.name.split(' ')[1])] = rowMajor(ghost.matrix);
       }
     return out;
   };
   state.project = (points) => points.map((p) => new THREE.Vector3(p[0], p[1], p[2]).project(camera).toArray());
-  state.gripperMatrix = () => {
-    if (!gripper) return null;
-    // Matrix4.elements is column-major; report row-major like X_OG.
-    const e = gripper.matrix.elements;
-    return [0, 1, 2, 3].flatMap((r) => [e[r], e[r + 4], e[r + 8], e[r + 12]]);
-  };
+  state.gripperMatrix = () => (gripper ? rowMajor(gripper.matrix) : null);
 
   state.partNames = () => {
     const names = [];
@@ -329,6 +363,8 @@ function main() {
       return;
     }
     if (event.key !== 'ArrowDown' && event.key !== 'ArrowUp') return;
+    // On the focused replay slider the arrows move the time, not the list.
+    if (event.target && event.target.id === 'replay-time') return;
     const rank = order.indexOf(state.selected);
     const next = rank + (event.key === 'ArrowDown' ? 1 : -1);
     if (rank < 0 || next < 0 || next >= order.length) return;

@@ -131,12 +131,23 @@ ObjectSpec parse_object(const json& value, const Where& where, const std::filesy
 std::optional<ObstacleSpec> parse_obstacle(const json& value, const Where& where) {
   if (value.is_null()) return std::nullopt;
   if (!value.is_object()) where.fail("expected null or an object {\"kind\": ...}, got " + value.dump());
-  refuse_unknown_keys(value, {"name", "kind", "size", "offset", "height"}, where);
+  refuse_unknown_keys(value, {"name", "kind", "size", "offset", "height", "distance", "count"}, where);
   ObstacleSpec spec;
-  if (!value.contains("kind")) where.fail("missing \"kind\" (accepted: palm-box, box, table)");
+  if (!value.contains("kind")) where.fail("missing \"kind\" (accepted: palm-box, box, table, random-box)");
   spec.kind = as_string(value["kind"], where / "kind");
-  if (spec.kind != "palm-box" && spec.kind != "box" && spec.kind != "table")
-    (where / "kind").fail("'" + spec.kind + "' (accepted: palm-box, box, table)");
+  if (spec.kind != "palm-box" && spec.kind != "box" && spec.kind != "table" && spec.kind != "random-box")
+    (where / "kind").fail("'" + spec.kind + "' (accepted: palm-box, box, table, random-box)");
+  const bool random = spec.kind == "random-box";
+  for (const char* key : {"distance", "count"})
+    if (value.contains(key) && !random) (where / key).fail("only a random-box has a " + std::string(key));
+  if (random && value.contains("offset")) (where / "offset").fail("a random-box is placed by the seed, not an offset");
+  if (value.contains("distance")) {
+    spec.distance = as_positive(value["distance"], where / "distance");
+  }
+  if (value.contains("count")) {
+    spec.count = as_count(value["count"], where / "count");
+    if (spec.count == 0 || spec.count > 100) (where / "count").fail("expected 1 to 100");
+  }
   spec.name = value.contains("name") ? as_string(value["name"], where / "name") : spec.kind;
   if (value.contains("size")) spec.size = as_vector3(value["size"], where / "size", true);
   if (value.contains("offset")) spec.offset = as_vector3(value["offset"], where / "offset", false);
@@ -254,6 +265,10 @@ json Configuration::parameters() const {
   if (obstacle) {
     j["obstacle"] = {{"name", obstacle->name}, {"kind", obstacle->kind}, {"size", obstacle->size},
                      {"offset", obstacle->offset}, {"height", obstacle->height}};
+    if (obstacle->kind == "random-box") {
+      j["obstacle"]["distance"] = obstacle->distance;
+      j["obstacle"]["count"] = obstacle->count;
+    }
   } else {
     j["obstacle"] = nullptr;
   }

@@ -19,7 +19,8 @@
 //     "budgets":    [0],                         candidates (0: planner default)
 //     "stop_after": [null, 17],                  stop at the first N FC grasps
 //     "obstacles":  [null, {"name": "palm-box", "kind": "palm-box",
-//                           "size": [0.1, 0.1, 0.04]}],
+//                           "size": [0.1, 0.1, 0.04]},
+//                    {"kind": "random-box", "size": [0.05, 0.05, 0.05], "distance": 0.01, "count": 3}],
 //     "refine":     [null, {"method": "cobyla", "evaluations": 60, "grasps": 1}],
 //     "seeds":      [0, 1, 2],
 //     "generator_options": { "inertia": { "tilt_steps": 2 }, ... },  one set, not an axis
@@ -45,7 +46,14 @@
 //             grasp nearest the CM; the seed paper's Figs. 3-4), aligned with
 //             its grasp frame, shifted by `offset` (m, grasp frame);
 //   box       a box of `size` centred at CM + `offset` (object frame);
-//   table     the support plane z = (lowest point of the object) + `height`.
+//   table     the support plane z = (lowest point of the object) + `height`;
+//   random-box `count` boxes of `size`, placed independently of any plan:
+//             each in a uniformly random orientation, in a uniformly random
+//             direction u from the CM, pushed out along u until the planes
+//             normal to u that support the object and the box are
+//             `distance` apart (so the box is at least that far from the
+//             object); drawn from the run's seed, so each seed is another
+//             placement (obstacles.hpp).
 // compare_closures: every listed test is evaluated on each candidate that
 // reached the planner's closure stage; compare_metrics: every listed metric
 // on each force-closure grasp (and on every simulated candidate with
@@ -93,10 +101,12 @@ struct ObjectSpec {
 
 struct ObstacleSpec {
   std::string name;
-  std::string kind;  ///< "palm-box" | "box" | "table"
+  std::string kind;  ///< "palm-box" | "box" | "table" | "random-box"
   std::array<double, 3> size{0.1, 0.1, 0.04};
   std::array<double, 3> offset{0.0, 0.0, 0.0};
   double height = 0.0;
+  double distance = 0.01;  ///< random-box: the gap (m) between the object's and each box's supporting planes
+  std::uint64_t count = 1;  ///< random-box: boxes per run
 };
 
 /// `"simulate": {"grasps": K, "density": D | "mass": M, "select": S}`: K

@@ -375,25 +375,29 @@ RunnerSummary run_experiment(const Experiment& experiment, Database& database, c
     row.preprocessing_seconds = prepared.preprocessing_seconds;
     const std::int64_t configuration_id = database.upsert_configuration(row);
 
+    // A random-box environment is drawn from the run's seed: one planner per seed.
+    const bool per_seed = c.obstacle && c.obstacle->kind == "random-box";
     const std::string planner_key = this_object + c.gripper + parameters["obstacle"].dump();
-    if (slot.key != planner_key) {
+    auto use_planner = [&](std::uint64_t seed) {
+      const std::string key = per_seed ? planner_key + "#" + std::to_string(seed) : planner_key;
+      if (slot.key == key) return;
       slot = PlannerSlot{};
-      slot.key = planner_key;
+      slot.key = key;
       try {
         const planner::GripperDescription gripper = planner::gripper_by_name_or_file(c.gripper);
-        ObstacleEnvironment env = make_environment(c.obstacle, prepared.object, gripper);
+        ObstacleEnvironment env = make_environment(c.obstacle, prepared.object, gripper, seed);
         if (env.problem) slot.problem = env.problem;
         else slot.planner = std::make_unique<planner::Planner>(prepared.object, gripper, std::move(env.environment));
       } catch (const std::exception& e) {
         slot.problem = e.what();
       }
-    }
-
+    };
     for (const std::uint64_t seed : todo) {
       if (options.max_runs && summary.runs_written >= *options.max_runs) {
         summary.stopped_early = true;
         break;
       }
+      use_planner(seed);
       const std::string started_at = utc_now();
       auto fresh_run = [&] {
         RunRecord r;

@@ -569,6 +569,48 @@ def obstacles(conn, res):
              and r["first_force_closure_candidate"] is not None
              and r["first_force_closure_candidate"] != free[r["object_name"]]]
     res.put("ObstMovedObjects", len({r["object_name"] for r in moved}))
+    random_boxes(conn, exp_id, inertia, free, res)
+
+
+def random_boxes(conn, exp_id, inertia, free_first, res):
+    """Boxes placed around the object independently of the plan (obstacle
+    kind random-box, one placement per seed): for the inertia generator,
+    per run, whether the first force-closure grasp is still the free plan's
+    (it can be, unlike with a box put on that grasp's palm) and the fraction
+    of the free plan's force-closure grasps that remain, with a bootstrap
+    interval over runs."""
+    specs = {}
+    for row in conn.execute("SELECT obstacle, params_json FROM configurations WHERE experiment_id = ? AND status = 'ok'",
+                            (exp_id,)):
+        spec = json.loads(row["params_json"]).get("obstacle") or {}
+        if spec.get("kind") == "random-box":
+            specs[row["obstacle"]] = spec
+    if not specs:
+        return
+    name = sorted(specs)[0]
+    spec = specs[name]
+    runs = [r for r in inertia if r["obstacle"] == name]
+    if not runs:
+        return
+    res.put("ObstRandomName", pl.texttt(name))
+    res.put("ObstRandomCount", int(spec["count"]))
+    res.put("ObstRandomDistanceMm", 1000.0 * spec["distance"], 3)
+    res.put("ObstRandomSizeCm", r" $\times$ ".join(pl.fmt(100.0 * x, 3) for x in spec["size"]))
+    res.put("ObstRandomRuns", len(runs))
+    res.put("ObstRandomSeeds", len({r["seed"] for r in runs}))
+    res.put("ObstRandomSuccessPercent", 100.0 * sum(1 for r in runs if r["force_closure_grasps"]) / len(runs), 3)
+    same = [r for r in runs if r["object_name"] in free_first and r["first_force_closure_candidate"] is not None
+            and r["first_force_closure_candidate"] == free_first[r["object_name"]]]
+    res.put("ObstRandomSameFirstPercent", 100.0 * len(same) / len(runs), 3)
+    free_grasps = {r["object_name"]: r["force_closure_grasps"] or 0 for r in inertia
+                   if not pl.has_obstacle(r["obstacle"])}
+    kept = [(r["force_closure_grasps"] or 0) / free_grasps[r["object_name"]] for r in runs
+            if free_grasps.get(r["object_name"])]
+    if kept:
+        mean, lo, hi = pl.bootstrap_mean_ci(kept)
+        res.put("ObstRandomKeptPercent", 100.0 * mean, 3)
+        res.put("ObstRandomKeptLow", 100.0 * lo, 3)
+        res.put("ObstRandomKeptHigh", 100.0 * hi, 3)
 
 
 def refinement(conn, res):

@@ -7,4 +7,5 @@ if(INERTIGRASP_BUILD_BENCH)
            COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/harness_test.py $<TARGET_FILE:inertigrasp-bench>
                    ${PROJECT_SOURCE_DIR}/bench/experiments/tiny.json ${INERTIGRASP_SHARED_MESHES})
   set_tests_properties(harness_test PROPERTIES TIMEOUT 600)
+  inertigrasp_add_test(NAME random_boxes_test SOURCES random_boxes_test.cpp LIBS inertigrasp_bench_harness)
 endif()

@@ -405,6 +405,11 @@ class BadConfigs(unittest.TestCase):
         self.expect_error(self.base(simulate={"density": 1, "mass": 1}), "simulate", "not both")
         self.expect_error(self.base(simulate={"grasp": 2}), "simulate.grasp", "unknown key")
         self.expect_error(self.base(simulate={"select": "worst"}), "simulate.select", "reached")
+        self.expect_error(self.base(obstacles=[{"kind": "box", "distance": 0.01}]), "obstacles[0].distance",
+                          "random-box")
+        self.expect_error(self.base(obstacles=[{"kind": "random-box", "count": 0}]), "obstacles[0].count", "1 to 100")
+        self.expect_error(self.base(obstacles=[{"kind": "random-box", "distance": -1}]), "obstacles[0].distance", "> 0")
+        self.expect_error(self.base(obstacles=[{"kind": "random-box", "offset": [0, 0, 1]}]), "obstacles[0].offset")
         self.expect_error(self.base(compare_metrics=["robust-epsilon-q10"]), "compare_metrics[0]",
                           "robust-epsilon-q05")
 

@@ -98,7 +98,7 @@ class ProtocolRun {
       trial_.slip_translation = std::max(trial_.slip_translation, moved);
       trial_.slip_rotation = std::max(trial_.slip_rotation, turned);
       if (moved > p.max_translation || turned > p.max_rotation) {
-        trial_.time_of_loss = d_->time;
+        trial_.time_of_loss = pose_time_;
         trial_.phase_of_loss = target.phase;
         return finish();
       }
@@ -113,6 +113,10 @@ class ProtocolRun {
   bool step(const HandTarget& target, double weight) {
     const Eigen::Vector3d force = weight * mass_ * options_.protocol.gravity_G;
     for (int i = 0; i < 3; ++i) d_->xfrc_applied[6 * ids_.object_body + i] = force[i];
+    // mj_step computes the bodies' poses (xpos, xquat) from the state it
+    // starts from and then integrates: after the step they are the poses
+    // at the step's start, while d->time is already its end.
+    pose_time_ = d_->time;
     try {
       if (ids_.palm_mocap >= 0) {
         const Eigen::Quaterniond q(target.X_WH.linear());
@@ -178,7 +182,7 @@ class ProtocolRun {
 
   void record_pose() {
     const Eigen::Isometry3d X_HO = hand_from_object();
-    trial_.trajectory.push_back({d_->time, X_HO.translation(), Eigen::Quaterniond(X_HO.linear())});
+    trial_.trajectory.push_back({pose_time_, X_HO.translation(), Eigen::Quaterniond(X_HO.linear())});
   }
 
   /// The finger a contact's hand geom belongs to, or -1 (the palm).
@@ -223,6 +227,7 @@ class ProtocolRun {
   std::vector<int> finger_of_body_;
   Trial trial_;
   std::int64_t pairs_ = 0;
+  double pose_time_ = 0.0;  ///< the time of the body poses in d_ (see step())
 };
 
 }  // namespace

@@ -206,6 +206,11 @@ TEST(Simulator, TrialsAreBitIdenticalAcrossRunsWorkspacesAndThreads) {
   Workspace workspace;  // reused: nothing of a trial may leak into the next
   for (const planner::Grasp& g : grasps) one_by_one.push_back(simulator.run(g, workspace));
   ASSERT_FALSE(one_by_one.front().trajectory.empty());
+  // Each row is labelled with the time of its poses: MuJoCo's step computes
+  // them at the step's start, so row k (every 25th step) is at (25 k - 1) dt.
+  const double dt = options.solver.timestep;
+  for (std::size_t k = 0; k < 3; ++k)
+    EXPECT_NEAR(one_by_one.front().trajectory[k].time, (25.0 * static_cast<double>(k + 1) - 1.0) * dt, 1e-12) << k;
   const std::vector<Trial> threaded = simulator.run(grasps, 2);
   const Trial again = Simulator(box, gripper, options).run(grasps[1]);
   ASSERT_EQ(threaded.size(), grasps.size());

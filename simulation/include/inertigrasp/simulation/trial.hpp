@@ -24,7 +24,7 @@ enum class TrialStatus {
 
 /// The object's pose in the hand frame at one instant.
 struct HandFramePose {
-  double time = 0.0;            ///< s since the start of the trial
+  double time = 0.0;            ///< s since the start of the trial, of these poses
   Eigen::Vector3d p_HO;         ///< the object frame's origin
   Eigen::Quaterniond q_HO;      ///< its orientation (w, x, y, z)
 };

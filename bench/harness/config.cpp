@@ -280,6 +280,7 @@ Experiment parse_experiment(const std::string& text, const std::string& source,
   std::set<std::string> top = kAxisKeys;
   top.insert("experiment");
   top.insert("sizes");
+  top.insert("analysis");  // the plots' statistics (bench/plots/results.py): stored, never read here
   refuse_unknown_keys(file, top, root);
   if (!file.contains("experiment")) root.fail("missing \"experiment\" (the experiment's name)");
 

@@ -27,6 +27,7 @@ import os
 import sqlite3
 import statistics
 import sys
+import warnings
 from collections import defaultdict
 
 import matplotlib
@@ -462,6 +463,169 @@ def bootstrap_mean_ci(values, level=0.95, resamples=2000, seed=1):
     means = rng.choice(values, size=(resamples, values.size), replace=True).mean(axis=1)
     lo, hi = np.quantile(means, [(1 - level) / 2, 1 - (1 - level) / 2])
     return mean, float(lo), float(hi)
+
+
+# --- the generator comparison's statistics, per object ------------------
+# The claim is about objects, not about runs: a generator that is better on
+# one object in many seeds is not better in general. So each (object,
+# generator) is reduced to one number per measure (over its seeds), and the
+# generators are compared across objects with a paired test.
+
+
+def first_fc_observation(run):
+    """(candidates to the first force-closure grasp, found) of one run, for
+    a survival estimate: a run that found one observes its 1-based count; a
+    run that found none is censored at its candidate count (all that is
+    known is that the count exceeds it). A run without a recorded candidate
+    count is censored at its budget."""
+    if run["first_force_closure_candidate"] is not None:
+        return run["first_force_closure_candidate"] + 1, True
+    return (run["candidates"] if run["candidates"] is not None else run["budget"] or 0), False
+
+
+def kaplan_meier(times, observed):
+    """Kaplan-Meier estimate of S(t) = P(T > t) from right-censored data:
+    (event times, S just after each), both ascending arrays. At a time where
+    events and censorings tie, the censored runs are still at risk (they
+    are known to exceed it), the usual convention. S is 1 before the first
+    event time and is undefined past the largest observation."""
+    times = np.asarray(times, dtype=float)
+    observed = np.asarray(observed, dtype=bool)
+    event_times = np.unique(times[observed])
+    survival = np.empty(len(event_times))
+    s = 1.0
+    for i, t in enumerate(event_times):
+        at_risk = np.count_nonzero(times >= t)
+        events = np.count_nonzero(observed & (times == t))
+        s *= 1.0 - events / at_risk
+        survival[i] = s
+    return event_times, survival
+
+
+def km_median(event_times, survival):
+    """Smallest event time at which the Kaplan-Meier S falls to 0.5 or
+    below; None when it never does (over half the runs censored before)."""
+    below = np.nonzero(survival <= 0.5)[0]
+    if not below.size:
+        return None
+    t = float(event_times[below[0]])
+    return int(t) if t.is_integer() else t  # candidate counts print as integers
+
+
+def km_restricted_mean(event_times, survival, horizon):
+    """Restricted mean of T up to `horizon`: the area under the Kaplan-Meier
+    step curve on [0, horizon]. For integer counts T >= 1 this is
+    E[min(T, horizon)], and when every censored run was censored at the
+    horizon it equals the plain mean with those runs counted as `horizon`:
+    unlike a median over the runs that found one, a censored run raises it.
+    Past the largest observation S is held at its last value (a finite
+    generator that ran out of candidates stays without a grasp)."""
+    edges = np.concatenate([[0.0], event_times[event_times < horizon], [float(horizon)]])
+    levels = np.concatenate([[1.0], survival[event_times < horizon]])
+    return float(np.sum(np.diff(edges) * levels))
+
+
+def best_at_seconds(run, scores, seconds):
+    """Best quality (higher-is-better, 0 before the first force-closure
+    grasp) a run would return if stopped after each of `seconds` of
+    planning. The database stores no time per candidate, so the run's
+    planning_seconds is spread evenly over its candidates: the budget
+    reached at s seconds is floor(s * candidates / planning_seconds).
+    None for a run without a planning time or candidates."""
+    if not run["planning_seconds"] or not run["candidates"]:
+        return None
+    budgets = np.floor(np.asarray(seconds, dtype=float) * run["candidates"] / run["planning_seconds"])
+    return budget_curve(budgets.astype(int), scores.get(run["id"], []), run["candidates"], False)
+
+
+def object_summaries(runs, scores, small_budget):
+    """{(object, generator): {"seeds", "small", "full", "first_fc"}}: the
+    median over seeds of the best quality after small_budget candidates and
+    after the full budget (the largest budget of the runs; 0 before the
+    first force-closure grasp), and the Kaplan-Meier restricted mean of the
+    candidates to the first force-closure grasp up to that budget, which
+    keeps the runs that found none (km_restricted_mean)."""
+    full = max(r["budget"] or 0 for r in runs)
+    groups = defaultdict(list)
+    for r in runs:
+        groups[(r["object_name"], r["generator"])].append(r)
+    out = {}
+    for key, rs in groups.items():
+        times, found = zip(*(first_fc_observation(r) for r in rs))
+        out[key] = dict(seeds=len(rs),
+                        small=float(np.median([best_at_budget(r, scores, small_budget) for r in rs])),
+                        full=float(np.median([best_at_budget(r, scores, full) for r in rs])),
+                        first_fc=km_restricted_mean(*kaplan_meier(times, found), full))
+    return out
+
+
+def ratio(a, b):
+    """a / b for the per-object effect sizes, defined for the values the
+    measures take (>= 0): 0 / 0 is 1 (neither found a grasp: no
+    difference), a / 0 with a > 0 is infinite."""
+    if b == 0:
+        return 1.0 if a == 0 else math.inf
+    return a / b
+
+
+def bootstrap_median_ratio(x, y, resamples, level, seed=1):
+    """(median over objects of ratio(x_o, y_o), percentile-bootstrap
+    interval at `level` resampling the objects, i.e. the pairs). The
+    quantiles are order statistics of the resampled medians (no
+    interpolation), so infinite ratios give an infinite bound, not NaN.
+    A fixed seed makes the report reproducible from the same database."""
+    ratios = np.array([ratio(a, b) for a, b in zip(x, y)])
+    if ratios.size == 0:
+        return math.nan, math.nan, math.nan
+    rng = np.random.default_rng(seed)
+    picks = rng.integers(0, ratios.size, size=(resamples, ratios.size))
+    medians = np.median(ratios[picks], axis=1)
+    lo, hi = np.quantile(medians, [(1 - level) / 2, 1 - (1 - level) / 2], method="inverted_cdf")
+    return float(np.median(ratios)), float(lo), float(hi)
+
+
+def paired_wilcoxon(x, y):
+    """Two-sided Wilcoxon signed-rank test of the pairs (x_o, y_o):
+    {"n" pairs, "used" (non-zero differences), "statistic" (the smaller
+    signed-rank sum, scipy's), "p", "plus"/"minus" (objects with x > y and
+    x < y), "rank_plus"/"rank_minus" (the signed-rank sums, whose larger
+    side gives the direction)}. Zero differences are dropped (Wilcoxon's
+    treatment). The p value is exact without ties; with tied |differences|
+    scipy's exact distribution does not apply, so the normal approximation
+    with its tie correction is used (at small n it is approximate). With no
+    non-zero difference there is nothing to test: p = 1."""
+    from scipy import stats  # only the generator comparison needs scipy here
+    d = np.asarray(x, dtype=float) - np.asarray(y, dtype=float)
+    nonzero = d[d != 0]
+    out = dict(n=int(d.size), used=int(nonzero.size), plus=int(np.sum(d > 0)), minus=int(np.sum(d < 0)),
+               statistic=math.nan, p=1.0, rank_plus=0.0, rank_minus=0.0)
+    if nonzero.size == 0:
+        return out
+    ranks = stats.rankdata(np.abs(nonzero))
+    out["rank_plus"] = float(ranks[nonzero > 0].sum())
+    out["rank_minus"] = float(ranks[nonzero < 0].sum())
+    tied = np.unique(np.abs(nonzero)).size < nonzero.size
+    with warnings.catch_warnings():
+        # "Sample size too small for normal approximation": known, said above.
+        warnings.simplefilter("ignore", UserWarning)
+        result = stats.wilcoxon(nonzero, method="approx" if tied else "exact")
+    out["statistic"] = float(result.statistic)
+    out["p"] = float(result.pvalue)
+    return out
+
+
+def holm(pvalues):
+    """Holm's step-down adjusted p values, in the input order: the i-th
+    smallest p times (m - i + 1), made non-decreasing along that order and
+    capped at 1. A test is rejected at family-wise level alpha when its
+    adjusted p <= alpha."""
+    p = np.asarray(pvalues, dtype=float)
+    m = p.size
+    order = np.argsort(p, kind="stable")
+    stepped = np.minimum(1.0, np.maximum.accumulate(p[order] * (m - np.arange(m))))
+    adjusted = np.empty(m)
+    adjusted[order] = stepped
+    return adjusted.tolist()
 
 
 def latex_escape(text):

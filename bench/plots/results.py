@@ -20,6 +20,7 @@ canonical config names; --experiment is ignored here)
 
 import json
 import math
+import re
 import statistics
 import sys
 from collections import defaultdict
@@ -183,71 +184,265 @@ def table1(conn, res, paper_table):
         res.put("TabOneStopMaxSpeedup", max(stop_speedups), 2)
 
 
-def generators(conn, res):
-    exp_id = pl.experiment_id(conn, "generator_compare")
-    runs = pl.comparison_runs(conn, exp_id, "generator comparison runs")
-    scores = pl.accepted_scores(conn, exp_id)
-    objects = sorted({r["object_name"] for r in runs})
-    res.put("GenObjects", len(objects))
-    res.put("GenSeeds", max(len({r["seed"] for r in runs if r["config_id"] == c}) for c in {r["config_id"] for r in runs}))
-    res.put("GenBudget", max(r["budget"] for r in runs))
-    summary = {}
-    per_object = defaultdict(dict)  # object -> generator -> (median first, mean best)
+# --- generator comparison: the paper's central claim, tested per object ----
+
+# The measures the claim is tested on: (macro part, object_summaries key,
+# higher is better, what the text calls it).
+CLAIM_MEASURES = (("Small", "small", True), ("Full", "full", True), ("FirstFC", "first_fc", False))
+ANALYSIS_KEYS = {"alpha", "small_budget", "bootstrap_resamples", "interval_level"}
+
+
+class NotTested(Exception):
+    """The claim cannot be tested from this database (the reason is the text)."""
+
+
+def generator_key(gen):
+    """The part of a macro name that names a generator: GENERATOR_KEYS, else
+    its id in CamelCase, so a generator added to the config still gets macros."""
+    return GENERATOR_KEYS.get(gen) or "".join(p.capitalize() for p in re.split(r"[^A-Za-z0-9]+", gen) if p)
+
+
+def read_analysis(conn, exp_id):
+    """The thresholds of the tests, from the experiment's config
+    (experiments.config_json, "analysis"): they belong to the experiment's
+    design, fixed before its data, not to this script. All four keys are
+    required and nothing else is accepted, so a typo cannot silently fall
+    back to some default."""
+    row = conn.execute("SELECT config_json FROM experiments WHERE id = ?", (exp_id,)).fetchone()
+    try:
+        config = json.loads(row["config_json"] or "{}")
+    except ValueError:
+        raise NotTested("its stored config is not JSON")
+    analysis = config.get("analysis") if isinstance(config, dict) else None
+    if not isinstance(analysis, dict):
+        raise NotTested('its config has no "analysis" object (alpha, small budget, bootstrap resamples)')
+    unknown, missing = sorted(set(analysis) - ANALYSIS_KEYS), sorted(ANALYSIS_KEYS - set(analysis))
+    if unknown or missing:
+        raise NotTested('its "analysis" object ' + "; ".join(
+            ([f"has unknown keys {', '.join(unknown)}"] if unknown else []) +
+            ([f"lacks {', '.join(missing)}"] if missing else [])))
+    whole = lambda v: isinstance(v, int) and not isinstance(v, bool) and v >= 1  # noqa: E731
+    fraction = lambda v: isinstance(v, (int, float)) and not isinstance(v, bool) and 0 < v < 1  # noqa: E731
+    if not (fraction(analysis["alpha"]) and fraction(analysis["interval_level"])
+            and whole(analysis["small_budget"]) and whole(analysis["bootstrap_resamples"])):
+        raise NotTested('its "analysis" values are out of range (alpha and interval_level in (0, 1), '
+                        "small_budget and bootstrap_resamples positive integers)")
+    return analysis
+
+
+def fmt_p(p):
+    """A p value for the text: two significant digits, powers of ten below 0.001."""
+    if p < 1e-3:
+        mantissa, exponent = f"{p:.1e}".split("e")
+        return f"${mantissa}\\times 10^{{{int(exponent)}}}$"
+    return pl.fmt(p, 2)
+
+
+def fmt_ratio(value):
+    return "$\\infty$" if value == math.inf else pl.fmt(value, 3)
+
+
+def claim_tests(summaries, baselines, analysis):
+    """One paired test per measure and baseline: inertia against the
+    baseline over the objects both ran on (per-object values from
+    object_summaries), the effect as the median per-object ratio inertia /
+    baseline with its bootstrap interval over objects. Holm's correction
+    runs over the whole family, and each test's outcome ("better", "worse"
+    for inertia, or "none") follows from its adjusted p alone."""
+    tests = []
+    for measure, field, higher in CLAIM_MEASURES:
+        for g in baselines:
+            objects = sorted(o for o, gen in summaries if gen == "inertia" and (o, g) in summaries)
+            x = [summaries[(o, "inertia")][field] for o in objects]
+            y = [summaries[(o, g)][field] for o in objects]
+            test = dict(measure=measure, higher=higher, baseline=g, **pl.paired_wilcoxon(x, y))
+            test["ratio"] = pl.bootstrap_median_ratio(x, y, analysis["bootstrap_resamples"],
+                                                      analysis["interval_level"])
+            tests.append(test)
+    for test, adjusted in zip(tests, pl.holm([t["p"] for t in tests])):
+        test["holm"] = adjusted
+        inertia_larger = test["rank_plus"] > test["rank_minus"]
+        test["outcome"] = ("none" if adjusted > analysis["alpha"] else
+                           "better" if inertia_larger == test["higher"] else "worse")
+        # Objects on which inertia is better / worse, for the text.
+        test["better"], test["worse"] = ((test["plus"], test["minus"]) if test["higher"]
+                                         else (test["minus"], test["plus"]))
+    return tests
+
+
+def put_tests(res, tests):
+    for t in tests:
+        name = f"GenTest{t['measure']}{generator_key(t['baseline'])}"
+        res.put(name + "N", t["n"])
+        res.put(name + "Used", t["used"])
+        res.put(name + "W", f"{t['statistic']:g}" if math.isfinite(t["statistic"]) else None)  # a rank sum
+        res.put(name + "P", fmt_p(t["p"]))
+        res.put(name + "HolmP", fmt_p(t["holm"]))
+        res.put(name + "Ratio", fmt_ratio(t["ratio"][0]))
+        res.put(name + "RatioLow", fmt_ratio(t["ratio"][1]))
+        res.put(name + "RatioHigh", fmt_ratio(t["ratio"][2]))
+        res.put(name + "Better", t["better"])
+        res.put(name + "Worse", t["worse"])
+        res.put(name + "Outcome", {"better": "inertia better", "worse": "inertia worse",
+                                   "none": "no significant difference"}[t["outcome"]])
+
+
+def measure_label(measure, analysis, budget):
+    return {"Small": f"best quality after {analysis['small_budget']} candidates",
+            "Full": f"best quality after {budget} candidates",
+            "FirstFC": "candidates to the first FC grasp (restricted mean)"}[measure]
+
+
+def write_test_table(out_dir, tests, analysis, budget):
+    """generator_tests.tex: every test of the family, whatever generators the data hold."""
+    level = f"{100 * analysis['interval_level']:g}"
+    tex = pl.tabular_head("llrrrrrl", f"measure & baseline & objects (used) & inertia better/worse & $W$ & $p$ & "
+                                      f"Holm $p$ & median ratio [{level}\\,\\% interval]")
+    for t in tests:
+        r = t["ratio"]
+        holm = fmt_p(t["holm"]) if t["outcome"] == "none" else f"\\textbf{{{fmt_p(t['holm'])}}}"  # rejected: bold
+        tex.append(f"{measure_label(t['measure'], analysis, budget)} & "
+                   f"{pl.latex_escape(pl.generator_label(t['baseline']))} & {t['n']} ({t['used']}) & "
+                   f"{t['better']}/{t['worse']} & {pl.fmt(None) if math.isnan(t['statistic']) else format(t['statistic'], 'g')} & {fmt_p(t['p'])} & "
+                   f"{holm} & "
+                   f"{fmt_ratio(r[0])} [{fmt_ratio(r[1])}, {fmt_ratio(r[2])}] \\\\")
+    pl.write_tabular(out_dir, "generator_tests.tex", tex)
+
+
+def claim_state(tests, measure):
+    """(state, baselines): "better" when inertia is significantly better
+    than every baseline on the measure, "worse" when significantly worse
+    than at least one (those named), else "none" (with the baselines it did
+    beat, if any)."""
+    of = [t for t in tests if t["measure"] == measure]
+    worse = [t["baseline"] for t in of if t["outcome"] == "worse"]
+    better = [t["baseline"] for t in of if t["outcome"] == "better"]
+    if worse:
+        return "worse", worse
+    if of and len(better) == len(of):
+        return "better", better
+    return "none", better
+
+
+def finding_text(tests, analysis, budget):
+    """GenFinding: each measure's tests in words, from the adjusted p values."""
+    def name(g):
+        return pl.latex_escape(pl.generator_label(g))
+
+    level = f"{100 * analysis['interval_level']:g}"
+    words = {True: {"better": "significantly higher than", "worse": "significantly lower than",
+                    "none": "not significantly different from"},
+             False: {"better": "significantly lower than", "worse": "significantly higher than",
+                     "none": "not significantly different from"}}
+    lead = {"Small": f"After {analysis['small_budget']} candidates the inertia generator's best quality is ",
+            "Full": f"after the full budget ({budget} candidates) it is ",
+            "FirstFC": "and the restricted mean number of candidates it needs to its first force-closure grasp is "}
+    n = max((t["n"] for t in tests), default=0)
+    text = [f"Each generator is summarised per object over its seeds and compared with the inertia generator by "
+            f"a two-sided Wilcoxon signed-rank test over the {n} objects both ran on, with Holm's correction over "
+            f"all {len(tests)} tests at $\\alpha = {analysis['alpha']:g}$; the effect is the median over "
+            f"objects of the per-object ratio inertia/baseline with a {level}\\,\\% bootstrap interval over objects."]
+    clauses = []
+    for measure, _, higher in CLAIM_MEASURES:
+        parts = [f"{words[higher][t['outcome']]} {name(t['baseline'])}'s (ratio {fmt_ratio(t['ratio'][0])} "
+                 f"[{fmt_ratio(t['ratio'][1])}, {fmt_ratio(t['ratio'][2])}], better on {t['better']} and worse on "
+                 f"{t['worse']} objects, Holm $p = {fmt_p(t['holm']).strip('$')}$)"
+                 for t in tests if t["measure"] == measure]
+        clauses.append(lead[measure] + " and ".join(parts))
+    text.append("; ".join(clauses) + ".")
+    # With few objects even a unanimous result is not significant: say so
+    # rather than let "no significant difference" read as "no difference".
+    smallest = min(1.0, len(tests) * 2.0 ** (1 - n)) if n else 1.0
+    if smallest > analysis["alpha"]:
+        text.append(f"With {n} objects the smallest possible p value, $2/2^{{{n}}}$, is above $\\alpha$ after "
+                    f"Holm's correction ({pl.fmt(smallest, 2)}): no test could reject in this build, so no "
+                    "difference is shown, nor excluded.")
+    return " ".join(text)
+
+
+def verdict_text(tests, analysis, none_found, rescued):
+    """GenVerdict: the claim's status from the Holm-corrected tests only."""
+    def names(gens):
+        return " and ".join(pl.latex_escape(pl.generator_label(g)) for g in gens)
+
+    b = analysis["small_budget"]
+    early, early_gens = claim_state(tests, "Small")
+    if early == "better":
+        text = ("the data support the paper's claim in the form it states it: after "
+                f"{b} candidates the inertia-guided grasps are better than every baseline's, object by object")
+    elif early == "worse":
+        text = (f"the data contradict the paper's claim in the form it states it: after {b} candidates the "
+                f"inertia-guided grasps are worse than {names(early_gens)}'s, object by object")
+    else:
+        text = (f"the data do not show the inertia-guided grasps to be better after {b} candidates than every "
+                "baseline's, which is the form in which the paper states its claim"
+                + (f" (they are better than {names(early_gens)}'s only)" if early_gens else ""))
+    sooner, sooner_gens = claim_state(tests, "FirstFC")
+    text += {"better": "; they also reach the first force-closure grasp sooner",
+             "worse": f"; they reach the first force-closure grasp later than {names(sooner_gens)}",
+             "none": "; they do not reach the first force-closure grasp significantly sooner"}[sooner]
+    full, full_gens = claim_state(tests, "Full")
+    text += {"better": ", and stay better after the full budget",
+             "worse": f", and after the full budget they are worse than {names(full_gens)}'s",
+             "none": ", and after the full budget they are not significantly better than every baseline's"}[full]
+    text += (f" (Holm-corrected Wilcoxon tests over objects, $\\alpha = {analysis['alpha']:g}$)")
+    if none_found:
+        text += (f"; the fixed sequence failed within the budget on {len(none_found)} object(s)"
+                 + (" where random sampling succeeded" if rescued else ""))
+    return text[0].upper() + text[1:] + "."
+
+
+def describe_generators(res, runs, scores, summaries):
+    """The descriptive numbers per generator (not tests): runs, how many
+    found a grasp, the pooled Kaplan-Meier median of the candidates to the
+    first one, the acceptance rate, and the medians over objects of the
+    per-object summaries."""
+    distinct = pl.distinct_runs(runs)
     for gen in sorted({r["generator"] for r in runs}, key=pl.generator_sort_key):
         rs = [r for r in runs if r["generator"] == gen]
-        found = [r for r in rs if r["first_force_closure_candidate"] is not None]
-        first = pl.first_fc_counts(found)
+        key = generator_key(gen)
+        res.put(f"Gen{key}Runs", len(rs))
+        res.put(f"Gen{key}FoundPercent", 100.0 * sum(r["first_force_closure_candidate"] is not None for r in rs)
+                / len(rs), 3)
+        times, found = zip(*(pl.first_fc_observation(r) for r in distinct if r["generator"] == gen))
+        median = pl.km_median(*pl.kaplan_meier(times, found))
+        res.put(f"Gen{key}FirstFC", median if median is not None else
+                f"not reached (over half the runs censored by {max(times)} candidates)")
         accepted = sum(len(scores.get(r["id"], [])) for r in rs)
         candidates = sum(r["candidates"] or 0 for r in rs)
-        best = [r["best_quality"] if r["best_quality"] is not None else 0.0 for r in rs]
-        mean_q = [s for r in rs for _, s in scores.get(r["id"], [])]
-        at = {b: float(np.mean([pl.best_at_budget(r, scores, b) for r in rs])) for b in (10, 100)}
-        summary[gen] = dict(runs=len(rs), found=len(found) / len(rs), first=pl.median_or_none(first),
-                            fc_rate=accepted / candidates if candidates else None, best=float(np.mean(best)),
-                            mean_q=float(np.mean(mean_q)) if mean_q else None, at10=at[10], at100=at[100])
-        key = GENERATOR_KEYS.get(gen)
-        if key is None:
-            continue
-        s = summary[gen]
-        res.put(f"Gen{key}Runs", s["runs"])
-        res.put(f"Gen{key}FoundPercent", percent(s["found"]), 3)
-        res.put(f"Gen{key}FirstFC", s["first"])
-        res.put(f"Gen{key}FCRatePercent", percent(s["fc_rate"]))
-        res.put(f"Gen{key}BestQuality", s["best"])
-        res.put(f"Gen{key}MeanQuality", s["mean_q"])
-        res.put(f"Gen{key}BestAtTen", s["at10"])
-        res.put(f"Gen{key}BestAtHundred", s["at100"])
-        for obj in objects:
-            ro = [r for r in rs if r["object_name"] == obj]
-            if not ro:
-                continue
-            f = pl.first_fc_counts(ro)
-            # A generator that found nothing on an object counts as needing more than its budget.
-            per_object[obj][gen] = (statistics.median(f) if f else math.inf,
-                                    float(np.mean([r["best_quality"] or 0.0 for r in ro])))
-    if "inertia" not in summary or len(summary) < 2:
-        res.put("GenFinding", "The generator comparison lacks the inertia generator or a baseline, so the paper's "
-                              "central claim is not tested in this build.")
-        return
-    others = [g for g in summary if g != "inertia"]
-    wins_first = sum(1 for obj, d in per_object.items() if "inertia" in d and len(d) > 1
-                     and all(d["inertia"][0] < d[g][0] for g in others if g in d))
-    wins_best = sum(1 for obj, d in per_object.items() if "inertia" in d and len(d) > 1
-                    and all(d["inertia"][1] > d[g][1] for g in others if g in d))
-    compared = sum(1 for d in per_object.values() if "inertia" in d and len(d) > 1)
-    none_found = sorted(obj for obj, d in per_object.items() if "inertia" in d and math.isinf(d["inertia"][0]))
+        res.put(f"Gen{key}FCRatePercent", percent(accepted / candidates) if candidates else None)
+        quality = [s for r in rs for _, s in scores.get(r["id"], [])]
+        res.put(f"Gen{key}MeanQuality", float(np.mean(quality)) if quality else None)
+        mine = [v for (_, g), v in summaries.items() if g == gen]
+        res.put(f"Gen{key}BestAtSmall", float(np.median([v["small"] for v in mine])))
+        res.put(f"Gen{key}BestAtFull", float(np.median([v["full"] for v in mine])))
+        res.put(f"Gen{key}FirstFCRestricted", float(np.median([v["first_fc"] for v in mine])))
+        per_candidate = [1e3 * pl.seconds_per_candidate(r) for r in rs if r["planning_seconds"] and r["candidates"]]
+        res.put(f"Gen{key}MsPerCandidate", float(np.median(per_candidate)) if per_candidate else None)
+
+
+def inertia_failures(res, runs):
+    """Objects on which the inertia generator found no force-closure grasp
+    in any run, what happened to its candidates there, and whether the
+    random generators found one; and the objects where its very first
+    candidate is one. Returns (those objects, the ones rescued)."""
+    objects_of = defaultdict(lambda: defaultdict(list))  # object -> generator -> runs
+    for r in runs:
+        objects_of[r["object_name"]][r["generator"]].append(r)
+    found = lambda rs: any(r["first_force_closure_candidate"] is not None for r in rs)  # noqa: E731
+    none_found = sorted(o for o, by in objects_of.items() if "inertia" in by and not found(by["inertia"]))
     res.put("GenInertiaNoneObjects", ", ".join(pl.latex_escape(o) for o in none_found) if none_found else "none")
     res.put("GenInertiaNoneCount", len(none_found))
     why = []
     for obj in none_found:
-        r = min((r for r in runs if r["generator"] == "inertia" and r["object_name"] == obj), key=lambda r: r["seed"])
+        r = min(objects_of[obj]["inertia"], key=lambda r: r["seed"])
         reasons = {}
         try:
             reasons = json.loads(r.get("generation_failure_reasons") or "{}")
         except ValueError:
             pass
         parts = [f"{r['candidates']} candidates"]
-        if r["generation_failures"]:
+        if r.get("generation_failures"):
             top = max(reasons, key=reasons.get) if reasons else None
             parts.append(f"{r['generation_failures']} failed generation" + (f" (mostly: {pl.latex_escape(top)})"
                                                                             if top else ""))
@@ -257,93 +452,53 @@ def generators(conn, res):
                 parts.append(f"{r[column]} {text}")
         why.append(f"{pl.latex_escape(obj)}: " + ", ".join(parts))
     res.put("GenInertiaNoneWhy", "; ".join(why) if why else "none")
-    rescued = [o for o in none_found if all(not math.isinf(per_object[o][g][0]) for g in others if g in per_object[o])]
+    rescued = [o for o in none_found if all(found(rs) for g, rs in objects_of[o].items() if g != "inertia")]
     res.put("GenInertiaNoneRescued", f"the random generators found one on {len(rescued)} of them" if none_found else "")
     immediate = sorted({r["object_name"] for r in runs
                         if r["generator"] == "inertia" and r["first_force_closure_candidate"] == 0})
     res.put("GenInertiaImmediateObjects", ", ".join(pl.latex_escape(o) for o in immediate) if immediate else "none")
     res.put("GenInertiaImmediateCount", len(immediate))
-    res.put("GenInertiaFewestFirstObjects", wins_first)
-    res.put("GenInertiaBestQualityObjects", wins_best)
-    res.put("GenComparedObjects", compared)
+    return none_found, rescued
 
-    def name(g):
-        return pl.latex_escape(pl.generator_label(g))
 
-    i = summary["inertia"]
-    first_others = [summary[g]["first"] for g in others if summary[g]["first"] is not None]
-    sentence = [f"Pooled over {len(objects)} objects, the inertia generator needed a median of "
-                f"{pl.fmt(i['first']) if i['first'] is not None else 'no'} candidates to its first force-closure "
-                "grasp, against " + ", ".join(
-                    f"{pl.fmt(summary[g]['first']) if summary[g]['first'] is not None else 'none found'} ({name(g)})"
-                    for g in others) + "."]
-    if i["first"] is not None and first_others and all(i["first"] < f for f in first_others):
-        sentence.append("On this measure inertia guidance helps: it reaches force closure sooner")
-    elif i["first"] is not None and first_others and all(i["first"] <= f for f in first_others):
-        sentence.append("On this measure the inertia generator is at least as fast as the baselines")
-    else:
-        sentence.append("On this measure inertia guidance gives no consistent advantage")
-    sentence[-1] += f" (fewest candidates on {wins_first} of {compared} objects)."
-    best_others = {g: summary[g]["best"] for g in others}
-    top_other = max(best_others, key=best_others.get)
-    ratio = i["best"] / best_others[top_other] if best_others[top_other] > 0 else math.inf
-    if ratio > 1.05:
-        verdict = "better than"
-    elif ratio < 0.95:
-        verdict = "worse than"
-    else:
-        verdict = "within 5\\% of"
-    sentence.append(f"After the full budget the inertia generator's mean best quality, {pl.fmt(i['best'])}, is "
-                    f"{verdict} the best baseline's ({name(top_other)}, {pl.fmt(best_others[top_other])}); it gives "
-                    f"the highest best quality on {wins_best} of {compared} objects.")
-    # Per object, at a small and at the full budget: is the inertia
-    # generator's mean best quality above (below) the 95% bootstrap interval
-    # of every baseline's mean over seeds?
-    budget_full = max(r["budget"] for r in runs)
-    for b, key in ((10, "Ten"), (budget_full, "Full")):
-        above = below = compared_b = 0
-        for obj in objects:
-            curves = defaultdict(list)
-            for r in runs:
-                if r["object_name"] == obj:
-                    curves[r["generator"]].append(pl.best_at_budget(r, scores, b))
-            if "inertia" not in curves or not any(g in curves for g in others):
-                continue
-            compared_b += 1
-            q = float(np.mean(curves["inertia"]))
-            cis = [pl.bootstrap_mean_ci(curves[g]) for g in others if g in curves]
-            above += all(q > hi for _, _, hi in cis)
-            below += all(q < lo for _, lo, _ in cis)
-        res.put(f"GenInertiaAbove{key}", above)
-        res.put(f"GenInertiaBelow{key}", below)
-    ten_others = {g: summary[g]["at10"] for g in others}
-    top_ten = max(ten_others, key=ten_others.get)
-    ratio_ten = i["at10"] / ten_others[top_ten] if ten_others[top_ten] > 0 else math.inf
-    sentence.append(f"With only 10 candidates, its mean best quality is {pl.fmt(i['at10'])} against "
-                    + ", ".join(f"{pl.fmt(ten_others[g])} ({name(g)})" for g in others)
-                    + (f", {pl.fmt(ratio_ten, 2)} times the best baseline's" if ratio_ten > 1 else
-                       ", below the best baseline's")
-                    + "; this is the paper's claim that few candidates suffice for a good grasp, and on it "
-                    + ("the inertia generator leads." if ratio_ten > 1.05 else "the inertia generator does not lead."))
-    res.put("GenFinding", " ".join(sentence))
-    early = ratio_ten > 1.05
-    sooner = i["first"] is not None and first_others and all(i["first"] < f for f in first_others)
-    parts = []
-    if early:
-        parts.append("the data support the paper's claim in the form it states it: few candidates suffice for a "
-                     "good grasp, and the inertia-guided ones are better early")
-    else:
-        parts.append("the data do not show the inertia-guided candidates to be better early, which is the form in "
-                     "which the paper states its claim")
-    if sooner:
-        parts.append("they also reach the first force-closure grasp sooner")
-    else:
-        parts.append("they do not reliably reach the first force-closure grasp sooner")
-    if none_found:
-        parts.append(f"and the fixed sequence failed within the budget on {len(none_found)} object(s)"
-                     + (" where random sampling succeeded" if rescued else ""))
-    text = "; ".join(parts[:2]) + ((", " + parts[2]) if len(parts) > 2 else "") + "."
-    res.put("GenVerdict", text[0].upper() + text[1:])
+def generators(conn, res, out_dir):
+    exp_id = pl.experiment_id(conn, "generator_compare")
+    runs = pl.comparison_runs(conn, exp_id, "generator comparison runs")
+    scores = pl.accepted_scores(conn, exp_id)
+    budget = max(r["budget"] for r in runs)
+    objects = sorted({r["object_name"] for r in runs})
+    res.put("GenObjects", len(objects))
+    res.put("GenSeeds", max(len({r["seed"] for r in runs if r["config_id"] == c}) for c in {r["config_id"] for r in runs}))
+    res.put("GenBudget", budget)
+    res.put("GenThreads", ", ".join(str(t) for t in sorted({r["threads"] for r in runs})))
+    none_found, rescued = inertia_failures(res, runs)
+    gens = {r["generator"] for r in runs}
+    baselines = sorted(gens - {"inertia"}, key=pl.generator_sort_key)
+    try:
+        analysis = read_analysis(conn, exp_id)
+        if "inertia" not in gens or not baselines:
+            raise NotTested("it lacks the inertia generator or a baseline")
+    except NotTested as e:
+        # The descriptive numbers need the small budget too; without the
+        # analysis object the text says why nothing was tested.
+        res.put("GenFinding", f"The generator comparison is not tested in this build: {e}.")
+        res.put("GenVerdict", "The paper's central claim is not tested in this build (see "
+                              "Section~\\ref{sec:generators}).")
+        return
+    res.put("GenAlpha", f"{analysis['alpha']:g}")
+    res.put("GenSmallBudget", analysis["small_budget"])
+    res.put("GenBootstrapResamples", analysis["bootstrap_resamples"])
+    res.put("GenIntervalPercent", f"{100 * analysis['interval_level']:g}")
+    summaries = pl.object_summaries(runs, scores, analysis["small_budget"])
+    describe_generators(res, runs, scores, summaries)
+    res.put("GenComparedObjects", sum(1 for o in objects if (o, "inertia") in summaries
+                                      and any((o, g) in summaries for g in baselines)))
+    tests = claim_tests(summaries, baselines, analysis)
+    res.put("GenTestCount", len(tests))
+    put_tests(res, tests)
+    write_test_table(out_dir, tests, analysis, budget)
+    res.put("GenFinding", finding_text(tests, analysis, budget))
+    res.put("GenVerdict", verdict_text(tests, analysis, none_found, rescued))
 
 
 def closure(conn, res):
@@ -596,7 +751,7 @@ def main():
     conn = pl.connect(args.db)
     res = Results()
     sections = [("meta", lambda: meta(conn, res, args.out)), ("table1", lambda: table1(conn, res, args.paper_table)),
-                ("generator_compare", lambda: generators(conn, res)), ("closure_compare", lambda: closure(conn, res)),
+                ("generator_compare", lambda: generators(conn, res, args.out)), ("closure_compare", lambda: closure(conn, res)),
                 ("metric_compare", lambda: metrics(conn, res)), ("scaling", lambda: scaling(conn, res)),
                 ("obstacles", lambda: obstacles(conn, res)), ("refinement", lambda: refinement(conn, res))]
     for name, section in sections:

@@ -18,7 +18,10 @@ import unittest
 
 import numpy as np
 
-REPO = sys.argv.pop(1) if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", "..")
+# The repository is the first argument (CTest), else two levels up; an
+# argument that is not a repository (pytest's own, e.g. tests/paper) is left alone.
+REPO = (sys.argv.pop(1) if len(sys.argv) > 1 and os.path.isdir(os.path.join(sys.argv[1], "bench", "plots"))
+        else os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 sys.path.insert(0, os.path.join(REPO, "bench", "plots"))
 import plotlib as pl  # noqa: E402
 
@@ -28,7 +31,7 @@ def run(**fields):
     row = dict(id=1, config_id=1, seed=0, object_name="box", facets=12, gripper="g", generator="inertia",
                closure="lp-margin", metric="epsilon-l1/fast", budget=100, stop_after=None, obstacle=None,
                refine=None, decimate_to=None, candidates=100, force_closure_grasps=0,
-               first_force_closure_candidate=None, best_quality=None)
+               first_force_closure_candidate=None, best_quality=None, planning_seconds=0.01)
     row.update(fields)
     return row
 
@@ -161,6 +164,106 @@ class Numbers(unittest.TestCase):
         self.assertTrue(1.0 <= lo < mean < hi <= 10.0)
         self.assertEqual(pl.bootstrap_mean_ci(values), (mean, lo, hi))
         self.assertEqual(pl.bootstrap_mean_ci([2.5, 2.5]), (2.5, 2.5, 2.5))
+
+
+class ClaimStatistics(unittest.TestCase):
+    # Six runs: counts 1, 3, 4, 7 observed; 3 and 6 censored (no grasp
+    # within that many candidates). By hand, with the run censored at 3
+    # still at risk at 3:
+    #   t=1: 6 at risk, 1 event -> S = 5/6
+    #   t=3: 5 at risk, 1 event -> S = 5/6 * 4/5 = 2/3
+    #   t=4: 3 at risk, 1 event -> S = 2/3 * 2/3 = 4/9
+    #   t=7: 1 at risk, 1 event -> S = 0
+    times = [3, 1, 7, 4, 3, 6]
+    observed = [True, True, True, True, False, False]
+
+    def test_kaplan_meier_hand_example_with_censoring(self):
+        t, s = pl.kaplan_meier(self.times, self.observed)
+        np.testing.assert_array_equal(t, [1, 3, 4, 7])
+        np.testing.assert_allclose(s, [5 / 6, 2 / 3, 4 / 9, 0.0], rtol=0, atol=1e-15)
+
+    def test_kaplan_meier_without_censoring_is_the_empirical_survival(self):
+        t, s = pl.kaplan_meier([2, 2, 5, 9], [True] * 4)
+        np.testing.assert_array_equal(t, [2, 5, 9])
+        np.testing.assert_allclose(s, [0.5, 0.25, 0.0])
+
+    def test_km_median(self):
+        self.assertEqual(pl.km_median(*pl.kaplan_meier(self.times, self.observed)), 4)  # S(4) = 4/9 <= 0.5
+        self.assertEqual(pl.km_median(*pl.kaplan_meier([2, 2, 5, 9], [True] * 4)), 2)  # S(2) = 0.5 exactly
+        self.assertIsNone(pl.km_median(*pl.kaplan_meier([1, 50, 50, 50], [True, False, False, False])))
+
+    def test_km_restricted_mean_is_the_area_under_the_steps(self):
+        km = pl.kaplan_meier(self.times, self.observed)
+        # [0,1): 1, [1,3): 5/6, [3,4): 2/3, [4,7): 4/9, [7,10): 0.
+        self.assertAlmostEqual(pl.km_restricted_mean(*km, 10), 1 + 2 * 5 / 6 + 2 / 3 + 3 * 4 / 9, places=12)
+        self.assertAlmostEqual(pl.km_restricted_mean(*km, 5), 1 + 2 * 5 / 6 + 2 / 3 + 4 / 9, places=12)
+
+    def test_km_restricted_mean_counts_runs_censored_at_the_horizon_as_the_horizon(self):
+        times, observed = [2, 5, 20, 20], [True, True, False, False]
+        self.assertAlmostEqual(pl.km_restricted_mean(*pl.kaplan_meier(times, observed), 20), (2 + 5 + 20 + 20) / 4)
+        # Censored short of the horizon (a finite generator that ran out): S held at its last value.
+        self.assertAlmostEqual(pl.km_restricted_mean(*pl.kaplan_meier([4, 12], [True, False]), 20), 4 + 16 * 0.5)
+
+    def test_first_fc_observation(self):
+        self.assertEqual(pl.first_fc_observation(run(first_force_closure_candidate=0)), (1, True))
+        self.assertEqual(pl.first_fc_observation(run(candidates=37)), (37, False))
+        self.assertEqual(pl.first_fc_observation(run(candidates=None, budget=50)), (50, False))
+
+    def test_holm_textbook_example(self):
+        # Sorted 0.005, 0.01, 0.03, 0.04 times 4, 3, 2, 1 = 0.02, 0.03, 0.06, 0.04;
+        # step-down keeps them non-decreasing: 0.02, 0.03, 0.06, 0.06.
+        np.testing.assert_allclose(pl.holm([0.01, 0.04, 0.03, 0.005]), [0.03, 0.06, 0.06, 0.02])
+        self.assertEqual(pl.holm([0.5, 0.6]), [1.0, 1.0])  # capped at 1
+        self.assertEqual(pl.holm([0.02]), [0.02])  # a family of one is not corrected
+
+    def test_paired_wilcoxon(self):
+        # Eight positive differences: exact two-sided p = 2 / 2^8, W = 0.
+        t = pl.paired_wilcoxon([2, 3, 4, 5, 6, 7, 8, 9], [1] * 8)
+        self.assertEqual((t["n"], t["used"], t["plus"], t["minus"]), (8, 8, 8, 0))
+        self.assertEqual((t["statistic"], t["rank_plus"], t["rank_minus"]), (0.0, 36.0, 0.0))
+        self.assertAlmostEqual(t["p"], 2 / 256, places=15)
+        # A zero difference is dropped; the signed ranks of 1, -2, 3 are 1, -2, 3.
+        t = pl.paired_wilcoxon([1, 0, 3, 5], [0, 2, 0, 5])
+        self.assertEqual((t["n"], t["used"], t["rank_plus"], t["rank_minus"], t["statistic"]), (4, 3, 4.0, 2.0, 2.0))
+        self.assertAlmostEqual(t["p"], 0.75, places=12)  # 6 of the 8 sign patterns are as extreme
+        # Nothing to test: p = 1.
+        self.assertEqual(pl.paired_wilcoxon([1, 2], [1, 2])["p"], 1.0)
+
+    def test_ratio(self):
+        self.assertEqual(pl.ratio(3.0, 1.5), 2.0)
+        self.assertEqual(pl.ratio(0.0, 0.0), 1.0)
+        self.assertEqual(pl.ratio(0.2, 0.0), math.inf)
+
+    def test_bootstrap_median_ratio_is_reproducible_and_contains_the_estimate(self):
+        x, y = [2.0, 3.0, 1.0, 8.0, 5.0, 0.9], [1.0, 1.0, 1.0, 2.0, 2.0, 1.0]  # ratios 2, 3, 1, 4, 2.5, 0.9
+        point, lo, hi = pl.bootstrap_median_ratio(x, y, 2000, 0.95)
+        self.assertEqual(point, 2.25)
+        self.assertTrue(0.9 <= lo <= point <= hi <= 4.0)
+        self.assertLess(lo, hi)
+        self.assertEqual(pl.bootstrap_median_ratio(x, y, 2000, 0.95), (point, lo, hi))
+        # An infinite ratio (baseline 0) gives an infinite bound, not NaN.
+        point, lo, hi = pl.bootstrap_median_ratio([1, 1, 1], [0, 0, 1], 200, 0.95)
+        self.assertEqual((point, hi), (math.inf, math.inf))
+        self.assertFalse(math.isnan(lo))
+
+    def test_best_at_seconds_spreads_the_run_time_over_its_candidates(self):
+        scores = {1: [(2, 0.3), (5, 0.6)]}
+        r = run(id=1, candidates=10, planning_seconds=1.0)  # 0.1 s per candidate
+        # After 0.55 s five candidates (0-4) are done, after 0.65 s six (0-5).
+        np.testing.assert_allclose(pl.best_at_seconds(r, scores, [0.05, 0.3, 0.55, 0.65, 5.0]),
+                                   [0.0, 0.3, 0.3, 0.6, 0.6])
+        self.assertIsNone(pl.best_at_seconds(run(candidates=10, planning_seconds=None), scores, [1.0]))
+
+    def test_object_summaries_keep_censored_runs(self):
+        scores = {1: [(0, 0.5)], 2: [(4, 0.2)]}
+        runs = [run(id=1, seed=0, first_force_closure_candidate=0, budget=20, candidates=20),
+                run(id=2, seed=1, first_force_closure_candidate=4, budget=20, candidates=20),
+                run(id=3, seed=2, budget=20, candidates=20)]  # found none: censored at 20
+        s = pl.object_summaries(runs, scores, 3)[("box", "inertia")]
+        self.assertEqual(s["seeds"], 3)
+        self.assertEqual(s["small"], 0.0)  # 0.5, 0, 0 after 3 candidates
+        self.assertEqual(s["full"], 0.2)  # 0.5, 0.2, 0
+        self.assertAlmostEqual(s["first_fc"], (1 + 5 + 20) / 3)  # the censored run counts as the budget
 
 
 class Tables(unittest.TestCase):

@@ -33,6 +33,8 @@ IMAGES = {
     "quality_distributions": ["quality_histogram", "quality_violins", "quality_histogram_objects"],
     "budget_curves": ["budget_curves"],
     "first_force_closure": ["first_force_closure"],
+    "first_fc_km": ["first_fc_km"],
+    "quality_cpu": ["quality_cpu"],
     "closure_agreement": ["closure_agreement"],
     "metric_correlation": ["metric_correlation", "metric_time"],
     "scaling": ["scaling"],
@@ -43,10 +45,14 @@ TABLES = {"closure_agreement": ["closure_table.tex"], "metric_correlation": ["me
           "refinement": ["refinement_table.tex"], "table1": ["table1.tex", "table1.tsv"],
           "generator_table": ["generator_table.tex", "generator_table.tsv"],
           "obstacles": ["obstacles_table.tex"],
-          "results": ["results.tex", "experiments.tex", "skipped.tex"]}
+          "results": ["results.tex", "experiments.tex", "skipped.tex", "generator_tests.tex"]}
 PAPER_OBJECTS = ["Horse", "Couch", "Spaceship", "Doll", "Cube"]
 
 failures = []
+
+# The generator comparison's tests: measures x baselines, each with these fields.
+CLAIM_TESTS = [f"GenTest{m}{b}" for m in ("Small", "Full", "FirstFC") for b in ("Borst", "Surface")]
+CLAIM_FIELDS = ("N", "Used", "W", "P", "HolmP", "Ratio", "RatioLow", "RatioHigh", "Better", "Worse", "Outcome")
 
 
 def check(condition, message):
@@ -118,6 +124,45 @@ def check_table1(out, context, expect_ours, expect_extra=()):
               f"{context}: table1.tex has no row for {obj}")
 
 
+def macros(path):
+    """{name: value} of the \\defres lines of a results.tex."""
+    out = {}
+    for line in open(path, encoding="utf-8"):
+        if line.startswith("\\defres{"):
+            name, _, value = line[len("\\defres{"):].rstrip("\n").partition("}{")
+            out[name] = value[:-1]
+    return out
+
+
+def check_claim_worlds(repo, schema, tmp):
+    """results.py on the generator comparison's "clear" world (the inertia
+    generator far better on every object) must find every test significant
+    after Holm's correction and say the claim is supported; on the "none"
+    world (one distribution for all) no test may be, nor the claim."""
+    import synthetic_db
+    for world in ("clear", "none"):
+        db = os.path.join(tmp, f"{world}.sqlite")
+        synthetic_db.make(schema, db, generator_effect=world)
+        out = os.path.join(tmp, f"{world}_out")
+        run_script(repo, "results", db, out)
+        m = macros(os.path.join(out, "results.tex"))
+        outcomes = {t: m.get(t + "Outcome") for t in CLAIM_TESTS}
+        holm = {t: m.get(t + "HolmP") for t in CLAIM_TESTS}
+        if world == "clear":
+            check(all(o == "inertia better" for o in outcomes.values()), f"clear: not every test says inertia "
+                                                                          f"better: {outcomes} (Holm p {holm})")
+            check(all(float(p) <= 0.05 for p in holm.values() if p and "$" not in p),
+                  f"clear: a Holm p above alpha: {holm}")
+            check(m.get("GenVerdict", "").startswith("The data support the paper's claim"),
+                  f"clear: the verdict does not support the claim: {m.get('GenVerdict')}")
+        else:
+            check(all(o == "no significant difference" for o in outcomes.values()),
+                  f"none: a test is significant without a difference: {outcomes} (Holm p {holm})")
+            check(m.get("GenVerdict", "").startswith("The data do not show"),
+                  f"none: the verdict claims an effect: {m.get('GenVerdict')}")
+        check(m.get("GenTestCount") == "6", f"{world}: expected 6 tests, results.tex has {m.get('GenTestCount')}")
+
+
 def synthetic(repo):
     schema = os.path.join(repo, "bench", "harness", "schema.sql")
     sys.path.insert(0, os.path.join(repo, "tests", "paper"))
@@ -141,6 +186,10 @@ def synthetic(repo):
         table = open(os.path.join(out, "table1.tex"), encoding="utf-8").read()
         check("skipped: file missing" in table, "synthetic: the skipped doll configuration is not listed with its reason")
         results = open(os.path.join(out, "results.tex"), encoding="utf-8").read()
+        for name in ["GenAlpha", "GenSmallBudget", "GenTestCount", "GenInertiaFirstFCRestricted",
+                     "GenInertiaBestAtSmall", "GenVerdict"] + [t + f for t in CLAIM_TESTS for f in CLAIM_FIELDS]:
+            check("\\defres{" + name + "}" in results, f"synthetic: results.tex lacks {name}")
+        check_claim_worlds(repo, schema, tmp)
         for name in ("GenFinding", "GenInertiaFirstFC", "ClosureFastestRate", "MetricStrongestRho",
                      "ScalingCandidateSlope", "ObstObstacleSuccessPercent", "RefineImproved", "TabOneMaxSeconds"):
             check("\\defres{" + name + "}" in results, f"synthetic: results.tex lacks {name}")
@@ -157,23 +206,28 @@ def synthetic(repo):
             check(all(b >= a - 1e-12 for a, b in zip(means, means[1:])), f"synthetic: budget curve {key} decreases")
 
         # generator_table.tsv against a direct query: median candidates to the
-        # first FC grasp per (object, generator) over the seeds that found one.
+        # first FC grasp per (object, generator) over the seeds that found one
+        # (empty where none did).
         conn = sqlite3.connect(db)
         direct = {}
         for obj, gen, first in conn.execute(
                 "SELECT c.object_name, c.generator, r.first_force_closure_candidate FROM runs r JOIN configurations c"
                 " ON c.id = r.configuration_id JOIN experiments e ON e.id = c.experiment_id"
-                " WHERE e.name = 'generator_compare' AND r.first_force_closure_candidate IS NOT NULL"):
-            direct.setdefault((obj, gen), []).append(first + 1)
+                " WHERE e.name = 'generator_compare'"):
+            direct.setdefault((obj, gen), [])
+            if first is not None:
+                direct[(obj, gen)].append(first + 1)
         conn.close()
+        check(any(not v for v in direct.values()), "synthetic: no (object, generator) without a force-closure grasp")
         table_rows = [l.split("\t") for l in open(os.path.join(out, "generator_table.tsv")).read().splitlines()[1:]]
         check(len(table_rows) == len(direct), f"synthetic: generator_table has {len(table_rows)} rows, "
                                               f"expected {len(direct)}")
         for obj, gen, _, found, median, _, _ in table_rows:
             expected = direct.get((obj, gen), [])
             check(int(found) == len(expected), f"synthetic: generator_table found count for {obj}/{gen}")
-            check(expected and abs(float(median) - float(np.median(expected))) < 1e-9,
-                  f"synthetic: generator_table median for {obj}/{gen} is {median}, expected {np.median(expected)}")
+            check(median == "" if not expected else abs(float(median) - float(np.median(expected))) < 1e-9,
+                  f"synthetic: generator_table median for {obj}/{gen} is {median}, expected "
+                  f"{np.median(expected) if expected else 'none'}")
 
         # An empty database (schema only): every script skips with a message and draws nothing.
         empty = os.path.join(tmp, "empty.sqlite")
@@ -219,6 +273,7 @@ def tiny(repo, bench_exe):
         # Which plots the tiny config feeds: its data decides, and every plot
         # whose data is present must draw it.
         feeds = {"quality_distributions": accepted > 0, "budget_curves": True, "first_force_closure": True,
+                 "first_fc_km": True, "quality_cpu": True,
                  "closure_agreement": counts["closure_decisions"] > 0, "metric_correlation": counts["metric_values"] > 0,
                  "scaling": True, "obstacles": obstacle_kinds >= 1, "refinement": counts["refinements"] > 0}
         for script, images in IMAGES.items():

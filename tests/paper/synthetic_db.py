@@ -7,7 +7,10 @@ default (table1, closure_compare, metric_compare, generator_compare,
 scaling, obstacles, refinement), so every plot's full code path runs even
 when the tiny config exercises only part of them.
 
-    synthetic_db.py SCHEMA.sql OUT.sqlite
+    synthetic_db.py SCHEMA.sql OUT.sqlite [mixed|clear|none]
+
+The optional last argument picks the generator comparison's world
+(generator_world): how the inertia generator relates to the baselines.
 """
 
 import json
@@ -20,19 +23,49 @@ GENERATORS = ["inertia", "borst-random", "surface-random"]
 OBJECTS = [("horse", 600), ("cube", 12)]
 CLOSURES = ["li-geometric", "lp-margin", "hull-qhull"]
 METRICS = ["epsilon-l1/fast", "epsilon-linf", "gm-isotropy", "cm-distance"]
+# The generator comparison needs enough objects for its paired test across
+# objects to be able to reject (two-sided exact p >= 2 / 2^n), and a spread
+# of difficulty so that some runs find no force-closure grasp (censored).
+GENERATOR_OBJECTS = OBJECTS + [("mug", 800), ("drill", 900), ("banana", 300), ("pitcher", 700), ("hammer", 400),
+                               ("scissors", 500), ("soup_can", 200), ("cracker_box", 100)]
+DIFFICULTY = [1.0, 0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.1, 0.03]  # scales P(force closure), per object
+ANALYSIS = {"alpha": 0.05, "small_budget": 10, "bootstrap_resamples": 500, "interval_level": 0.95}
+GENERATOR_EFFECTS = ("mixed", "clear", "none")
 
 
-def make(schema_path, out_path):
+def generator_world(effect, object_index, generator):
+    """(P(a candidate is force closure), quality scale, candidates) of a
+    generator on an object of the generator comparison:
+    - "clear": the inertia generator is far better on every object;
+    - "none": every generator draws from the same distribution;
+    - "mixed" (default): the inertia generator slightly better, and on the
+      last object its finite sequence runs out after 120 candidates without
+      a force-closure grasp (a censored run short of the budget)."""
+    f = DIFFICULTY[object_index]
+    baseline = (0.1 * f, 0.03, 200)
+    if effect == "none":
+        return baseline
+    if effect == "clear":
+        return (0.5, 0.1, 200) if generator == "inertia" else baseline
+    if generator == "inertia" and object_index == len(DIFFICULTY) - 1:
+        return (0.0, 0.05, 120)
+    gi = GENERATORS.index(generator)
+    return ((0.15 - 0.04 * gi) * f, 0.05 - 0.01 * gi, 200)
+
+
+def make(schema_path, out_path, generator_effect="mixed"):
+    if generator_effect not in GENERATOR_EFFECTS:
+        raise ValueError(f"generator_effect {generator_effect} (accepted: {', '.join(GENERATOR_EFFECTS)})")
     rng = np.random.default_rng(7)
     conn = sqlite3.connect(out_path)
     with open(schema_path, encoding="utf-8") as f:
         conn.executescript(f.read())
 
-    def experiment(name):
+    def experiment(name, config=None):
         cur = conn.execute(
             "INSERT INTO experiments (name, size, config_json, host, cpu, cores, compiler, build_type, git_commit,"
-            " library_version, started_at, finished_at) VALUES (?, 'synthetic', '{}', 'fixture', 'fixture', 2,"
-            " 'none', 'none', 'none', 'none', '', '')", (name,))
+            " library_version, started_at, finished_at) VALUES (?, 'synthetic', ?, 'fixture', 'fixture', 2,"
+            " 'none', 'none', 'none', 'none', '', '')", (name, json.dumps(config or {})))
         return cur.lastrowid
 
     def configuration(exp, obj, facets, generator, closure="li-geometric", metric="epsilon-l1/fast", budget=200,
@@ -50,28 +83,36 @@ def make(schema_path, out_path):
              preprocessing if preprocessing is not None else 1e-6 * facets + 0.001))
         return cur.lastrowid
 
-    def run(config, seed, budget, p_fc, quality_scale, seconds_per_candidate=1e-4):
+    def run(config, seed, budget, p_fc, quality_scale, seconds_per_candidate=1e-4, candidates=None, replay=None):
+        """One run of `candidates` (default: budget) candidates, each force
+        closure with probability p_fc; replay=(scores, stages) of an earlier
+        run repeats it (a deterministic generator's seeds)."""
+        candidates = budget if candidates is None else candidates
+        scores, stages = replay if replay is not None else draw_candidates(candidates, p_fc, quality_scale)
+        first = min(scores) if scores else None
+        total = candidates * seconds_per_candidate
+        cur = conn.execute(
+            "INSERT INTO runs (configuration_id, seed, threads, status, total_seconds, planning_seconds,"
+            " generate_seconds, candidates, force_closure_grasps, first_force_closure_candidate, best_quality,"
+            " finished_at) VALUES (?, ?, 1, 'ok', ?, ?, ?, ?, ?, ?, ?, '')",
+            (config, seed, total * 1.1, total, total * 0.6, candidates, len(scores), first,
+             max(scores.values()) if scores else None))
+        run_id = cur.lastrowid
+        conn.executemany("INSERT INTO candidates (run_id, idx, stage, reason, score) VALUES (?, ?, ?, ?, ?)",
+                         [(run_id, *s) for s in stages])
+        return run_id, scores
+
+    def draw_candidates(candidates, p_fc, quality_scale):
         scores = {}
         stages = []
-        for idx in range(budget):
+        for idx in range(candidates):
             if rng.random() < p_fc:
                 scores[idx] = float(rng.gamma(2.0, quality_scale))
                 stages.append((idx, "accepted", None, scores[idx]))
             else:
                 stage = str(rng.choice(["generation", "collision", "closure"]))
                 stages.append((idx, stage, "synthetic" if stage == "generation" else None, None))
-        first = min(scores) if scores else None
-        total = budget * seconds_per_candidate
-        cur = conn.execute(
-            "INSERT INTO runs (configuration_id, seed, threads, status, total_seconds, planning_seconds,"
-            " generate_seconds, candidates, force_closure_grasps, first_force_closure_candidate, best_quality,"
-            " finished_at) VALUES (?, ?, 1, 'ok', ?, ?, ?, ?, ?, ?, ?, '')",
-            (config, seed, total * 1.1, total, total * 0.6, budget, len(scores), first,
-             max(scores.values()) if scores else None))
-        run_id = cur.lastrowid
-        conn.executemany("INSERT INTO candidates (run_id, idx, stage, reason, score) VALUES (?, ?, ?, ?, ?)",
-                         [(run_id, *s) for s in stages])
-        return run_id, scores
+        return scores, stages
 
     exp = experiment("table1")
     for obj, facets in OBJECTS:
@@ -80,12 +121,16 @@ def make(schema_path, out_path):
             run(c, 0, 300, 0.1, 0.05)
     configuration(exp, "doll", 0, "inertia", status="skipped")
 
-    exp = experiment("generator_compare")
-    for obj, facets in OBJECTS:
-        for gi, gen in enumerate(GENERATORS):
+    exp = experiment("generator_compare", {"analysis": ANALYSIS})
+    for oi, (obj, facets) in enumerate(GENERATOR_OBJECTS):
+        for gen in GENERATORS:
             c = configuration(exp, obj, facets, gen)
+            p_fc, scale, candidates = generator_world(generator_effect, oi, gen)
+            # The inertia generator is deterministic: its seeds repeat one run.
+            replay = draw_candidates(candidates, p_fc, scale) if gen == "inertia" else None
             for seed in range(4):
-                run(c, seed, 200, 0.15 - 0.04 * gi, 0.05 - 0.01 * gi)
+                run(c, seed, 200, p_fc, scale, seconds_per_candidate=1e-4 if gen == "inertia" else 5e-5,
+                    candidates=candidates, replay=replay)
 
     exp = experiment("closure_compare")
     c = configuration(exp, "horse", 600, "borst-random")
@@ -134,6 +179,6 @@ def make(schema_path, out_path):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
-        sys.exit("usage: synthetic_db.py SCHEMA.sql OUT.sqlite")
-    make(sys.argv[1], sys.argv[2])
+    if len(sys.argv) not in (3, 4):
+        sys.exit(f"usage: synthetic_db.py SCHEMA.sql OUT.sqlite [{'|'.join(GENERATOR_EFFECTS)}]")
+    make(*sys.argv[1:])

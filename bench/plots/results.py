@@ -737,8 +737,8 @@ def random_boxes(conn, exp_id, inertia, free_first, res):
     specs = {}
     for row in conn.execute("SELECT obstacle, params_json FROM configurations WHERE experiment_id = ? AND status = 'ok'",
                             (exp_id,)):
-        spec = json.loads(row["params_json"]).get("obstacle") or {}
-        if spec.get("kind") == "random-box":
+        spec = json.loads(row["params_json"]).get("obstacle")
+        if isinstance(spec, dict) and spec.get("kind") == "random-box":
             specs[row["obstacle"]] = spec
     if not specs:
         return

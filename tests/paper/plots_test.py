@@ -191,7 +191,7 @@ def synthetic(repo):
             check("\\defres{" + name + "}" in results, f"synthetic: results.tex lacks {name}")
         check_claim_worlds(repo, schema, tmp)
         for name in ("GenFinding", "GenInertiaFirstFC", "ClosureFastestRate", "MetricStrongestRho",
-                     "ScalingCandidateSlope", "ObstObstacleSuccessPercent", "RefineImproved", "TabOneMaxSeconds"):
+                     "ScalingCandidateSlope", "ObstObstacleSuccessPercent", "ObstRandomKeptPercent", "RefineImproved", "TabOneMaxSeconds"):
             check("\\defres{" + name + "}" in results, f"synthetic: results.tex lacks {name}")
         # The fixture's closure table is known: li-geometric is fastest (10 us per decision vs 110 and 210).
         check("\\defres{ClosureFastest}{\\texttt{li-geometric}}" in results,

@@ -69,9 +69,10 @@ def make(schema_path, out_path, generator_effect="mixed"):
         return cur.lastrowid
 
     def configuration(exp, obj, facets, generator, closure="li-geometric", metric="epsilon-l1/fast", budget=200,
-                      obstacle=None, refine=None, decimate_to=None, status="ok", preprocessing=None):
+                      obstacle=None, refine=None, decimate_to=None, status="ok", preprocessing=None,
+                      obstacle_spec=None):
         params = dict(object=obj, facets=facets, generator=generator, closure=closure, metric=metric, budget=budget,
-                      obstacle=obstacle, refine=refine, decimate_to=decimate_to)
+                      obstacle=obstacle_spec or obstacle, refine=refine, decimate_to=decimate_to)
         key = json.dumps(params, sort_keys=True)
         cur = conn.execute(
             "INSERT INTO configurations (experiment_id, key, object_name, object_file, longest_side, decimate_to,"
@@ -161,8 +162,11 @@ def make(schema_path, out_path, generator_effect="mixed"):
 
     exp = experiment("obstacles")
     for obj, facets in OBJECTS:
-        for obstacle in (None, "box-near-cm"):
-            c = configuration(exp, obj, facets, "inertia", obstacle=obstacle)
+        for obstacle in (None, "box-near-cm", "random-boxes"):
+            # The harness's params_json holds the obstacle spec as an object.
+            spec = dict(name=obstacle, kind="random-box", size=[0.04, 0.04, 0.04], distance=0.005, count=3) \
+                if obstacle == "random-boxes" else None
+            c = configuration(exp, obj, facets, "inertia", obstacle=obstacle, obstacle_spec=spec)
             for seed in range(3):
                 run(c, seed, 100, 0.1 if obstacle is None else 0.03, 0.05)
 

@@ -114,6 +114,7 @@ Database::Database(const std::filesystem::path& file) : file_(file) {
     Statement check(db_, "SELECT count(*) FROM pragma_table_info('runs') WHERE name IN ('seed', 'configuration_id')");
     check.step();
     if (check.column_int(0) != 2) throw std::runtime_error("its runs table has another layout");
+    add_missing_columns();
   } catch (const std::exception& e) {
     sqlite3_close(db_);
     db_ = nullptr;
@@ -199,10 +200,25 @@ std::set<std::uint64_t> Database::finished_seeds(std::int64_t configuration_id) 
   return seeds;
 }
 
+void Database::add_missing_columns() {
+  // Columns added to schema.sql after databases were written with it:
+  // CREATE TABLE IF NOT EXISTS keeps an old table as it is, so a resumed
+  // database gets them here (NULL in its earlier rows).
+  static const char* const kAdded[][3] = {{"runs", "cpu_seconds", "REAL"}, {"runs", "load_average", "REAL"}};
+  for (const auto& [table, column, type] : kAdded) {
+    Statement present(db_, (std::string("SELECT count(*) FROM pragma_table_info('") + table + "') WHERE name = ?1").c_str());
+    present.bind(1, std::string(column));
+    present.step();
+    if (present.column_int(0) == 0) exec((std::string("ALTER TABLE ") + table + " ADD COLUMN " + column + " " + type).c_str());
+  }
+}
+
 std::int64_t Database::write_run(const RunRecord& run) {
-  static const char* const kSecondsColumns[] = {"total_seconds",   "planning_seconds",  "generate_seconds",
+  // The real-valued columns of RunRecord::seconds.
+  static const char* const kRealColumns[] = {"total_seconds",   "planning_seconds",  "generate_seconds",
                                                 "reachability_seconds", "collision_seconds", "closure_seconds",
-                                                "quality_seconds", "refine_seconds",    "setup_seconds"};
+                                                "quality_seconds", "refine_seconds",    "setup_seconds",
+                                                "cpu_seconds",     "load_average"};
   static const char* const kCountColumns[] = {"candidates",          "generation_failures", "rejected_reachability",
                                               "rejected_collision",  "rejected_closure",    "rejected_quality",
                                               "force_closure_grasps", "refine_evaluations"};
@@ -210,7 +226,7 @@ std::int64_t Database::write_run(const RunRecord& run) {
                         "finished_at, host, git_commit, started_at, generation_failure_reasons";
   std::string values = "?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12";
   int next = 13;
-  for (const char* c : kSecondsColumns) {
+  for (const char* c : kRealColumns) {
     columns += std::string(", ") + c;
     values += ", ?" + std::to_string(next++);
   }
@@ -227,7 +243,7 @@ std::int64_t Database::write_run(const RunRecord& run) {
   insert.bind(6, run.first_force_closure_candidate).bind(7, run.best_quality).bind(8, utc_now());
   insert.bind(9, run.host).bind(10, run.git_commit).bind(11, run.started_at).bind(12, run.generation_failure_reasons);
   int i = 13;
-  for (const char* c : kSecondsColumns) {
+  for (const char* c : kRealColumns) {
     const auto it = run.seconds.find(c);
     if (it == run.seconds.end()) insert.bind_null(i++);
     else insert.bind(i++, it->second);

@@ -87,7 +87,7 @@ struct RunRecord {
   int threads = 1;
   std::string status = "ok";  ///< "ok" | "error"
   std::optional<std::string> error;
-  std::map<std::string, double> seconds;          ///< column (e.g. "planning_seconds") -> value
+  std::map<std::string, double> seconds;          ///< real column (e.g. "planning_seconds", "load_average") -> value
   std::map<std::string, std::int64_t> counts;     ///< column (e.g. "candidates") -> value
   std::optional<std::int64_t> first_force_closure_candidate;
   std::optional<double> best_quality;
@@ -131,6 +131,7 @@ class Database {
 
  private:
   void exec(const char* sql);
+  void add_missing_columns();
   sqlite3* db_ = nullptr;
   std::filesystem::path file_;
 };

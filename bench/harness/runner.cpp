@@ -416,8 +416,12 @@ RunnerSummary run_experiment(const Experiment& experiment, Database& database, c
         run.error = *slot.problem;
       } else {
         try {
+          if (const auto load = load_average()) run.seconds["load_average"] = *load;
+          const double cpu_start = process_cpu_seconds();
           const planner::PlanResult result = slot.planner->plan(plan_options(c, seed, options.threads));
+          const double cpu_seconds = process_cpu_seconds() - cpu_start;
           record_plan(result, run);
+          run.seconds["cpu_seconds"] = cpu_seconds;
           record_comparisons(c, *prepared.object, *slot.planner, result, arena, run);
           record_physics(c, *prepared.object, *slot.planner, result, options.threads, physical, run);
           std::ostringstream s;

@@ -8,7 +8,8 @@
 -- Contract with scripts/paper: columns may be added, never renamed or dropped.
 -- Added beyond the contract: runs.host, runs.git_commit, runs.started_at,
 -- runs.setup_seconds, runs.refine_evaluations, runs.generation_failure_reasons
--- (JSON object reason -> count), configurations.subdivide, candidates.origin_*,
+-- (JSON object reason -> count), runs.cpu_seconds, runs.load_average,
+-- configurations.subdivide, candidates.origin_*,
 -- closure_decisions.status, refinements.improved/infeasible/stop_reason, and
 -- UNIQUE(name, size) on experiments.
 PRAGMA foreign_keys = ON;
@@ -40,6 +41,8 @@ CREATE TABLE IF NOT EXISTS runs (id INTEGER PRIMARY KEY,
   first_force_closure_candidate INTEGER, best_quality REAL, finished_at TEXT,
   host TEXT, git_commit TEXT, started_at TEXT, setup_seconds REAL, refine_evaluations INTEGER,
   generation_failure_reasons TEXT,
+  cpu_seconds REAL,             -- process CPU time (all threads) of plan(), setup excluded
+  load_average REAL,            -- the machine's 1-minute load average when the run started
   UNIQUE(configuration_id, seed));
 
 -- Every candidate of a run, in the generator's order. origin_* regenerate it

@@ -1,5 +1,6 @@
 #include "system_info.hpp"
 
+#include <time.h>
 #include <unistd.h>
 
 #include <array>
@@ -61,6 +62,19 @@ SystemInfo system_info() {
     info.git_commit = head + (clean ? "" : "+dirty");
   }
   return info;
+}
+
+std::optional<double> load_average() {
+  std::ifstream in("/proc/loadavg");
+  double one_minute = 0.0;
+  if (!(in >> one_minute)) return std::nullopt;
+  return one_minute;
+}
+
+double process_cpu_seconds() {
+  timespec t{};
+  if (clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t) != 0) return 0.0;
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 }  // namespace inertigrasp::bench

@@ -3,6 +3,7 @@
 // build type, git commit of the source tree, library version.
 #pragma once
 
+#include <optional>
 #include <string>
 
 namespace inertigrasp::bench {
@@ -21,5 +22,11 @@ struct SystemInfo {
 
 /// Gathers the above once (runs git; about 10 ms).
 [[nodiscard]] SystemInfo system_info();
+
+/// The 1-minute load average (/proc/loadavg), or nullopt where it cannot be read.
+[[nodiscard]] std::optional<double> load_average();
+
+/// CPU time consumed so far by every thread of this process, in seconds.
+[[nodiscard]] double process_cpu_seconds();
 
 }  // namespace inertigrasp::bench

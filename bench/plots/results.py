@@ -73,9 +73,10 @@ def meta(conn, res, out_dir):
     res.put("LibraryVersion", pl.latex_escape(first["library_version"] or "unknown"))
     res.put("Size", pl.latex_escape(",".join(sorted({e["size"] for e in experiments}))))
     res.put("Experiments", len(experiments))
-    tex = pl.tabular_head("llrrrrl", "experiment & size & configurations & skipped & runs & candidates & commit")
+    tex = pl.tabular_head("llrrrrll", "experiment & size & configurations & skipped & runs & candidates & load & commit")
     skipped_rows = []
     total_runs = 0
+    loads_all = []
     for e in experiments:
         n_ok = conn.execute("SELECT COUNT(*) FROM configurations WHERE experiment_id = ? AND status = 'ok'",
                             (e["id"],)).fetchone()[0]
@@ -85,12 +86,22 @@ def meta(conn, res, out_dir):
             "SELECT COUNT(*), COALESCE(SUM(r.candidates), 0) FROM runs r JOIN configurations c"
             " ON c.id = r.configuration_id WHERE c.experiment_id = ? AND r.status = 'ok'", (e["id"],)).fetchone()
         total_runs += runs
+        # The machine's 1-minute load average at the start of each run
+        # (NULL in databases written before it was recorded).
+        loads = [r[0] for r in conn.execute(
+            "SELECT r.load_average FROM runs r JOIN configurations c ON c.id = r.configuration_id"
+            " WHERE c.experiment_id = ? AND r.status = 'ok' AND r.load_average IS NOT NULL", (e["id"],))]
+        loads_all += loads
+        load = f"{pl.fmt(float(np.median(loads)), 2)} (max {pl.fmt(max(loads), 2)})" if loads else "--"
         tex.append(f"{pl.latex_escape(e['name'])} & {pl.latex_escape(e['size'])} & {n_ok} & {len(skipped)} & "
-                   f"{runs} & {candidates} & {pl.texttt(short(e['git_commit'], 8))} \\\\")
+                   f"{runs} & {candidates} & {load} & {pl.texttt(short(e['git_commit'], 8))} \\\\")
         for s in skipped:
             skipped_rows.append(f"{pl.latex_escape(e['name'])} & {pl.latex_escape(s['object_name'])} & "
                                 f"{pl.latex_escape((s['skip_reason'] or 'no reason recorded')[:90])} \\\\")
     res.put("TotalRuns", total_runs)
+    if loads_all:
+        res.put("LoadMedian", float(np.median(loads_all)), 2)
+        res.put("LoadMax", max(loads_all), 2)
     res.put("SkippedConfigurations", len(skipped_rows))
     pl.write_tabular(out_dir, "experiments.tex", tex)
     if skipped_rows:

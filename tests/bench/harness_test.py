@@ -141,6 +141,8 @@ class TinyDatabase(unittest.TestCase):
             self.assertEqual(sum(json.loads(r["generation_failure_reasons"]).values()), r["generation_failures"])
             self.assertGreater(r["total_seconds"], 0)
             self.assertGreaterEqual(r["total_seconds"], r["planning_seconds"])
+            self.assertGreater(r["cpu_seconds"], 0)
+            self.assertGreaterEqual(r["load_average"], 0)
             (first,) = self.q("SELECT min(idx) FROM candidates WHERE run_id = ? AND stage = 'accepted'", r["id"])[0]
             self.assertEqual(first, r["first_force_closure_candidate"])
 
@@ -289,6 +291,28 @@ class Physics(TinyDatabase):
                     self.assertAlmostEqual(row["mass"], 500 * 0.04 * 0.06 * 0.08, delta=1e-9)
                 simulated += 1
         self.assertGreater(simulated, 0)
+
+
+class OlderDatabases(unittest.TestCase):
+    def test_a_database_without_the_added_columns_gets_them(self):
+        here = os.path.dirname(os.path.abspath(__file__))
+        schema = os.path.join(here, "..", "..", "bench", "harness", "schema.sql")
+        with open(schema, encoding="utf-8") as f:
+            old = "\n".join(line for line in f.read().splitlines()
+                            if not line.lstrip().startswith(("cpu_seconds", "load_average")))
+        with tempfile.TemporaryDirectory() as d:
+            db = os.path.join(d, "old.sqlite")
+            con = sqlite3.connect(db)
+            con.executescript(old)
+            self.assertNotIn("cpu_seconds", [r[1] for r in con.execute("PRAGMA table_info(runs)")])
+            con.close()
+            run_bench(TINY, db, "--max-runs", "1")
+            con = sqlite3.connect(db)
+            try:
+                ((cpu,),) = con.execute("SELECT cpu_seconds FROM runs").fetchall()
+                self.assertGreater(cpu, 0)
+            finally:
+                con.close()
 
 
 class PhysicsOfReachedCandidates(unittest.TestCase):

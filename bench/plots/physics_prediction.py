@@ -8,7 +8,8 @@ Writes physics_auc.{png,pdf} (per predictor: the mean AUC over objects
 with its 95 % bootstrap interval, and each object's AUC as a dot),
 physics_hold.{png,pdf} (per object and generator: the fraction of
 force-closure grasps that held), physics_auc_table.tex and
-physics_auc.tsv (predictor, objects, mean, interval).
+physics_auc.tsv (predictor, objects, mean, interval, whether it was
+evaluated on a subset of the trials: marked, not ranked; prediction.py).
 """
 
 import numpy as np
@@ -17,7 +18,7 @@ import plotlib as pl
 import prediction as pr
 
 
-def draw_auc(per_object, stats, out):
+def draw_auc(per_object, stats, subset, out):
     names = list(stats)
     fig, ax = pl.plt.subplots(figsize=(7, 0.32 * len(names) + 1.6))
     for y, name in enumerate(names):
@@ -28,11 +29,12 @@ def draw_auc(per_object, stats, out):
         ax.plot(dots, np.full(len(dots), y + 0.22), ".", color="0.55", ms=4)
     ax.axvline(0.5, color="0.3", lw=0.8, ls="--")
     ax.set_yticks(range(len(names)))
-    ax.set_yticklabels([n + (" (neg.)" if n in pl.LOWER_IS_BETTER else "") for n in names], fontsize=8)
+    ax.set_yticklabels([n + (" (neg.)" if n in pl.LOWER_IS_BETTER else "") + (" (subset)" if n in subset else "")
+                        for n in names], fontsize=8)
     ax.invert_yaxis()
     ax.set_xlim(0, 1)
     ax.set_xlabel("ROC AUC against simulated success (0.5: chance)")
-    ax.set_title("mean over objects, 95% bootstrap interval over objects; grey: one object", fontsize=9)
+    ax.set_title("mean over objects, bootstrap interval over objects; grey: one object", fontsize=9)
     pl.save(fig, out, "physics_auc")
 
 
@@ -54,18 +56,21 @@ def draw_hold(rates, out):
 
 def draw(conn, exp_id, args):
     rows = pr.trials(conn, exp_id)
+    settings = pr.analysis(conn, exp_id)
     per_object = pr.auc_per_object(rows)
-    stats = pr.summary(per_object)
+    stats = pr.summary(per_object, int(settings["bootstrap_resamples"]), settings["interval_level"])
     pl.require(stats, "object whose trials include a grasp that held and one that did not")
-    draw_auc(per_object, stats, args.out)
+    subset = pr.subset_predictors(rows)
+    draw_auc(per_object, stats, subset, args.out)
     rates = pr.hold_rates(rows)
     if rates:
         draw_hold(rates, args.out)
-    table = pl.tabular_head("lrrr", r"predictor & objects & mean AUC & 95\,\% interval")
-    tsv = ["predictor\tobjects\tmean_auc\tlow\thigh"]
+    table = pl.tabular_head("lrrr", r"predictor & objects & mean AUC & interval")
+    tsv = ["predictor\tobjects\tmean_auc\tlow\thigh\tsubset"]
     for name, (mean, lo, hi, n) in stats.items():
-        table.append(f"{pl.texttt(name)} & {n} & {pl.fmt(mean, 2)} & [{pl.fmt(lo, 2)}, {pl.fmt(hi, 2)}] \\\\")
-        tsv.append(f"{name}\t{n}\t{mean:.6g}\t{lo:.6g}\t{hi:.6g}")
+        mark = r"$^\ast$" if name in subset else ""
+        table.append(f"{pl.texttt(name)}{mark} & {n} & {pl.fmt(mean, 2)} & [{pl.fmt(lo, 2)}, {pl.fmt(hi, 2)}] \\\\")
+        tsv.append(f"{name}\t{n}\t{mean:.6g}\t{lo:.6g}\t{hi:.6g}\t{int(name in subset)}")
     pl.write_tabular(args.out, "physics_auc_table.tex", table)
     pl.write_tsv(args.out, "physics_auc.tsv", tsv)
 

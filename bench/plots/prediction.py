@@ -20,6 +20,7 @@ Used by physics_prediction.py (figures, table) and results.py (the
 numbers the text quotes), so both read the same computation.
 """
 
+import json
 import math
 from collections import defaultdict
 
@@ -117,15 +118,26 @@ def auc_per_object(rows):
     return result
 
 
-def summary(per_object, resamples=2000):
-    """{predictor: (mean AUC, low, high, objects)}: the 95 % percentile
-    bootstrap interval over objects, best predictor first."""
+def summary(per_object, resamples, level):
+    """{predictor: (mean AUC, low, high, objects)}: the percentile
+    bootstrap interval at `level` over objects, best predictor first."""
     out = {}
     for name, per in per_object.items():
         if per:
-            mean, lo, hi = pl.bootstrap_mean_ci(list(per.values()), resamples=resamples)
+            mean, lo, hi = pl.bootstrap_mean_ci(list(per.values()), level=level, resamples=resamples)
             out[name] = (mean, lo, hi, len(per))
     return dict(sorted(out.items(), key=lambda kv: -kv[1][0]))
+
+
+def subset_predictors(rows):
+    """The predictors evaluated on fewer trials than the closure filter
+    (limited by the config's compare_limits): their AUC is over another
+    sample, so they are shown but not ranked against the others."""
+    scored = defaultdict(int)
+    for t in rows:
+        for name in t["values"]:
+            scored[name] += 1
+    return {name for name, n in scored.items() if n < len(rows)}
 
 
 def hold_rates(rows):
@@ -149,15 +161,40 @@ def paired_hold_rates(rates, baseline):
             if (o, "inertia") in rates and (o, baseline) in rates]
 
 
+ANALYSIS_KEYS = {"alpha", "bootstrap_resamples", "interval_level"}
+
+
+def analysis(conn, exp_id):
+    """The experiment config's "analysis" object: the family-wise alpha of
+    the tests, the bootstrap resamples and the interval level; MissingData
+    when absent or out of range (the numbers are the config's, not ours)."""
+    config = json.loads(conn.execute("SELECT config_json FROM experiments WHERE id = ?", (exp_id,)).fetchone()[0]
+                        or "{}")
+    a = config.get("analysis") if isinstance(config, dict) else None
+    if not isinstance(a, dict) or set(a) != ANALYSIS_KEYS:
+        raise pl.MissingData(f'its config has no "analysis" object with exactly {sorted(ANALYSIS_KEYS)}')
+    if not (0 < a["alpha"] < 1 and 0 < a["interval_level"] < 1 and int(a["bootstrap_resamples"]) >= 100):
+        raise pl.MissingData('its "analysis" values are out of range')
+    return a
+
+
+def paired_auc(per_object, a, b):
+    """Objects where both predictors have an AUC: the pairs (AUC a, AUC b)."""
+    common = sorted(set(per_object.get(a, {})) & set(per_object.get(b, {})))
+    return [(per_object[a][o], per_object[b][o]) for o in common]
+
+
 def results(conn, res):
     """The macros of the report's physics section (results.py)."""
-    from scipy.stats import wilcoxon
-
     exp_id = pl.experiment_id(conn, EXPERIMENT)
+    settings = analysis(conn, exp_id)
+    resamples, level = int(settings["bootstrap_resamples"]), settings["interval_level"]
     rows = trials(conn, exp_id)
     objects = sorted({t["object"] for t in rows})
     res.put("PhysObjects", len(objects))
     res.put("PhysTrials", len(rows))
+    res.put("PhysAlpha", settings["alpha"], 2)
+    res.put("PhysLevelPercent", 100.0 * level, 2)
     res.put("PhysClosure", pl.texttt(conn.execute("SELECT closure FROM configurations WHERE experiment_id = ? LIMIT 1",
                                                   (exp_id,)).fetchone()["closure"]))
     masses = [t["mass"] for t in rows if t["mass"] is not None]
@@ -168,22 +205,29 @@ def results(conn, res):
         values = [t[column] for t in rows if t[column] is not None]
         if values:
             res.put(f"Phys{key}", float(np.median(values)), 3)
-    res.put("PhysHeldPercent", 100.0 * float(np.mean([t["held"] for t in rows])))
-    res.put("PhysFcHeldPercent", 100.0 * float(np.mean([t["held"] for t in rows if t["force_closure"]]))
-            if any(t["force_closure"] for t in rows) else None)
-    res.put("PhysNonFcHeldPercent", 100.0 * float(np.mean([t["held"] for t in rows if not t["force_closure"]]))
-            if any(not t["force_closure"] for t in rows) else None)
-    stats = summary(auc_per_object(rows))
+
+    def held_percent(ts):
+        return 100.0 * float(np.mean([t["held"] for t in ts])) if ts else None
+
+    res.put("PhysHeldPercent", held_percent(rows))
+    res.put("PhysFcHeldPercent", held_percent([t for t in rows if t["force_closure"]]))
+    res.put("PhysNonFcHeldPercent", held_percent([t for t in rows if not t["force_closure"]]))
+    for gen, key in (("inertia", "Inertia"), ("borst-random", "Borst"), ("surface-random", "Surface")):
+        res.put(f"Phys{key}FcHeldPercent", held_percent([t for t in rows if t["generator"] == gen and t["force_closure"]]))
+
+    subset = subset_predictors(rows)
+    per_object = auc_per_object(rows)
+    stats = summary({n: v for n, v in per_object.items() if n not in subset}, resamples, level)
     pl.require(stats, "object whose trials include a grasp that held and one that did not")
+    res.put("PhysSubsetPredictors", ", ".join(pl.texttt(n) for n in sorted(subset)) if subset else "none")
     res.put("PhysAucObjects", max(s[3] for s in stats.values()))
-    best, (mean, lo, hi, n) = next(iter(stats.items()))
-    res.put("PhysBestPredictor", pl.texttt(best))
-    res.put("PhysBestAuc", mean, 2)
-    res.put("PhysBestAucLow", lo, 2)
-    res.put("PhysBestAucHigh", hi, 2)
-    worst = list(stats.items())[-1]
-    res.put("PhysWorstPredictor", pl.texttt(worst[0]))
-    res.put("PhysWorstAuc", worst[1][0], 2)
+    ranked = list(stats.items())
+    res.put("PhysBestPredictor", pl.texttt(ranked[0][0]))
+    res.put("PhysBestAuc", ranked[0][1][0], 2)
+    res.put("PhysBestAucLow", ranked[0][1][1], 2)
+    res.put("PhysBestAucHigh", ranked[0][1][2], 2)
+    res.put("PhysWorstPredictor", pl.texttt(ranked[-1][0]))
+    res.put("PhysWorstAuc", ranked[-1][1][0], 2)
     for name, key in ((FORCE_CLOSURE, "Fc"), ("epsilon-l1/fast", "Epsilon"), ("robust-force-closure", "RobustFc"),
                       ("robust-epsilon", "RobustEpsilon"), ("tws-ellipsoid", "Tws")):
         if name in stats:
@@ -198,27 +242,34 @@ def results(conn, res):
     res.put("PhysAboveChanceCount", len(above))
     res.put("PhysBelowChance", ", ".join(pl.texttt(n) for n in below) if below else "none")
     res.put("PhysPredictorCount", len(stats))
-    if "epsilon-l1/fast" in stats and "robust-epsilon" in stats:
-        gain = stats["robust-epsilon"][0] - stats["epsilon-l1/fast"][0]
-        res.put("PhysRobustVerdict",
-                "the robust estimate predicts physical success better than the nominal epsilon"
-                if stats["robust-epsilon"][1] > stats["epsilon-l1/fast"][2] else
-                "the robust estimate and the nominal epsilon predict physical success alike: their intervals overlap"
-                f" (difference of the means {pl.fmt(gain, 2)})")
 
+    # The family of paired tests over objects, Holm-corrected together: does
+    # the robust estimate predict better than its nominal counterpart, and
+    # do the inertia generator's force-closure grasps hold more often?
     rates = hold_rates(rows)
-    for baseline, key in (("borst-random", "Borst"), ("surface-random", "Surface")):
+    family = []
+    for a, b, key in (("robust-epsilon", "epsilon-l1/fast", "RobustEpsilonVsEpsilon"),
+                      ("robust-force-closure", FORCE_CLOSURE, "RobustFcVsFc")):
+        pairs = paired_auc(per_object, a, b)
+        if pairs:
+            family.append((key, pairs))
+    for baseline, key in (("borst-random", "InertiaVsBorst"), ("surface-random", "InertiaVsSurface")):
         pairs = paired_hold_rates(rates, baseline)
-        if not pairs:
-            continue
-        differences = [a - b for a, b in pairs]
-        res.put(f"PhysInertiaVs{key}Objects", len(pairs))
-        res.put(f"PhysInertiaVs{key}Better", sum(d > 0 for d in differences))
-        res.put(f"PhysInertiaVs{key}MedianDiff", 100.0 * float(np.median(differences)), 2)
-        # Two-sided signed-rank test over objects (zero differences dropped).
-        p = float(wilcoxon(differences).pvalue) if any(d != 0 for d in differences) else 1.0
-        res.put(f"PhysInertiaVs{key}P", p, 2)
-    for gen, key in (("inertia", "Inertia"), ("borst-random", "Borst"), ("surface-random", "Surface")):
-        held = [t["held"] for t in rows if t["generator"] == gen and t["force_closure"]]
-        if held:
-            res.put(f"Phys{key}FcHeldPercent", 100.0 * float(np.mean(held)))
+        if pairs:
+            family.append((key, pairs))
+    if not family:
+        return
+    tests = [pl.paired_wilcoxon([x for x, _ in pairs], [y for _, y in pairs]) for _, pairs in family]
+    adjusted = pl.holm([t["p"] for t in tests])
+    for (key, pairs), t, p_holm in zip(family, tests, adjusted):
+        differences = [x - y for x, y in pairs]
+        scale = 1.0 if key.startswith("Robust") else 100.0  # AUC differences; hold rates in percentage points
+        res.put(f"Phys{key}Objects", t["n"])
+        res.put(f"Phys{key}Better", t["plus"])
+        res.put(f"Phys{key}MedianDiff", scale * float(np.median(differences)), 2)
+        res.put(f"Phys{key}P", t["p"], 2)
+        res.put(f"Phys{key}PHolm", p_holm, 2)
+        significant = p_holm <= settings["alpha"]
+        direction = "higher" if t["rank_plus"] > t["rank_minus"] else "lower"
+        res.put(f"Phys{key}Verdict", f"{direction}, significant at the family-wise level" if significant else
+                "no significant difference at the family-wise level")

@@ -77,6 +77,8 @@ def meta(conn, res, out_dir):
     skipped_rows = []
     total_runs = 0
     loads_all = []
+    # Databases written before the harness recorded the load lack the column.
+    has_load = "load_average" in {r[1] for r in conn.execute("PRAGMA table_info(runs)")}
     for e in experiments:
         n_ok = conn.execute("SELECT COUNT(*) FROM configurations WHERE experiment_id = ? AND status = 'ok'",
                             (e["id"],)).fetchone()[0]
@@ -90,7 +92,8 @@ def meta(conn, res, out_dir):
         # (NULL in databases written before it was recorded).
         loads = [r[0] for r in conn.execute(
             "SELECT r.load_average FROM runs r JOIN configurations c ON c.id = r.configuration_id"
-            " WHERE c.experiment_id = ? AND r.status = 'ok' AND r.load_average IS NOT NULL", (e["id"],))]
+            " WHERE c.experiment_id = ? AND r.status = 'ok' AND r.load_average IS NOT NULL", (e["id"],))] \
+            if has_load else []
         loads_all += loads
         load = f"{pl.fmt(float(np.median(loads)), 2)} (max {pl.fmt(max(loads), 2)})" if loads else "--"
         tex.append(f"{pl.latex_escape(e['name'])} & {pl.latex_escape(e['size'])} & {n_ok} & {len(skipped)} & "

@@ -11,6 +11,7 @@ one metric predicts the outcome perfectly, one is reversed and one is
 noise, so that the order of the summary is known.
 """
 
+import json
 import math
 import os
 import sqlite3
@@ -80,7 +81,7 @@ class Grouping(unittest.TestCase):
 
     def test_summary_orders_by_mean_and_brackets_it(self):
         per = {"good": {"a": 0.9, "b": 0.8, "c": 1.0}, "poor": {"a": 0.4, "b": 0.6}, "none": {}}
-        stats = pr.summary(per)
+        stats = pr.summary(per, 1000, 0.95)
         self.assertEqual(list(stats), ["good", "poor"])
         mean, lo, hi, n = stats["good"]
         self.assertAlmostEqual(mean, 0.9)
@@ -104,8 +105,9 @@ def make_db(path):
     rng = np.random.default_rng(11)
     conn = sqlite3.connect(path)
     conn.executescript(read(os.path.join(REPO, "bench", "harness", "schema.sql")))
-    exp = conn.execute("INSERT INTO experiments (name, size, config_json) VALUES (?, 'synthetic', '{}')",
-                       (pr.EXPERIMENT,)).lastrowid
+    config = {"analysis": {"alpha": 0.05, "bootstrap_resamples": 500, "interval_level": 0.9}}
+    exp = conn.execute("INSERT INTO experiments (name, size, config_json) VALUES (?, 'synthetic', ?)",
+                       (pr.EXPERIMENT, json.dumps(config))).lastrowid
     for obj in ("a", "b", "c"):
         for gen in ("inertia", "surface-random"):
             key = f"{obj}/{gen}"
@@ -155,7 +157,24 @@ class EndToEnd(unittest.TestCase):
             self.assertIn("\\defres{PhysObjects}{3}", results)
             self.assertIn("\\defres{PhysTrials}{180}", results)
             self.assertIn("\\defres{PhysInertiaVsSurfaceObjects}{3}", results)
+            self.assertIn("\\defres{PhysAlpha}{0.050}", results)
+            # Three objects: no paired test can reach 0.05 (the exact p is at least 0.25).
+            self.assertIn("\\defres{PhysInertiaVsSurfaceVerdict}{no significant difference", results)
             self.assertIn("\\texttt{cm-distance}", results.split("PhysBelowChance}")[1].splitlines()[0])
+
+    def test_a_config_without_its_analysis_settings_is_not_analysed(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            db = os.path.join(tmp, "p.sqlite")
+            make_db(db)
+            conn = sqlite3.connect(db)
+            conn.execute("UPDATE experiments SET config_json = '{}'")
+            conn.commit()
+            conn.close()
+            proc = subprocess.run([sys.executable, os.path.join(PLOTS, "physics_prediction.py"), "--db", db, "--out",
+                                   os.path.join(tmp, "out")], capture_output=True, text=True, timeout=120)
+            self.assertEqual(proc.returncode, 0, proc.stderr)
+            self.assertIn("analysis", proc.stderr)
+            self.assertFalse(os.path.exists(os.path.join(tmp, "out", "physics_auc.png")))
 
     def test_an_absent_experiment_is_skipped_with_a_message(self):
         with tempfile.TemporaryDirectory() as tmp:

@@ -82,6 +82,11 @@ target_link_libraries(inertigrasp_bench_harness
   PUBLIC inertigrasp::planner nlohmann_json::nlohmann_json
   PRIVATE inertigrasp::simulation SQLite::SQLite3 TBB::tbb)
 inertigrasp_warnings(inertigrasp_bench_harness)
+# The closure stress set into the same database (docs/experiments.md).
+add_executable(closure_stress closure_stress/main.cpp closure_stress/stress_families.cpp)
+target_include_directories(closure_stress PRIVATE ${PROJECT_SOURCE_DIR}/tests/closure)
+target_link_libraries(closure_stress PRIVATE inertigrasp_bench_harness inertigrasp::closure CLI11::CLI11)
+inertigrasp_warnings(closure_stress)
 add_executable(inertigrasp-bench harness/main.cpp)
 target_link_libraries(inertigrasp-bench PRIVATE inertigrasp_bench_harness CLI11::CLI11)
 inertigrasp_warnings(inertigrasp-bench)

@@ -155,6 +155,29 @@ std::int64_t Database::begin_experiment(const std::string& name, const std::stri
   return id;
 }
 
+bool Database::experiment_finished(const std::string& name, const std::string& size) {
+  Statement select(db_, "SELECT count(*) FROM experiments WHERE name = ?1 AND size = ?2 AND finished_at IS NOT NULL");
+  select.bind(1, name).bind(2, size);
+  select.step();
+  return select.column_int(0) > 0;
+}
+
+void Database::replace_stress_decisions(std::int64_t experiment_id, const std::vector<StressDecisionRow>& rows) {
+  Transaction transaction(db_);
+  Statement clear(db_, "DELETE FROM stress_decisions WHERE experiment_id = ?1");
+  clear.bind(1, experiment_id);
+  clear.run_and_reset();
+  Statement insert(db_,
+                   "INSERT INTO stress_decisions (experiment_id, family, grasp, contacts, test, decision, known, margin, "
+                   "seconds) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)");
+  for (const StressDecisionRow& r : rows) {
+    insert.bind(1, experiment_id).bind(2, r.family).bind(3, r.grasp).bind(4, static_cast<std::int64_t>(r.contacts));
+    insert.bind(5, r.test).bind(6, r.decision).bind(7, r.known).bind(8, r.margin).bind(9, r.seconds);
+    insert.run_and_reset();
+  }
+  transaction.commit();
+}
+
 void Database::finish_experiment(std::int64_t experiment_id) {
   Statement update(db_, "UPDATE experiments SET finished_at = ?1 WHERE id = ?2");
   update.bind(1, utc_now()).bind(2, experiment_id);

@@ -80,6 +80,17 @@ struct PhysicsRow {
   double sim_seconds = 0.0, seconds = 0.0;
 };
 
+/// One decision of the closure stress set (stress_decisions).
+struct StressDecisionRow {
+  std::string family;
+  std::int64_t grasp = 0;
+  int contacts = 0;
+  std::string test;
+  std::optional<bool> decision, known;
+  std::optional<double> margin;
+  double seconds = 0.0;
+};
+
 /// One run and everything recorded with it.
 struct RunRecord {
   std::int64_t configuration_id = 0;
@@ -125,6 +136,11 @@ class Database {
 
   /// Writes the run and its rows in one transaction; returns the run's id.
   std::int64_t write_run(const RunRecord& run);
+
+  /// Whether the experiment (name, size) exists with a finished_at.
+  [[nodiscard]] bool experiment_finished(const std::string& name, const std::string& size);
+  /// Replaces the experiment's stress decisions by `rows`, in one transaction.
+  void replace_stress_decisions(std::int64_t experiment_id, const std::vector<StressDecisionRow>& rows);
 
   /// The schema as compiled in (schema.sql).
   [[nodiscard]] static const char* schema();

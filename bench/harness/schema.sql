@@ -83,4 +83,16 @@ CREATE TABLE IF NOT EXISTS physics (run_id INTEGER NOT NULL REFERENCES runs(id),
   sim_seconds REAL, seconds REAL,
   PRIMARY KEY (run_id, idx));
 
+-- The closure stress set (bench/closure_stress, docs/experiments.md): grasps
+-- built on or near the force-closure boundary, not planned on an object,
+-- each decided by every applicable test; lp-exact (exact rational LP) is
+-- the referee. One row per (family, grasp, test).
+CREATE TABLE IF NOT EXISTS stress_decisions (experiment_id INTEGER NOT NULL REFERENCES experiments(id),
+  family TEXT NOT NULL, grasp INTEGER NOT NULL, contacts INTEGER NOT NULL, test TEXT NOT NULL,
+  decision INTEGER,             -- 1 force closure, 0 not, NULL undecided
+  known INTEGER,                -- the answer fixed by the construction (rank-deficient: 0), else NULL
+  margin REAL,                  -- ClosureResult::margin: method-specific distance from the boundary
+  seconds REAL NOT NULL,
+  PRIMARY KEY (experiment_id, family, grasp, test));
+
 CREATE INDEX IF NOT EXISTS candidates_stage ON candidates(run_id, stage);

@@ -29,6 +29,7 @@ import numpy as np
 
 import plotlib as pl
 import prediction
+import stress
 import table1 as table1_mod
 
 GENERATOR_KEYS = {"inertia": "Inertia", "borst-random": "Borst", "surface-random": "Surface"}
@@ -811,7 +812,8 @@ def main():
                 ("generator_compare", lambda: generators(conn, res, args.out)), ("closure_compare", lambda: closure(conn, res)),
                 ("metric_compare", lambda: metrics(conn, res)), ("scaling", lambda: scaling(conn, res)),
                 ("obstacles", lambda: obstacles(conn, res)), ("refinement", lambda: refinement(conn, res)),
-                ("physics_prediction", lambda: prediction.results(conn, res))]
+                ("physics_prediction", lambda: prediction.results(conn, res)),
+                ("closure_stress", lambda: stress.results(conn, res))]
     for name, section in sections:
         try:
             section()

@@ -8,4 +8,8 @@ if(INERTIGRASP_BUILD_BENCH)
                    ${PROJECT_SOURCE_DIR}/bench/experiments/tiny.json ${INERTIGRASP_SHARED_MESHES})
   set_tests_properties(harness_test PROPERTIES TIMEOUT 600)
   inertigrasp_add_test(NAME random_boxes_test SOURCES random_boxes_test.cpp LIBS inertigrasp_bench_harness)
+  add_test(NAME closure_stress_test
+           COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/closure_stress_test.py $<TARGET_FILE:closure_stress>
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(closure_stress_test PROPERTIES TIMEOUT 300)
 endif()

@@ -9,7 +9,8 @@
 //     "objects": [ { "name": "horse",            default: the file's stem
 //                    "file": "${SHARED_MESHES}/horse_gatech.ply",
 //                    "longest_side": 0.12 | "scale": 1.0,   metres / factor
-//                    "decimate_to": 600,         edge collapse to ~N triangles
+//                    "decimate_to": 600,         edge collapse to ~N triangles (of the closed
+//                                                solid when the surface is open)
 //                    "subdivide": 2,             subdivision steps after decimation,
 //                    "subdivision": "loop" } ],  "loop" (default) or "midpoint" (flat)
 //     "grippers":   ["two-finger-three-contact"],   built-in name or JSON file

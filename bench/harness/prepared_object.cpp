@@ -22,7 +22,12 @@ PreparedObject prepare_object(const ObjectSpec& spec) {
     if (spec.scale) options.import.scale = *spec.scale;
     std::shared_ptr<const geometry::GraspObject> object = geometry::GraspObject::load(spec.file, options);
     if (spec.decimate_to || spec.subdivide > 0) {
-      geometry::TriangleMesh mesh = object->mesh();
+      // Edge collapse needs a closed surface: an open contact surface (the
+      // Sweet Home 3D and game models of Table I) is decimated through its
+      // closed solid, the hole-filled surface or alpha wrap its mass comes
+      // from, which is then the decimated object's surface.
+      const bool decimate_solid = spec.decimate_to && !object->solid_is_contact_surface();
+      geometry::TriangleMesh mesh = decimate_solid ? object->solid() : object->mesh();
       if (spec.decimate_to) mesh = geometry::simplify_edge_collapse(mesh, *spec.decimate_to);
       if (spec.subdivide > 0)
         mesh = spec.flat_subdivision ? geometry::subdivide_midpoint(mesh, spec.subdivide)

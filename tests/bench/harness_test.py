@@ -293,6 +293,66 @@ class Physics(TinyDatabase):
         self.assertGreater(simulated, 0)
 
 
+def open_box_off(path, n=8):
+    """A 4 x 6 x 8 cm box of n x n quads per face, without its top face
+    (an open surface, as the Sweet Home 3D models of Table I are)."""
+    size = (0.04, 0.06, 0.08)
+    vertices, index, triangles = [], {}, []
+
+    def vertex(p):
+        key = tuple(round(c, 12) for c in p)
+        if key not in index:
+            index[key] = len(vertices)
+            vertices.append(key)
+        return index[key]
+
+    for axis in range(3):
+        for side in (0, 1):
+            if axis == 2 and side == 1:
+                continue  # the missing top
+            u, v = [k for k in range(3) if k != axis]
+            for i in range(n):
+                for j in range(n):
+                    quad = []
+                    for di, dj in ((0, 0), (1, 0), (1, 1), (0, 1)):
+                        p = [0.0, 0.0, 0.0]
+                        p[axis] = side * size[axis]
+                        p[u] = (i + di) / n * size[u]
+                        p[v] = (j + dj) / n * size[v]
+                        quad.append(vertex(p))
+                    # Outward orientation: flip on the low side and for the odd axis order.
+                    flip = (side == 0) != (axis == 1)
+                    a, b, c, d = quad[::-1] if flip else quad
+                    triangles += [(a, b, c), (a, c, d)]
+    with open(path, "w") as f:
+        f.write(f"OFF\n{len(vertices)} {len(triangles)} 0\n")
+        f.writelines(f"{x} {y} {z}\n" for x, y, z in vertices)
+        f.writelines(f"3 {a} {b} {c}\n" for a, b, c in triangles)
+    return len(triangles)
+
+
+class DecimatingAnOpenSurface(unittest.TestCase):
+    def test_it_is_decimated_through_its_closed_solid(self):
+        with tempfile.TemporaryDirectory() as d:
+            mesh = os.path.join(d, "open_box.off")
+            facets = open_box_off(mesh)
+            config = os.path.join(d, "open.json")
+            with open(config, "w") as f:
+                json.dump({"experiment": "open", "objects": [{"name": "open-box", "file": mesh, "decimate_to": 100}],
+                           "budgets": [20], "seeds": [0]}, f)
+            db = os.path.join(d, "open.sqlite")
+            run_bench(config, db)
+            con = sqlite3.connect(db)
+            try:
+                ((status, reason, decimated),) = con.execute(
+                    "SELECT status, skip_reason, facets FROM configurations").fetchall()
+            finally:
+                con.close()
+            self.assertEqual(status, "ok", reason)
+            self.assertLess(decimated, facets)
+            self.assertLessEqual(decimated, 100)
+
+
 class OlderDatabases(unittest.TestCase):
     def test_a_database_without_the_added_columns_gets_them(self):
         here = os.path.dirname(os.path.abspath(__file__))

@@ -9,6 +9,7 @@ add_subdirectory(planner)
 add_subdirectory(simulation)
 if(TARGET inertigrasp)  # the CLI (INERTIGRASP_BUILD_APPS)
   add_subdirectory(apps)
+  add_subdirectory(scripts)  # scripts/objects, which inspects with the CLI
 endif()
 add_subdirectory(bench)
 add_subdirectory(reliability)

@@ -91,22 +91,17 @@ std::filesystem::path env_or(const char* name, const std::filesystem::path& fall
 std::filesystem::path resolve_path(const std::string& written, const std::filesystem::path& base_dir) {
   std::string text = written;
   for (const auto& [variable, dir] : {std::pair<std::string, std::filesystem::path>{"${SHARED_MESHES}", shared_meshes_dir()},
-                                      std::pair<std::string, std::filesystem::path>{"${CGAL_DATA}", cgal_data_dir()}}) {
+                                      std::pair<std::string, std::filesystem::path>{"${CGAL_DATA}", cgal_data_dir()},
+                                      std::pair<std::string, std::filesystem::path>{"${OBJECTS}", objects_dir()}}) {
     if (text.starts_with(variable)) return dir.string() + text.substr(variable.size());
   }
   std::filesystem::path path(text);
   return path.is_absolute() ? path : base_dir / path;
 }
 
-ObjectSpec parse_object(const json& value, const Where& where, const std::filesystem::path& base_dir) {
-  if (!value.is_object()) where.fail("expected an object {\"file\": ..., ...}, got " + value.dump());
-  refuse_unknown_keys(value, {"name", "file", "longest_side", "scale", "decimate_to", "subdivide", "subdivision"},
-                     where);
-  ObjectSpec spec;
-  if (!value.contains("file")) where.fail("missing \"file\"");
-  spec.file_as_written = as_string(value["file"], where / "file");
-  spec.file = resolve_path(spec.file_as_written, base_dir);
-  spec.name = value.contains("name") ? as_string(value["name"], where / "name") : spec.file.stem().string();
+/// The keys that say how an object is prepared, shared by a file entry and
+/// a manifest entry (which applies them to every row).
+void parse_preparation(const json& value, const Where& where, ObjectSpec& spec) {
   if (value.contains("longest_side")) spec.longest_side = as_positive(value["longest_side"], where / "longest_side");
   if (value.contains("scale")) spec.scale = as_positive(value["scale"], where / "scale");
   if (spec.longest_side && spec.scale) where.fail("give longest_side or scale, not both");
@@ -125,7 +120,124 @@ ObjectSpec parse_object(const json& value, const Where& where, const std::filesy
       (where / "subdivision").fail("expected \"loop\" or \"midpoint\", got \"" + kind + "\"");
     spec.flat_subdivision = kind == "midpoint";
   }
+}
+
+ObjectSpec parse_object(const json& value, const Where& where, const std::filesystem::path& base_dir) {
+  refuse_unknown_keys(value, {"name", "file", "longest_side", "scale", "decimate_to", "subdivide", "subdivision"},
+                     where);
+  ObjectSpec spec;
+  if (!value.contains("file")) where.fail("missing \"file\" (or \"manifest\")");
+  spec.file_as_written = as_string(value["file"], where / "file");
+  spec.file = resolve_path(spec.file_as_written, base_dir);
+  spec.name = value.contains("name") ? as_string(value["name"], where / "name") : spec.file.stem().string();
+  parse_preparation(value, where, spec);
   return spec;
+}
+
+/// One usable row of a manifest (scripts/objects' MANIFEST.tsv).
+struct ManifestRow {
+  std::string name, file;
+  std::optional<double> longest_side;
+};
+
+std::vector<std::string> split_tabs(const std::string& line) {
+  std::vector<std::string> fields;
+  std::string::size_type start = 0;
+  for (;;) {
+    const std::string::size_type tab = line.find('\t', start);
+    fields.push_back(line.substr(start, tab == std::string::npos ? std::string::npos : tab - start));
+    if (tab == std::string::npos) return fields;
+    start = tab + 1;
+  }
+}
+
+/// The rows marked usable, in file order. Columns are found by their header
+/// names, so that the script may add columns without breaking old configs.
+std::vector<ManifestRow> read_manifest(std::istream& in, const std::string& source) {
+  auto fail = [&](std::size_t line, const std::string& problem) -> void {
+    throw InputError(source + ":" + std::to_string(line) + ": " + problem);
+  };
+  std::string line;
+  if (!std::getline(in, line)) fail(1, "empty manifest (expected a header row)");
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  const std::vector<std::string> header = split_tabs(line);
+  std::map<std::string, std::size_t> column;
+  for (std::size_t i = 0; i < header.size(); ++i) column[header[i]] = i;
+  for (const char* required : {"name", "file", "usable", "longest_side_m"})
+    if (!column.contains(required)) fail(1, std::string("no column \"") + required + "\" in the header");
+  std::vector<ManifestRow> rows;
+  std::set<std::string> names;
+  for (std::size_t number = 2; std::getline(in, line); ++number) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    const std::vector<std::string> fields = split_tabs(line);
+    if (fields.size() != header.size())
+      fail(number, std::to_string(fields.size()) + " fields, the header has " + std::to_string(header.size()));
+    if (fields[column["usable"]] != "yes") continue;
+    ManifestRow row{fields[column["name"]], fields[column["file"]], std::nullopt};
+    if (row.name.empty() || row.file.empty()) fail(number, "empty name or file");
+    if (!names.insert(row.name).second) fail(number, "name '" + row.name + "' repeated");
+    if (const std::string& side = fields[column["longest_side_m"]]; !side.empty()) {
+      char* end = nullptr;
+      const double value = std::strtod(side.c_str(), &end);
+      if (end != side.c_str() + side.size() || !std::isfinite(value) || value <= 0)
+        fail(number, "longest_side_m '" + side + "' is not a number > 0");
+      row.longest_side = value;
+    }
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+/// {"manifest": ...}: one object per usable row, each prepared as the entry
+/// says (or scaled to the row's longest_side_m). A missing manifest is one
+/// unavailable object, so that the run records why nothing was planned.
+std::vector<ObjectSpec> parse_manifest_entry(const json& value, const Where& where, const std::filesystem::path& base_dir) {
+  refuse_unknown_keys(value, {"manifest", "first", "longest_side", "scale", "decimate_to", "subdivide", "subdivision"},
+                     where);
+  ObjectSpec common;
+  parse_preparation(value, where, common);
+  const std::string written = as_string(value["manifest"], where / "manifest");
+  const std::filesystem::path manifest = resolve_path(written, base_dir);
+  std::optional<std::uint64_t> first;
+  if (value.contains("first")) {
+    first = as_count(value["first"], where / "first");
+    if (*first == 0) (where / "first").fail("expected >= 1");
+  }
+  std::ifstream in(manifest);
+  if (!in) {
+    common.name = written;
+    common.file_as_written = written;
+    common.file = manifest;
+    common.unavailable = "manifest not found: " + manifest.string() + " (written as " + written +
+                         "; scripts/objects builds the corpus)";
+    return {common};
+  }
+  const std::vector<ManifestRow> rows = read_manifest(in, manifest.string());
+  if (rows.empty()) (where / "manifest").fail(manifest.string() + ": no usable row");
+  // Rows' relative paths are relative to the manifest; the database keeps
+  // them as written through the manifest's own path (e.g. ${OBJECTS}/...).
+  const std::string written_dir = std::filesystem::path(written).parent_path().string();
+  std::vector<ObjectSpec> objects;
+  for (const ManifestRow& row : rows) {
+    if (first && objects.size() == *first) break;
+    ObjectSpec spec = common;
+    spec.name = row.name;
+    const bool relative = !row.file.starts_with("${") && !std::filesystem::path(row.file).is_absolute();
+    spec.file_as_written = relative && !written_dir.empty() ? written_dir + "/" + row.file : row.file;
+    spec.file = resolve_path(row.file, manifest.parent_path());
+    if (!common.longest_side && !common.scale) spec.longest_side = row.longest_side;
+    objects.push_back(std::move(spec));
+  }
+  return objects;
+}
+
+/// An "objects" item: a file, or a manifest of many.
+std::vector<ObjectSpec> parse_objects(const json& value, const Where& where, const std::filesystem::path& base_dir) {
+  if (!value.is_object())
+    where.fail("expected an object {\"file\": ...} or {\"manifest\": ...}, got " + value.dump());
+  if (value.contains("manifest")) return parse_manifest_entry(value, where, base_dir);
+  return {parse_object(value, where, base_dir)};
 }
 
 std::optional<ObstacleSpec> parse_obstacle(const json& value, const Where& where) {
@@ -252,6 +364,9 @@ json object_json(const ObjectSpec& o) {
 
 std::filesystem::path shared_meshes_dir() { return env_or("SHARED_MESHES", INERTIGRASP_BENCH_SHARED_MESHES); }
 std::filesystem::path cgal_data_dir() { return env_or("CGAL_DATA", INERTIGRASP_BENCH_CGAL_DATA); }
+std::filesystem::path objects_dir() {
+  return env_or("OBJECTS", std::filesystem::path(INERTIGRASP_BENCH_SOURCE_DIR) / "out" / "objects");
+}
 
 json Configuration::parameters() const {
   json j;
@@ -351,7 +466,8 @@ Experiment parse_experiment(const std::string& text, const std::string& source,
   {
     const std::vector<json> items = as_list(effective["objects"]);
     if (items.empty()) (root / "objects").fail("empty list");
-    for (std::size_t i = 0; i < items.size(); ++i) objects.push_back(parse_object(items[i], (root / "objects")[i], base_dir));
+    for (std::size_t i = 0; i < items.size(); ++i)
+      for (ObjectSpec& object : parse_objects(items[i], (root / "objects")[i], base_dir)) objects.push_back(std::move(object));
   }
   std::vector<std::string> grippers;
   {

@@ -11,7 +11,12 @@
 //                    "longest_side": 0.12 | "scale": 1.0,   metres / factor
 //                    "decimate_to": 600,         edge collapse to ~N triangles
 //                    "subdivide": 2,             subdivision steps after decimation,
-//                    "subdivision": "loop" } ],  "loop" (default) or "midpoint" (flat)
+//                    "subdivision": "loop" },    "loop" (default) or "midpoint" (flat)
+//                  { "manifest": "${OBJECTS}/MANIFEST.tsv",  one object per usable row
+//                    "first": 10,                the first N usable rows only (default all)
+//                    "longest_side" | "scale" | "decimate_to" | "subdivide" | "subdivision":
+//                                                as above, for every row (default: the
+//                                                row's longest_side_m) } ],
 //     "grippers":   ["two-finger-three-contact"],   built-in name or JSON file
 //     "generators": ["inertia"],
 //     "closures":   ["li-geometric"],            the planner's filter test
@@ -36,11 +41,16 @@
 //                                                reached the closure stage, FC or not
 //     "sizes": { "tiny": { <any key above but experiment/sizes> }, "paper": {...}, "full": {...} } }
 //
-// Every axis accepts one value or a list. Paths: ${SHARED_MESHES} and
-// ${CGAL_DATA} expand from the environment, defaulting to the project's
-// ../shared/meshes and the build's extracted libcgal-demo data
-// (<build>/cgal-data/data); other relative paths are relative to the config
-// file. Obstacle kinds (environment.hpp, in the object frame):
+// Every axis accepts one value or a list. Paths: ${SHARED_MESHES},
+// ${CGAL_DATA} and ${OBJECTS} expand from the environment, defaulting to the
+// project's ../shared/meshes, the build's extracted libcgal-demo data
+// (<build>/cgal-data/data) and the object corpus that scripts/objects builds
+// (<repo>/out/objects); other relative paths are relative to the config
+// file. A manifest (scripts/objects' MANIFEST.tsv: a header row, then one
+// object a row) is read for its columns name, file (expanded as above,
+// relative to the manifest's folder), usable ("yes" rows only) and
+// longest_side_m; a missing manifest is one object that the runner records
+// as skipped, like a missing mesh. Obstacle kinds (environment.hpp, in the object frame):
 //   palm-box  a box of `size` (m) centred on the palm of the first
 //             force-closure grasp of the obstacle-free inertia plan (the
 //             grasp nearest the CM; the seed paper's Figs. 3-4), aligned with
@@ -97,6 +107,9 @@ struct ObjectSpec {
   /// flat midpoint splits that leave the surface where it is (the same
   /// object at 4^k times the facets: the scaling experiment).
   bool flat_subdivision = false;
+  /// Why the object cannot exist (a manifest that is not there): the runner
+  /// records its configurations as skipped with this reason.
+  std::optional<std::string> unavailable;
 };
 
 struct ObstacleSpec {
@@ -164,8 +177,9 @@ struct Experiment {
 [[nodiscard]] Experiment parse_experiment(const std::string& text, const std::string& source,
                                           const std::filesystem::path& base_dir, const std::string& size);
 
-/// ${SHARED_MESHES} and ${CGAL_DATA} as the runner resolves them.
+/// ${SHARED_MESHES}, ${CGAL_DATA} and ${OBJECTS} as the runner resolves them.
 [[nodiscard]] std::filesystem::path shared_meshes_dir();
 [[nodiscard]] std::filesystem::path cgal_data_dir();
+[[nodiscard]] std::filesystem::path objects_dir();
 
 }  // namespace inertigrasp::bench

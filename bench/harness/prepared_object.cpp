@@ -12,6 +12,10 @@ PreparedObject prepare_object(const ObjectSpec& spec) {
   PreparedObject prepared;
   const auto start = std::chrono::steady_clock::now();
   std::error_code ec;
+  if (spec.unavailable) {
+    prepared.skip_reason = *spec.unavailable;
+    return prepared;
+  }
   if (!std::filesystem::is_regular_file(spec.file, ec)) {
     prepared.skip_reason = "file not found: " + spec.file.string() + " (written as " + spec.file_as_written + ")";
     return prepared;

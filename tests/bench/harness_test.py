@@ -351,6 +351,78 @@ class PhysicsOfReachedCandidates(unittest.TestCase):
         self.assertGreater(key["robust"]["sigma_translation"], 0)
 
 
+class Manifest(unittest.TestCase):
+    """An objects entry {"manifest": ...} (scripts/objects' MANIFEST.tsv): one
+    object per usable row, a missing manifest recorded as skipped."""
+    BOX = os.path.join(os.path.dirname(os.path.abspath(TINY)), "meshes", "box_4x6x8cm.off")
+    HEADER = ["name", "file", "usable", "reason", "licence", "longest_side_m", "scale"]
+
+    def write_manifest(self, directory):
+        rows = [["box", self.BOX, "yes", "", "test", "0.16", "0.02"],
+                ["gone", "no_such_mesh.off", "yes", "", "test", "0.12", ""],
+                ["refused", "refused.off", "no", "no closed solid", "test", "0.12", ""]]
+        path = os.path.join(directory, "MANIFEST.tsv")
+        with open(path, "w") as f:
+            f.write("\t".join(self.HEADER) + "\n" + "".join("\t".join(r) + "\n" for r in rows))
+        return path
+
+    def run_config(self, directory, objects, **env):
+        config = os.path.join(directory, "manifest.json")
+        with open(config, "w") as f:
+            json.dump({"experiment": "manifest", "objects": objects, "generators": ["inertia"], "budgets": [20],
+                       "seeds": [0]}, f)
+        db = os.path.join(directory, "manifest.sqlite")
+        saved = {k: os.environ.get(k) for k in env}
+        os.environ.update(env)
+        try:
+            proc = run_bench(config, db)
+        finally:
+            for k, v in saved.items():
+                if v is None:
+                    os.environ.pop(k, None)
+                else:
+                    os.environ[k] = v
+        con = sqlite3.connect(db)
+        con.row_factory = sqlite3.Row
+        try:
+            return proc, [dict(r) for r in con.execute("SELECT * FROM configurations ORDER BY id")]
+        finally:
+            con.close()
+
+    def test_one_object_per_usable_row(self):
+        with tempfile.TemporaryDirectory() as d:
+            self.write_manifest(d)
+            _, rows = self.run_config(d, [{"manifest": "${OBJECTS}/MANIFEST.tsv"}], OBJECTS=d)
+            self.assertEqual([r["object_name"] for r in rows], ["box", "gone"])
+            box, gone = rows
+            self.assertEqual(box["status"], "ok", box["skip_reason"])
+            self.assertEqual(box["facets"], 12)
+            self.assertAlmostEqual(box["longest_side"], 0.16)  # the row's longest_side_m
+            self.assertEqual(gone["status"], "skipped")
+            self.assertIn("not found", gone["skip_reason"])
+            key = json.loads(gone["key"])
+            self.assertEqual(key["object"]["file"], "${OBJECTS}/no_such_mesh.off")  # as written, via the manifest
+
+    def test_the_entry_overrides_the_rows_and_takes_the_first(self):
+        with tempfile.TemporaryDirectory() as d:
+            manifest = self.write_manifest(d)
+            _, rows = self.run_config(d, [{"manifest": manifest, "scale": 0.01, "first": 1}])
+            self.assertEqual([r["object_name"] for r in rows], ["box"])
+            self.assertIsNone(rows[0]["longest_side"])
+            self.assertEqual(json.loads(rows[0]["key"])["object"]["scale"], 0.01)
+
+    def test_a_missing_manifest_is_skipped_with_the_reason(self):
+        with tempfile.TemporaryDirectory() as d:
+            proc, rows = self.run_config(d, [{"manifest": "${OBJECTS}/MANIFEST.tsv"},
+                                             {"name": "box", "file": self.BOX}], OBJECTS=os.path.join(d, "none"))
+            self.assertEqual(len(rows), 2)
+            self.assertEqual(rows[0]["status"], "skipped")
+            self.assertIn("manifest not found", rows[0]["skip_reason"])
+            self.assertIn("scripts/objects", rows[0]["skip_reason"])
+            self.assertEqual(rows[1]["status"], "ok")
+            self.assertIn("SKIPPED", proc.stderr)
+
+
 class BadConfigs(unittest.TestCase):
     def expect_error(self, config_text, *needles, extra=()):
         with tempfile.TemporaryDirectory() as d:
@@ -412,6 +484,18 @@ class BadConfigs(unittest.TestCase):
         self.expect_error(self.base(obstacles=[{"kind": "random-box", "offset": [0, 0, 1]}]), "obstacles[0].offset")
         self.expect_error(self.base(compare_metrics=["robust-epsilon-q10"]), "compare_metrics[0]",
                           "robust-epsilon-q05")
+
+    def test_bad_manifest_entries(self):
+        self.expect_error(self.base(objects=[{"manifest": "m.tsv", "file": "x.off"}]), "objects[0].file", "unknown key")
+        self.expect_error(self.base(objects=[{"manifest": "m.tsv", "first": 0}]), "objects[0].first", ">= 1")
+        with tempfile.TemporaryDirectory() as d:
+            manifest = os.path.join(d, "m.tsv")
+            with open(manifest, "w") as f:
+                f.write("name\tfile\tusable\n")
+            self.expect_error(self.base(objects=[{"manifest": manifest}]), "m.tsv:1", "longest_side_m")
+            with open(manifest, "w") as f:
+                f.write("name\tfile\tusable\tlongest_side_m\na\ta.off\tyes\t0.1\na\tb.off\tyes\tbig\n")
+            self.expect_error(self.base(objects=[{"manifest": manifest}]), "m.tsv:3", "repeated")
 
     def test_generator_options_are_the_planners_json_form(self):
         self.expect_error(self.base(generator_options={"inertia": {"tilt_stepz": 2}}),

@@ -4,7 +4,8 @@ table: for each of the paper's objects, the paper's own row (from
 bench/experiments/paper_table1.tsv: object, facets, FC grasps, total time,
 quality; copied from the paper) above our rows from the database, one per
 configuration of the `table1` experiment (full resolution and decimated to
-about the paper's facet count).
+about the paper's facet count). A mesh that is not the paper's own model
+(all but the horse and the cube) is labelled "stand-in: <what it is>".
 
 Our columns: facets after repair/decimation, preprocessing
 (configurations.preprocessing_seconds: import, repair, decimation, mass
@@ -32,6 +33,20 @@ OBJECT_KEYWORDS = {
     "spaceship": ["spaceship", "fighter", "gl117", "gl-29"],
     "doll": ["doll", "mannequin", "cheburashka", "knight"],
     "cube": ["cube"],
+}
+
+# The meshes that are the paper's own object: the horse from the archive the
+# paper took it from, and the cube. Every other mesh under a paper object is
+# a stand-in and is named as one in the table.
+PAPER_OWN_FILES = {"horse_gatech.ply", "cube.off"}
+# What each stand-in file is, for the table (else its object name).
+STAND_IN_FILES = {
+    "sofa_sh3d.obj": "Sweet Home 3D sofa",
+    "sofa2_sh3d.obj": "Sweet Home 3D sofa",
+    "gl117_fighter_gl-29.3ds": "GL-117 fighter",
+    "mannequin_sh3d.obj": "Sweet Home 3D mannequin",
+    "cheburashka.off": "Cheburashka figure",
+    "decimated-knight.off": "knight figure",
 }
 
 DEFAULT_PAPER_TABLE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "experiments",
@@ -68,6 +83,14 @@ def matches(paper_object, configuration):
     if name == configuration["object_name"].lower():
         return True
     return any(w in ours for w in OBJECT_KEYWORDS.get(name, [name]))
+
+
+def stand_in(configuration):
+    """What our mesh is when it is not the paper's own model, else None."""
+    file = os.path.basename(configuration["object_file"])
+    if file in PAPER_OWN_FILES:
+        return None
+    return STAND_IN_FILES.get(file, configuration["object_name"])
 
 
 def our_rows(conn, exp_id):
@@ -130,7 +153,9 @@ def draw(conn, exp_id, args):
             c = o["configuration"]
             used.add(c["id"])
             label = describe(c)
-            if c["object_name"].lower() != p["object"].lower():  # name our stand-in when it differs
+            if stand_in(c):
+                label += f", stand-in: {pl.latex_escape(stand_in(c))}"
+            if c["object_name"].lower() != p["object"].lower():  # name our object when it differs
                 label += f" ({pl.latex_escape(c['object_name'])})"
             if o["status"] != "ok" or not o["runs"]:
                 reason = o["reason"] or "no finished run"

@@ -309,7 +309,7 @@ def measure_label(measure, analysis, budget):
             "FirstFC": "candidates to the first FC grasp (restricted mean)"}[measure]
 
 
-def write_test_table(out_dir, tests, analysis, budget):
+def write_test_table(out_dir, tests, analysis, budget, name="generator_tests.tex"):
     """generator_tests.tex: every test of the family, whatever generators the data hold."""
     level = f"{100 * analysis['interval_level']:g}"
     tex = pl.tabular_head("llrrrrrl", f"measure & baseline & objects (used) & inertia better/worse & $W$ & $p$ & "
@@ -322,7 +322,7 @@ def write_test_table(out_dir, tests, analysis, budget):
                    f"{t['better']}/{t['worse']} & {pl.fmt(None) if math.isnan(t['statistic']) else format(t['statistic'], 'g')} & {fmt_p(t['p'])} & "
                    f"{holm} & "
                    f"{fmt_ratio(r[0])} [{fmt_ratio(r[1])}, {fmt_ratio(r[2])}] \\\\")
-    pl.write_tabular(out_dir, "generator_tests.tex", tex)
+    pl.write_tabular(out_dir, name, tex)
 
 
 def claim_state(tests, measure):
@@ -477,8 +477,28 @@ def inertia_failures(res, runs):
     return none_found, rescued
 
 
-def generators(conn, res, out_dir):
-    exp_id = pl.experiment_id(conn, "generator_compare")
+class Renamed:
+    """res with every macro name's "Gen" prefix replaced: the generator
+    analysis of another experiment (the object corpus) beside the main one."""
+
+    def __init__(self, res, prefix):
+        self.res, self.prefix = res, prefix
+
+    def put(self, name, value, digits=3):
+        self.res.put(self.prefix + name[3:] if name.startswith("Gen") else name, value, digits)
+
+    def comment(self, text):
+        self.res.comment(text)
+
+
+def corpus_generators(conn, res, out_dir):
+    """The same per-object analysis on the object corpus (scripts/objects):
+    macros CorpusGen..., table corpus_generator_tests.tex."""
+    generators(conn, Renamed(res, "CorpusGen"), out_dir, "corpus_generators", "corpus_generator_tests.tex")
+
+
+def generators(conn, res, out_dir, experiment="generator_compare", table="generator_tests.tex"):
+    exp_id = pl.experiment_id(conn, experiment)
     runs = pl.comparison_runs(conn, exp_id, "generator comparison runs")
     scores = pl.accepted_scores(conn, exp_id)
     budget = max(r["budget"] for r in runs)
@@ -512,7 +532,7 @@ def generators(conn, res, out_dir):
     tests = claim_tests(summaries, baselines, analysis)
     res.put("GenTestCount", len(tests))
     put_tests(res, tests)
-    write_test_table(out_dir, tests, analysis, budget)
+    write_test_table(out_dir, tests, analysis, budget, table)
     res.put("GenFinding", finding_text(tests, analysis, budget))
     res.put("GenVerdict", verdict_text(tests, analysis, none_found, rescued))
 
@@ -809,7 +829,9 @@ def main():
     conn = pl.connect(args.db)
     res = Results()
     sections = [("meta", lambda: meta(conn, res, args.out)), ("table1", lambda: table1(conn, res, args.paper_table)),
-                ("generator_compare", lambda: generators(conn, res, args.out)), ("closure_compare", lambda: closure(conn, res)),
+                ("generator_compare", lambda: generators(conn, res, args.out)),
+                ("corpus_generators", lambda: corpus_generators(conn, res, args.out)),
+                ("closure_compare", lambda: closure(conn, res)),
                 ("metric_compare", lambda: metrics(conn, res)), ("scaling", lambda: scaling(conn, res)),
                 ("obstacles", lambda: obstacles(conn, res)), ("refinement", lambda: refinement(conn, res)),
                 ("physics_prediction", lambda: prediction.results(conn, res)),

@@ -163,15 +163,18 @@ class RobustRows {
     test_ = &closure::force_closure_test(c.closure);
     epsilon_ = &quality::quality_metric("epsilon-l1/fast");
   }
-  [[nodiscard]] bool wanted(const std::string& id) const {
-    return std::find(ids_.begin(), ids_.end(), id) != ids_.end();
-  }
-  void append(const planner::CandidateRecord& r, std::vector<MetricValueRow>& rows) const {
-    if (ids_.empty()) return;
+  /// The rows of the ids `within_limit` accepts, from one estimate (none
+  /// when it accepts none).
+  template <class WithinLimit>
+  void append(const planner::CandidateRecord& r, WithinLimit within_limit, std::vector<MetricValueRow>& rows) const {
+    std::vector<std::string> ids;
+    for (const std::string& id : ids_)
+      if (within_limit(id)) ids.push_back(id);
+    if (ids.empty()) return;
     const planner::RobustQuality q = planner::robust_quality(*setup_, *r.grasp, *test_, *epsilon_,
                                                              quality_options_.conventions, quality_options_.object,
                                                              options_, r.index);
-    for (const std::string& id : ids_) {
+    for (const std::string& id : ids) {
       const double value = id == planner::robust_force_closure_id ? q.force_closure_probability
                            : id == planner::robust_epsilon_id     ? q.expected_epsilon
                                                                   : q.epsilon_q05;
@@ -247,7 +250,7 @@ void record_comparisons(const Configuration& c, const geometry::GraspObject& obj
         values[i].push_back({idx, std::string(metric->id()), q.decided() ? std::optional<double>(q.value) : std::nullopt,
                              seconds});
       }
-      robust.append(r, values[i]);
+      robust.append(r, [&](const std::string& id) { return metric_ordinal[i] < limit_of(id); }, values[i]);
     });
   });
   for (auto& d : decisions) run.closure_decisions.insert(run.closure_decisions.end(), d.begin(), d.end());

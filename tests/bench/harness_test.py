@@ -380,6 +380,7 @@ class PhysicsOfReachedCandidates(unittest.TestCase):
     executed, force closure or not, and every compare metric (the planner's
     robust estimates included) is evaluated on each of them."""
     K = 6
+    LIMITED = 4  # compare_limits of robust-force-closure: the first 4 scored candidates only
     METRICS = ["epsilon-l1/fast", "robust-force-closure", "robust-epsilon-q05"]
 
     @classmethod
@@ -390,7 +391,7 @@ class PhysicsOfReachedCandidates(unittest.TestCase):
         with open(config, "w") as f:
             json.dump({"experiment": "reached", "objects": [{"name": "box", "file": box}],
                        "generators": ["surface-random"], "budgets": [60], "seeds": [3],
-                       "compare_metrics": cls.METRICS,
+                       "compare_metrics": cls.METRICS, "compare_limits": {"robust-force-closure": cls.LIMITED},
                        "simulate": {"grasps": cls.K, "select": "reached", "density": 500}}, f)
         db = os.path.join(cls.directory.name, "reached.sqlite")
         run_bench(config, db)
@@ -415,12 +416,14 @@ class PhysicsOfReachedCandidates(unittest.TestCase):
         self.assertEqual(simulated, reached[:self.K])
         # Random contacts on a box: the sample holds grasps the closure test refused.
         self.assertTrue(any(stages[i] == "closure" for i in simulated), [stages[i] for i in simulated])
-        for idx in simulated:
+        for n, idx in enumerate(simulated):
             values = {r["metric"]: r["value"] for r in self.con.execute(
                 "SELECT metric, value FROM metric_values WHERE run_id = ? AND idx = ?", (run["id"], idx))}
-            self.assertEqual(sorted(values), sorted(self.METRICS), idx)
-            p = values["robust-force-closure"]
-            self.assertTrue(0.0 <= p <= 1.0, p)
+            expected = [m for m in self.METRICS if n < self.LIMITED or m != "robust-force-closure"]
+            self.assertEqual(sorted(values), sorted(expected), idx)
+            if n < self.LIMITED:
+                p = values["robust-force-closure"]
+                self.assertTrue(0.0 <= p <= 1.0, p)
             self.assertGreaterEqual(values["robust-epsilon-q05"], 0.0)
             if stages[idx] == "closure":  # not force closure: epsilon is 0 (or undecided)
                 self.assertIn(values["epsilon-l1/fast"], (None, 0.0))

@@ -40,6 +40,16 @@ class CandidateRng {
   }
   /// Uniform in [0, 1).
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+  /// Uniform in [-1, 1).
+  double symmetric() { return 2.0 * uniform() - 1.0; }
+  /// Uniform integer in [0, n), n >= 1, without modulo bias: draws below
+  /// 2^64 mod n are rejected, leaving a whole number of copies of [0, n).
+  std::uint64_t below(std::uint64_t n) {
+    const std::uint64_t rejected = (0 - n) % n;
+    std::uint64_t r = next();
+    while (r < rejected) r = next();
+    return r % n;
+  }
   /// Standard normal.
   double normal() {
     const double u1 = 1.0 - uniform();  // (0, 1]
@@ -58,6 +68,14 @@ class CandidateRng {
  private:
   std::uint64_t state_;
 };
+
+/// Length of the inertia generator's sequence: 3 axes x signs x rolls x
+/// tilt pairs x offsets (options not validated).
+[[nodiscard]] inline std::uint64_t inertia_sequence_size(const InertiaGridOptions& o) {
+  const auto tilt_side = static_cast<std::uint64_t>(2 * o.tilt_steps + 1);
+  return 3ULL * (o.both_z_signs ? 2ULL : 1ULL) * static_cast<std::uint64_t>(o.roll_steps) * tilt_side * tilt_side *
+         static_cast<std::uint64_t>(2 * o.offset_steps + 1);
+}
 
 /// Throws InputError naming the first unusable option.
 void validate_generator_options(const GeneratorOptions& options);

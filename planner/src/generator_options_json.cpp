@@ -9,6 +9,9 @@
 #include <cmath>
 #include <optional>
 #include <set>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace inertigrasp::planner {
 namespace {
@@ -70,6 +73,22 @@ class Reader {
     out = v.get<bool>();
   }
 
+  /// A string naming one of `names`' values; the message lists them.
+  template <class Enum>
+  void choice(const char* key, const std::vector<std::pair<std::string, Enum>>& names, Enum& out) const {
+    if (!object_.contains(key)) return;
+    const json& v = object_[key];
+    std::string list;
+    for (const auto& [name, value] : names) list += (list.empty() ? "" : ", ") + name;
+    if (!v.is_string()) fail(key, "expected a string (" + list + "), got " + v.dump());
+    for (const auto& [name, value] : names)
+      if (name == v.get<std::string>()) {
+        out = value;
+        return;
+      }
+    fail(key, v.dump() + " is not one of " + list);
+  }
+
   [[nodiscard]] std::optional<Reader> section(const char* key) const {
     if (!object_.contains(key)) return std::nullopt;
     return Reader(object_[key], where_ + "." + key);
@@ -82,6 +101,22 @@ class Reader {
   const json& object_;
   std::string where_;
 };
+
+// The JSON names of the inertia generator's ablation options, the first of
+// each list being the default.
+const std::vector<std::pair<std::string, InertiaCenter>> kCenterNames = {
+    {"center-of-mass", InertiaCenter::CenterOfMass}, {"bounding-box", InertiaCenter::BoundingBox}};
+const std::vector<std::pair<std::string, InertiaDirections>> kDirectionNames = {
+    {"principal", InertiaDirections::Principal}, {"random", InertiaDirections::Random}};
+const std::vector<std::pair<std::string, InertiaOrder>> kOrderNames = {{"central", InertiaOrder::Central},
+                                                                       {"shuffled", InertiaOrder::Shuffled}};
+
+template <class Enum>
+std::string name_of(const std::vector<std::pair<std::string, Enum>>& names, Enum value) {
+  for (const auto& [name, v] : names)
+    if (v == value) return name;
+  return names.front().first;
+}
 
 }  // namespace
 
@@ -101,13 +136,18 @@ GeneratorOptions generator_options_from_json(std::string_view text, std::string_
   root.number("touch_tolerance", o.touch_tolerance);
   root.boolean("early_link_rejection", o.early_link_rejection);
   if (const auto inertia = root.section("inertia")) {
-    inertia->only({"tilt_step", "tilt_steps", "roll_steps", "offset_steps", "offset_step", "both_z_signs"});
+    inertia->only({"tilt_step", "tilt_steps", "roll_steps", "offset_steps", "offset_step", "both_z_signs", "center",
+                   "directions", "order", "jitter"});
     inertia->number("tilt_step", o.inertia.tilt_step);
     inertia->integer("tilt_steps", o.inertia.tilt_steps);
     inertia->integer("roll_steps", o.inertia.roll_steps);
     inertia->integer("offset_steps", o.inertia.offset_steps);
     inertia->number("offset_step", o.inertia.offset_step);
     inertia->boolean("both_z_signs", o.inertia.both_z_signs);
+    inertia->choice("center", kCenterNames, o.inertia.center);
+    inertia->choice("directions", kDirectionNames, o.inertia.directions);
+    inertia->choice("order", kOrderNames, o.inertia.order);
+    inertia->number("jitter", o.inertia.jitter);
   }
   if (const auto borst = root.section("borst-random")) {
     borst->only({"interior_attempts"});
@@ -138,7 +178,11 @@ std::string generator_options_to_json(const GeneratorOptions& o) {
         {"roll_steps", o.inertia.roll_steps},
         {"offset_steps", o.inertia.offset_steps},
         {"offset_step", o.inertia.offset_step},
-        {"both_z_signs", o.inertia.both_z_signs}}},
+        {"both_z_signs", o.inertia.both_z_signs},
+        {"center", name_of(kCenterNames, o.inertia.center)},
+        {"directions", name_of(kDirectionNames, o.inertia.directions)},
+        {"order", name_of(kOrderNames, o.inertia.order)},
+        {"jitter", o.inertia.jitter}}},
       {"borst-random", {{"interior_attempts", o.borst.interior_attempts}}},
       {"surface-random", {{"approach_cone_half_angle", optional(o.surface.approach_cone_half_angle)}}},
   };

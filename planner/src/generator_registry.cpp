@@ -50,6 +50,16 @@ void validate_generator_options(const GeneratorOptions& o) {
   require(std::isfinite(o.inertia.offset_step) && o.inertia.offset_step >= 0.0, [&] {
     return "generator option offset_step = " + number(o.inertia.offset_step) + ": must be finite and >= 0";
   });
+  require(std::isfinite(o.inertia.jitter) && o.inertia.jitter >= 0.0 && o.inertia.jitter < 1.0, [&] {
+    return "generator option jitter = " + number(o.inertia.jitter) + ": must be in [0, 1) (a fraction of a step)";
+  });
+  if (o.inertia.order == InertiaOrder::Shuffled)
+    require(inertia_sequence_size(o.inertia) <= max_shuffled_candidates, [&] {
+      return "generator option order = shuffled: the sequence has " +
+             std::to_string(inertia_sequence_size(o.inertia)) + " candidates, more than the " +
+             std::to_string(max_shuffled_candidates) +
+             " a permutation is kept for; reduce tilt_steps, roll_steps or offset_steps";
+    });
   require(o.borst.interior_attempts >= 1 && o.borst.interior_attempts <= 10000, [&] {
     return "generator option interior_attempts = " + std::to_string(o.borst.interior_attempts) +
            ": must be in [1, 10000]";
@@ -82,6 +92,35 @@ void validate_gripper_for_generation(const GripperDescription& g) {
 
 }  // namespace detail
 
+namespace {
+
+/// CM + sum_k a_k (lo_k + hi_k) / 2: the centre of the box the object's
+/// extents along its principal axes span (InertiaCenter::BoundingBox).
+Eigen::Vector3d principal_box_center(const geometry::MassProperties& mass,
+                                     const std::array<std::pair<double, double>, 3>& extents) {
+  Eigen::Vector3d center = mass.center_of_mass;
+  for (int k = 0; k < 3; ++k) {
+    const auto [lo, hi] = extents[static_cast<std::size_t>(k)];
+    center += 0.5 * (lo + hi) * mass.principal.axes.col(k);
+  }
+  return center;
+}
+
+/// A uniformly random permutation of [0, n) (Fisher-Yates), drawn from the
+/// seed alone so that every thread and every setup of the same options
+/// sees the same order. Its stream is apart from the candidates' streams
+/// (which mix in k) by a fixed tag.
+std::vector<std::uint32_t> shuffled_sequence(std::uint64_t n, std::uint64_t seed) {
+  std::vector<std::uint32_t> order(static_cast<std::size_t>(n));
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::uint32_t>(i);
+  constexpr std::uint64_t shuffle_tag = 0x73687566666C6564ULL;  // "shuffled"
+  detail::CandidateRng rng(seed ^ shuffle_tag, ~0ULL);
+  for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.below(i)]);
+  return order;
+}
+
+}  // namespace
+
 GenerationSetup::GenerationSetup(const geometry::GraspObject& object, const GripperDescription& gripper,
                                  const GeneratorOptions& options)
     : object_(&object), gripper_(gripper), options_(options) {
@@ -107,6 +146,10 @@ GenerationSetup::GenerationSetup(const geometry::GraspObject& object, const Grip
     total += 0.5 * geometry::area_vector(mesh, f).norm();
     cumulative_area_.push_back(total);
   }
+  inertia_center_ = options.inertia.center == InertiaCenter::BoundingBox ? principal_box_center(mass, extents_)
+                                                                        : mass.center_of_mass;
+  if (options.inertia.order == InertiaOrder::Shuffled)
+    shuffled_ = shuffled_sequence(detail::inertia_sequence_size(options.inertia), options.seed);
   for (int i = -options.inertia.tilt_steps; i <= options.inertia.tilt_steps; ++i)
     for (int j = -options.inertia.tilt_steps; j <= options.inertia.tilt_steps; ++j) tilt_order_.emplace_back(i, j);
   std::stable_sort(tilt_order_.begin(), tilt_order_.end(), [](const auto& a, const auto& b) {

@@ -7,6 +7,7 @@ inertigrasp_add_test(NAME reachability_test SOURCES reachability_test.cpp LIBS i
 # generators
 inertigrasp_add_test(NAME fingertip_placement_test SOURCES fingertip_placement_test.cpp LIBS inertigrasp::planner)
 inertigrasp_add_test(NAME inertia_generator_test SOURCES inertia_generator_test.cpp LIBS inertigrasp::planner)
+inertigrasp_add_test(NAME inertia_ablation_test SOURCES inertia_ablation_test.cpp LIBS inertigrasp::planner)
 inertigrasp_add_test(NAME random_generators_test SOURCES random_generators_test.cpp LIBS inertigrasp::planner)
 # pipeline
 inertigrasp_add_test(NAME refinement_test SOURCES refinement_test.cpp LIBS inertigrasp::planner)

@@ -65,6 +65,39 @@ TEST(GeneratorOptionsJson, BadKeysTypesAndValuesNameTheKey) {
   EXPECT_NE(error_of("{").find("not valid JSON"), std::string::npos);
 }
 
+TEST(GeneratorOptionsJson, InertiaAblationsRoundTripByName) {
+  const GeneratorOptions o = generator_options_from_json(
+      R"({"inertia": {"center": "bounding-box", "directions": "random", "order": "shuffled", "jitter": 0.25}})",
+      "ablations");
+  EXPECT_EQ(o.inertia.center, InertiaCenter::BoundingBox);
+  EXPECT_EQ(o.inertia.directions, InertiaDirections::Random);
+  EXPECT_EQ(o.inertia.order, InertiaOrder::Shuffled);
+  EXPECT_EQ(o.inertia.jitter, 0.25);
+  EXPECT_EQ(generator_options_from_json(generator_options_to_json(o), "round trip"), o);
+  const std::string defaults = generator_options_to_json(GeneratorOptions{});
+  for (const char* key : {R"("center":"center-of-mass")", R"("directions":"principal")", R"("order":"central")",
+                          R"("jitter":0.0)"})
+    EXPECT_NE(defaults.find(key), std::string::npos) << key << " in " << defaults;
+}
+
+TEST(GeneratorOptionsJson, BadInertiaAblationsNameTheKey) {
+  const std::string center = error_of(R"({"inertia": {"center": "middle"}})");
+  EXPECT_NE(center.find("options.inertia.center: \"middle\" is not one of center-of-mass, bounding-box"),
+            std::string::npos)
+      << center;
+  EXPECT_NE(error_of(R"({"inertia": {"directions": "randomly"}})").find("options.inertia.directions"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"inertia": {"order": 3}})").find("options.inertia.order: expected a string"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"inertia": {"jitter": 1}})").find("jitter = 1.000000: must be in [0, 1)"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"inertia": {"jitter": "some"}})").find("options.inertia.jitter: expected a finite number"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"inertia": {"order": "shuffled", "tilt_steps": 90, "roll_steps": 360}})")
+                .find("order = shuffled"),
+            std::string::npos);
+}
+
 TEST(Registries, WordAnUnknownIdAlike) {
   const auto message = [](auto&& find) {
     try {

@@ -1,6 +1,7 @@
 // Closed test solids with known mass properties, for any test or benchmark:
 // axis-aligned boxes, the corner and the regular tetrahedron, regular N-gon
-// prisms, plus a rigid transform, an orientation flip and random rotations.
+// prisms, an L-shaped prism, plus a rigid transform, an orientation flip and
+// random rotations.
 // Every generator returns a closed, manifold geometry::TriangleMesh with
 // triangles counter-clockwise seen from outside (outward normals). Closed
 // forms of their volumes and inertia tensors: docs/algorithms.md section 1.
@@ -98,6 +99,32 @@ inline geometry::TriangleMesh prism_mesh(int sides, double radius, double height
   for (geometry::Index k = 0; k < n; ++k) {
     mesh.triangles.push_back({bottom_centre, at(0, k + 1), at(0, k)});             // normal -z
     mesh.triangles.push_back({top_centre, at(rings - 1, k), at(rings - 1, k + 1)});  // normal +z
+  }
+  return mesh;
+}
+
+/// Right prism over an L: the union of [0, 3u] x [0, u] and [0, u] x [0, 3u]
+/// in the xy-plane, z in [0, height]; 12 vertices, 20 triangles (each cap a
+/// fan from the corner (0, 0), which sees the whole L). Not centrally
+/// symmetric, so its centre of mass, (1.1 u, 1.1 u, h / 2) (area 5 u^2), is
+/// neither the axis-aligned box centre (1.5 u, 1.5 u, h / 2) nor the centre
+/// (u, u, h / 2) of its box in the principal frame, whose axes are z and
+/// (1, +-1, 0) / sqrt 2 (the L is symmetric about x = y): along (1, 1) it
+/// spans [0, 4u / sqrt 2], along (1, -1) [-3u / sqrt 2, 3u / sqrt 2].
+inline geometry::TriangleMesh l_prism_mesh(double unit, double height) {
+  const double corners[6][2] = {{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 3}, {0, 3}};  // counter-clockwise from +z
+  geometry::TriangleMesh mesh;
+  for (const double z : {0.0, height})
+    for (const auto& c : corners) mesh.vertices.emplace_back(unit * c[0], unit * c[1], z);
+  const geometry::Index n = 6;
+  for (geometry::Index k = 0; k < n; ++k) {
+    const geometry::Index next = (k + 1) % n;
+    mesh.triangles.push_back({k, next, n + next});
+    mesh.triangles.push_back({k, n + next, n + k});
+  }
+  for (geometry::Index k = 1; k + 1 < n; ++k) {
+    mesh.triangles.push_back({0, k + 1, k});          // z = 0, normal -z
+    mesh.triangles.push_back({n, n + k, n + k + 1});  // z = height, normal +z
   }
   return mesh;
 }

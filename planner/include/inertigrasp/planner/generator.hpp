@@ -12,6 +12,10 @@
 //   sequence ordered most central first (offset 0 and tilt 0 come first).
 //   GraspOrigin records the axis index, tilts, roll and offset; whether Z
 //   was +axis or -axis is the sign of X_OG's Z against that principal axis.
+//   Options turn off one ingredient at a time (the ablations): frames
+//   centred on the principal-frame box instead of the CM, random frame
+//   directions instead of the principal axes, a shuffled order; and a
+//   jittered grid, its randomised variant (InertiaGridOptions).
 // - `borst-random` — Borst, Fischer & Hirzinger (ICRA 1999): a uniformly
 //   random point inside the object (rejection sampling of the bounding box)
 //   and a uniformly random frame there; then the same placement as `inertia`
@@ -29,7 +33,10 @@
 //
 // Randomness: candidate k of a random generator draws from its own RNG
 // seeded with splitmix64 of (seed, k); no generator shares state between
-// candidates, so any order of k gives the same candidates.
+// candidates, so any order of k gives the same candidates. The inertia
+// generator is deterministic unless one of its randomised options is set
+// (random directions, shuffled order, jitter); they use the same streams,
+// and the shuffled order one permutation drawn from the seed alone.
 //
 // Errors: unusable options or gripper numbers (non-finite, out of range)
 // throw inertigrasp::InputError from the GenerationSetup constructor. A
@@ -58,10 +65,47 @@
 
 namespace inertigrasp::planner {
 
+/// Where the inertia generator centres its frames (before the shift along
+/// the axis).
+enum class InertiaCenter {
+  CenterOfMass,  ///< the paper: the CM
+  /// Ablation of the CM: the centre of the object's box in its principal
+  /// frame, CM + sum_k a_k (lo_k + hi_k) / 2 with (lo_k, hi_k) =
+  /// axis_extent(k). The principal-frame box rather than the object
+  /// frame's axis-aligned box, so that only the centre changes (the box is
+  /// as independent of how the mesh file happens to be posed as the CM is).
+  BoundingBox,
+};
+
+/// The inertia generator's frame directions.
+enum class InertiaDirections {
+  Principal,  ///< the paper: Z along each principal axis of inertia
+  /// Ablation of the principal axes: a uniformly random rotation per
+  /// candidate, drawn from (seed, k), stands in for the principal frame;
+  /// axes, signs, rolls, tilts and offsets then apply to its columns.
+  Random,
+};
+
+/// The inertia generator's candidate order.
+enum class InertiaOrder {
+  Central,  ///< the paper: most central first (see InertiaGenerator)
+  /// Ablation of the order: the same finite sequence in a uniformly random
+  /// order, a Fisher-Yates permutation drawn once from the seed
+  /// (GenerationSetup), so that candidate k stays a pure function of
+  /// (seed, k). At most max_shuffled_candidates candidates.
+  Shuffled,
+};
+
+/// The longest inertia sequence InertiaOrder::Shuffled accepts: its
+/// permutation is held in memory (4 bytes a candidate).
+inline constexpr std::uint64_t max_shuffled_candidates = 1ULL << 24;
+
 /// The inertia generator's grid (the seed paper's sub-algorithm 1). The
 /// paper names its parameters (a tilt angle theta about X and Y, positions
 /// along the axes) but gives no values; the defaults are ours and give
 /// 3 axes x 2 signs x 4 rolls x 5 x 5 tilts x 5 offsets = 3000 frames.
+/// The last four members are ablations and a randomised variant
+/// (docs/algorithms.md section 9); their defaults are the paper's method.
 struct InertiaGridOptions {
   double tilt_step = std::numbers::pi / 12.0;  ///< radians (15 deg) between tilts about X and about Y
   int tilt_steps = 2;         ///< tilts i * tilt_step, i in [-tilt_steps, tilt_steps], about X and about Y (0..90)
@@ -69,6 +113,15 @@ struct InertiaGridOptions {
   int offset_steps = 2;       ///< shifts along the axis: m * offset_step * extent, m in [-offset_steps, offset_steps] (0..100)
   double offset_step = 0.15;  ///< fraction of the object's extent along the axis (>= 0)
   bool both_z_signs = true;   ///< also use -axis as Z (the gripper approaching from the other side)
+  InertiaCenter center = InertiaCenter::CenterOfMass;
+  InertiaDirections directions = InertiaDirections::Principal;
+  InertiaOrder order = InertiaOrder::Central;
+  /// The randomised variant, in [0, 1): each tilt angle moves by
+  /// jitter * tilt_step and the offset by jitter * offset_step * extent,
+  /// times an independent uniform number in [-1, 1) drawn from (seed, k),
+  /// so that the spread of results over seeds can be measured. Rolls stay
+  /// on their grid. 0: the exact grid.
+  double jitter = 0.0;
   friend bool operator==(const InertiaGridOptions&, const InertiaGridOptions&) = default;
 };
 
@@ -190,6 +243,14 @@ class GenerationSetup {
   [[nodiscard]] const std::vector<std::pair<int, int>>& tilt_order() const { return tilt_order_; }
   /// The bounding-box diagonal, the length scale of ray tolerances.
   [[nodiscard]] double scale() const { return scale_; }
+  /// Where the inertia generator's frames are centred: the CM, or the
+  /// principal-frame box centre (InertiaGridOptions::center).
+  [[nodiscard]] const Eigen::Vector3d& inertia_center() const { return inertia_center_; }
+  /// The inertia grid point candidate k takes: k itself in the central
+  /// order, the seeded permutation's k-th entry when shuffled.
+  [[nodiscard]] std::uint64_t inertia_grid_point(std::uint64_t k) const {
+    return shuffled_.empty() ? k : shuffled_[static_cast<std::size_t>(k)];
+  }
 
  private:
   const geometry::GraspObject* object_;
@@ -198,9 +259,26 @@ class GenerationSetup {
   std::array<std::pair<double, double>, 3> extents_{};
   std::vector<double> cumulative_area_;
   std::vector<std::pair<int, int>> tilt_order_;
+  Eigen::Vector3d inertia_center_ = Eigen::Vector3d::Zero();
+  std::vector<std::uint32_t> shuffled_;  ///< empty unless InertiaOrder::Shuffled
   double scale_ = 1.0;
   double mu_ = 0.5;
 };
+
+/// The inertia generator's frame of candidate k, before sub-algorithm 2
+/// places the contacts on it: origin and axes (columns X, Y, Z) in the
+/// object frame, and the GraspOrigin its grasp records (axis, tilts, roll
+/// and offset as used, i.e. after jitter). For tests and tools that look at
+/// the frames whatever the contact search makes of them.
+struct InertiaFrame {
+  Eigen::Vector3d origin{Eigen::Vector3d::Zero()};
+  Eigen::Matrix3d axes{Eigen::Matrix3d::Identity()};
+  GraspOrigin record;
+};
+
+/// InertiaFrame of candidate k; InputError unless k < the inertia
+/// generator's size().
+[[nodiscard]] InertiaFrame inertia_frame(const GenerationSetup& setup, std::uint64_t k);
 
 /// One generator. Implementations are stateless and thread safe. The
 /// public generate() is the same envelope for every generator (the pattern

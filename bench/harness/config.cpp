@@ -192,6 +192,44 @@ void check_generator_options(const json& value, const Where& where) {
   }
 }
 
+/// One point of the generator_options axis: the planner's options and the
+/// set's label.
+struct GeneratorOptionSet {
+  std::string name;  ///< empty: unnamed
+  json options = json::object();
+};
+
+GeneratorOptionSet parse_generator_option_set(const json& value, const Where& where) {
+  if (!value.is_object()) where.fail("expected an object (generator options, optionally with a \"name\"), got " +
+                                     value.dump());
+  GeneratorOptionSet set;
+  set.options = value;
+  if (value.contains("name")) {
+    set.name = as_string(value["name"], where / "name");
+    if (set.name.empty()) (where / "name").fail("expected a non-empty name");
+    set.options.erase("name");
+  }
+  check_generator_options(set.options, where);
+  return set;
+}
+
+/// "generator_options": absent (the defaults), one set, or a list of sets
+/// with distinct names.
+std::vector<GeneratorOptionSet> parse_generator_option_sets(const json& effective, const Where& where) {
+  if (!effective.contains("generator_options")) return {GeneratorOptionSet{}};
+  const json& value = effective["generator_options"];
+  if (!value.is_array()) return {parse_generator_option_set(value, where)};
+  if (value.empty()) where.fail("empty list");
+  std::vector<GeneratorOptionSet> sets;
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    sets.push_back(parse_generator_option_set(value[i], where[i]));
+    const std::string& name = sets.back().name;
+    if (!name.empty() && !names.insert(name).second) (where[i] / "name").fail("'" + name + "' names two sets");
+  }
+  return sets;
+}
+
 std::string joined(const std::vector<std::string>& ids) {
   std::string text;
   for (const std::string& id : ids) text += (text.empty() ? "" : ", ") + id;
@@ -278,6 +316,8 @@ json Configuration::parameters() const {
     j["refine"] = nullptr;
   }
   j["generator_options"] = generator_options;
+  // Only when named, so that the keys of unnamed sets stay as before.
+  if (!generator_options_name.empty()) j["generator_options_name"] = generator_options_name;
   j["compare_closures"] = compare_closures;
   j["compare_metrics"] = compare_metrics;
   // Only when set, so that keys of configurations without them stay as before.
@@ -401,8 +441,7 @@ Experiment parse_experiment(const std::string& text, const std::string& source,
     std::set<std::uint64_t> unique(experiment.seeds.begin(), experiment.seeds.end());
     if (unique.size() != experiment.seeds.size()) (root / "seeds").fail("repeated seed");
   }
-  json generator_options = effective.value("generator_options", json::object());
-  check_generator_options(generator_options, root / "generator_options");
+  const std::vector<GeneratorOptionSet> option_sets = parse_generator_option_sets(effective, root / "generator_options");
   const std::vector<std::string> compare_closures =
       effective.contains("compare_closures")
           ? parse_ids(effective["compare_closures"], root / "compare_closures", "force-closure test", closure_ids,
@@ -460,26 +499,29 @@ Experiment parse_experiment(const std::string& text, const std::string& source,
             for (const std::uint64_t budget : budgets)
               for (const auto& stop : stops)
                 for (const auto& obstacle : obstacles)
-                  for (const auto& refine : refines) {
-                    Configuration c;
-                    c.object = object;
-                    c.gripper = gripper;
-                    c.generator = generator;
-                    c.closure = closure;
-                    c.metric = metric;
-                    c.budget = budget;
-                    c.stop_after = stop;
-                    c.obstacle = obstacle;
-                    c.refine = refine;
-                    c.generator_options = generator_options;
-                    c.simulate = simulate;
-                    c.compare_closures = compare_closures;
-                    c.compare_metrics = compare_metrics;
-                    c.compare_limits = compare_limits;
-                    if (!keys.insert(c.parameters().dump()).second)
-                      root.fail("two identical configurations (a value repeated in a list?): " + c.parameters().dump());
-                    experiment.configurations.push_back(std::move(c));
-                  }
+                  for (const auto& refine : refines)
+                    for (const GeneratorOptionSet& option_set : option_sets) {
+                      Configuration c;
+                      c.object = object;
+                      c.gripper = gripper;
+                      c.generator = generator;
+                      c.closure = closure;
+                      c.metric = metric;
+                      c.budget = budget;
+                      c.stop_after = stop;
+                      c.obstacle = obstacle;
+                      c.refine = refine;
+                      c.generator_options = option_set.options;
+                      c.generator_options_name = option_set.name;
+                      c.simulate = simulate;
+                      c.compare_closures = compare_closures;
+                      c.compare_metrics = compare_metrics;
+                      c.compare_limits = compare_limits;
+                      if (!keys.insert(c.parameters().dump()).second)
+                        root.fail("two identical configurations (a value repeated in a list?): " +
+                                  c.parameters().dump());
+                      experiment.configurations.push_back(std::move(c));
+                    }
   return experiment;
 }
 

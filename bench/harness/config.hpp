@@ -23,8 +23,11 @@
 //                    {"kind": "random-box", "size": [0.05, 0.05, 0.05], "distance": 0.01, "count": 3}],
 //     "refine":     [null, {"method": "cobyla", "evaluations": 60, "grasps": 1}],
 //     "seeds":      [0, 1, 2],
-//     "generator_options": { "inertia": { "tilt_steps": 2 }, ... },  one set, not an axis
-//                       (the planner's JSON form, generator_options_json.hpp)
+//     "generator_options": { "inertia": { "tilt_steps": 2 }, ... }   one set, or an axis:
+//                          [ {"name": "paper"},
+//                            {"name": "random-directions", "inertia": {"directions": "random"}} ]
+//                          (the planner's JSON form, generator_options_json.hpp, plus
+//                          an optional "name", unique in the list, that labels the set)
 //                          ("early_link_rejection" is false here unless set:
 //                          every candidate's failure reason is recorded)
 //     "compare_closures": ["li-geometric", "lp-margin"] | ["all"],
@@ -36,7 +39,11 @@
 //                                                reached the closure stage, FC or not
 //     "sizes": { "tiny": { <any key above but experiment/sizes> }, "paper": {...}, "full": {...} } }
 //
-// Every axis accepts one value or a list. Paths: ${SHARED_MESHES} and
+// Every axis accepts one value or a list. generator_options: a set without a
+// "name" gives the configuration key it always had (the set as written);
+// a named set adds "generator_options_name" to the key (and so to
+// configurations.params_json), and the set without its name is what the
+// planner reads. Paths: ${SHARED_MESHES} and
 // ${CGAL_DATA} expand from the environment, defaulting to the project's
 // ../shared/meshes and the build's extracted libcgal-demo data
 // (<build>/cgal-data/data); other relative paths are relative to the config
@@ -138,7 +145,8 @@ struct Configuration {
   std::optional<std::uint64_t> stop_after;
   std::optional<ObstacleSpec> obstacle;
   std::optional<RefineSpec> refine;
-  nlohmann::json generator_options = nlohmann::json::object();
+  nlohmann::json generator_options = nlohmann::json::object();  ///< without its "name"
+  std::string generator_options_name;  ///< the set's "name"; empty when unnamed
   std::vector<std::string> compare_closures, compare_metrics;
   std::map<std::string, std::uint64_t> compare_limits;  ///< id -> at most this many candidates per run
   std::optional<SimulateSpec> simulate;

@@ -93,6 +93,7 @@ std::string describe(const Configuration& c) {
   if (c.stop_after) s << " stop=" << *c.stop_after;
   if (c.obstacle) s << " obstacle=" << c.obstacle->name;
   if (c.refine) s << " refine=" << c.refine->method;
+  if (!c.generator_options_name.empty()) s << " options=" << c.generator_options_name;
   return s.str();
 }
 

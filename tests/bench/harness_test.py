@@ -351,6 +351,79 @@ class PhysicsOfReachedCandidates(unittest.TestCase):
         self.assertGreater(key["robust"]["sigma_translation"], 0)
 
 
+class GeneratorOptionSets(unittest.TestCase):
+    """generator_options as an axis: named sets of the inertia generator's
+    ablation options on the test box, each its own configuration whose name
+    is in the key (configurations.params_json); an unnamed single set keeps
+    the key it always had."""
+    SETS = [{"name": "paper"},
+            {"name": "bounding-box", "inertia": {"center": "bounding-box"}},
+            {"name": "jitter", "inertia": {"jitter": 0.5}}]
+
+    @classmethod
+    def setUpClass(cls):
+        cls.directory = tempfile.TemporaryDirectory()
+        cls.box = os.path.join(os.path.dirname(os.path.abspath(TINY)), "meshes", "box_4x6x8cm.off")
+        cls.con = cls.run_config("sets", cls.SETS)
+
+    @classmethod
+    def run_config(cls, name, generator_options):
+        config = os.path.join(cls.directory.name, name + ".json")
+        with open(config, "w") as f:
+            json.dump({"experiment": name, "objects": [{"name": "box", "file": cls.box}], "generators": ["inertia"],
+                       "budgets": [30], "seeds": [0, 1], "generator_options": generator_options}, f)
+        db = os.path.join(cls.directory.name, name + ".sqlite")
+        run_bench(config, db)
+        con = sqlite3.connect(db)
+        con.row_factory = sqlite3.Row
+        return con
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.con.close()
+        cls.directory.cleanup()
+
+    def candidates(self, con, name, seed):
+        return [tuple(r) for r in con.execute(
+            "SELECT k.idx, k.stage, k.origin_tilt_x, k.origin_offset FROM candidates k JOIN runs r ON r.id = k.run_id "
+            "JOIN configurations c ON c.id = r.configuration_id "
+            "WHERE json_extract(c.params_json, '$.generator_options_name') IS ? AND r.seed = ? ORDER BY k.idx",
+            (name, seed))]
+
+    def test_each_named_set_is_a_configuration_with_its_name(self):
+        rows = self.con.execute("SELECT key, params_json FROM configurations ORDER BY id").fetchall()
+        self.assertEqual(len(rows), len(self.SETS))
+        for row, written in zip(rows, self.SETS):
+            params = json.loads(row["params_json"])
+            self.assertEqual(row["key"], row["params_json"])
+            self.assertEqual(params["generator_options_name"], written["name"])
+            # The planner's options without the label.
+            self.assertEqual(params["generator_options"], {k: v for k, v in written.items() if k != "name"})
+        self.assertEqual(self.con.execute("SELECT count(*) FROM runs WHERE status = 'ok'").fetchone()[0],
+                         2 * len(self.SETS))
+
+    def test_the_sets_reach_the_planner(self):
+        paper, box = self.candidates(self.con, "paper", 0), self.candidates(self.con, "bounding-box", 0)
+        self.assertEqual(len(paper), 30)
+        # The box is centrally symmetric: its principal-box centre is its CM.
+        self.assertEqual(paper, box)
+        jitter0, jitter1 = self.candidates(self.con, "jitter", 0), self.candidates(self.con, "jitter", 1)
+        self.assertEqual(self.candidates(self.con, "paper", 1), paper)  # deterministic
+        self.assertNotEqual(jitter0, jitter1)  # the randomised variant follows the seed
+        tilts = [t for _, _, t, _ in jitter0 if t is not None]
+        self.assertTrue(tilts and all(t != 0.0 and abs(t) <= 0.5 * 3.141592653589793 / 12 for t in tilts[:10]), tilts)
+
+    def test_an_unnamed_single_set_keeps_its_key(self):
+        con = self.run_config("single", {"inertia": {"tilt_steps": 1}})
+        try:
+            (row,) = con.execute("SELECT key FROM configurations").fetchall()
+            key = json.loads(row["key"])
+            self.assertNotIn("generator_options_name", key)
+            self.assertEqual(key["generator_options"], {"inertia": {"tilt_steps": 1}})
+        finally:
+            con.close()
+
+
 class BadConfigs(unittest.TestCase):
     def expect_error(self, config_text, *needles, extra=()):
         with tempfile.TemporaryDirectory() as d:
@@ -418,6 +491,19 @@ class BadConfigs(unittest.TestCase):
                           "generator_options.inertia.tilt_stepz", "unknown key", "tilt_steps")
         self.expect_error(self.base(generator_options={"inertia": {"tilt_steps": 91}}), "tilt_steps", "[0, 90]")
         self.expect_error(self.base(generator_options={"early_link_rejection": 1}), "early_link_rejection", "true or false")
+
+    def test_generator_option_sets(self):
+        self.expect_error(self.base(generator_options=[]), "generator_options", "empty list")
+        self.expect_error(self.base(generator_options=[{"name": "a"}, 3]), "generator_options[1]", "expected an object")
+        self.expect_error(self.base(generator_options=[{"name": "a"}, {"name": "a", "seed": 1}]),
+                          "generator_options[1].name", "'a' names two sets")
+        self.expect_error(self.base(generator_options=[{"name": ""}]), "generator_options[0].name", "non-empty")
+        self.expect_error(self.base(generator_options=[{"name": 7}]), "generator_options[0].name", "string")
+        self.expect_error(self.base(generator_options=[{"name": "x", "inertia": {"order": "random"}}]),
+                          "generator_options[0]", "inertia.order", "central, shuffled")
+        self.expect_error(self.base(generator_options=[{"name": "x", "inertia": {"jitter": 1.5}}]),
+                          "generator_options[0]", "jitter", "[0, 1)")
+        self.expect_error(self.base(generator_options=[{}, {}]), "two identical configurations")
 
     def test_missing_name_and_bad_json(self):
         self.expect_error({"objects": [{"file": "x.off"}]}, "experiment")

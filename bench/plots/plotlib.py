@@ -22,6 +22,7 @@ Conventions used by all scripts:
 """
 
 import argparse
+import json
 import math
 import os
 import sqlite3
@@ -98,6 +99,21 @@ FROM runs r JOIN configurations c ON c.id = r.configuration_id
 WHERE c.experiment_id = ? AND c.status = 'ok' AND r.status = 'ok'
 ORDER BY c.id, r.seed
 """
+
+
+def generator_option_names(conn, exp_id):
+    """{configuration id: its generator_options set's "name"}, from the
+    configuration's key (configurations.params_json, generator_options_name,
+    present only for a named set: bench/harness/config.hpp); None for an
+    unnamed set or a key that is not JSON."""
+    names = {}
+    for row in conn.execute("SELECT id, params_json FROM configurations WHERE experiment_id = ?", (exp_id,)):
+        try:
+            params = json.loads(row["params_json"] or "{}")
+        except ValueError:
+            params = {}
+        names[row["id"]] = params.get("generator_options_name") if isinstance(params, dict) else None
+    return names
 
 
 def ok_runs(conn, exp_id):

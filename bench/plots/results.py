@@ -243,18 +243,19 @@ def fmt_ratio(value):
     return "$\\infty$" if value == math.inf else pl.fmt(value, 3)
 
 
-def claim_tests(summaries, baselines, analysis):
-    """One paired test per measure and baseline: inertia against the
-    baseline over the objects both ran on (per-object values from
-    object_summaries), the effect as the median per-object ratio inertia /
-    baseline with its bootstrap interval over objects. Holm's correction
-    runs over the whole family, and each test's outcome ("better", "worse"
-    for inertia, or "none") follows from its adjusted p alone."""
+def claim_tests(summaries, baselines, analysis, reference="inertia"):
+    """One paired test per measure and baseline: the reference (inertia)
+    against the baseline over the objects both ran on (per-object values
+    from object_summaries), the effect as the median per-object ratio
+    reference / baseline with its bootstrap interval over objects. Holm's
+    correction runs over the whole family, and each test's outcome
+    ("better", "worse" for the reference, or "none") follows from its
+    adjusted p alone."""
     tests = []
     for measure, field, higher in CLAIM_MEASURES:
         for g in baselines:
-            objects = sorted(o for o, gen in summaries if gen == "inertia" and (o, g) in summaries)
-            x = [summaries[(o, "inertia")][field] for o in objects]
+            objects = sorted(o for o, gen in summaries if gen == reference and (o, g) in summaries)
+            x = [summaries[(o, reference)][field] for o in objects]
             y = [summaries[(o, g)][field] for o in objects]
             test = dict(measure=measure, higher=higher, baseline=g, **pl.paired_wilcoxon(x, y))
             test["ratio"] = pl.bootstrap_median_ratio(x, y, analysis["bootstrap_resamples"],
@@ -271,9 +272,10 @@ def claim_tests(summaries, baselines, analysis):
     return tests
 
 
-def put_tests(res, tests):
+def put_tests(res, tests, prefix="GenTest", reference="inertia"):
+    """The macros of each test: <prefix><measure><baseline key><field>."""
     for t in tests:
-        name = f"GenTest{t['measure']}{generator_key(t['baseline'])}"
+        name = f"{prefix}{t['measure']}{generator_key(t['baseline'])}"
         res.put(name + "N", t["n"])
         res.put(name + "Used", t["used"])
         res.put(name + "W", f"{t['statistic']:g}" if math.isfinite(t["statistic"]) else None)  # a rank sum
@@ -284,7 +286,7 @@ def put_tests(res, tests):
         res.put(name + "RatioHigh", fmt_ratio(t["ratio"][2]))
         res.put(name + "Better", t["better"])
         res.put(name + "Worse", t["worse"])
-        res.put(name + "Outcome", {"better": "inertia better", "worse": "inertia worse",
+        res.put(name + "Outcome", {"better": f"{reference} better", "worse": f"{reference} worse",
                                    "none": "no significant difference"}[t["outcome"]])
 
 
@@ -325,8 +327,15 @@ def claim_state(tests, measure):
     return "none", better
 
 
-def finding_text(tests, analysis, budget):
-    """GenFinding: each measure's tests in words, from the adjusted p values."""
+# Who the finding text compares: the generator comparison's words, and the
+# ablations' (the full inertia method against each variant of it).
+GENERATOR_WORDING = dict(each="Each generator", reference="the inertia generator", ratio="inertia/baseline")
+ABLATION_WORDING = dict(each="Each ablation", reference="the full inertia method", ratio="full/ablation")
+
+
+def finding_text(tests, analysis, budget, wording=GENERATOR_WORDING):
+    """GenFinding (AblFinding with ABLATION_WORDING): each measure's tests
+    in words, from the adjusted p values."""
     def name(g):
         return pl.latex_escape(pl.generator_label(g))
 
@@ -335,14 +344,14 @@ def finding_text(tests, analysis, budget):
                     "none": "not significantly different from"},
              False: {"better": "significantly lower than", "worse": "significantly higher than",
                      "none": "not significantly different from"}}
-    lead = {"Small": f"After {analysis['small_budget']} candidates the inertia generator's best quality is ",
+    lead = {"Small": f"After {analysis['small_budget']} candidates {wording['reference']}'s best quality is ",
             "Full": f"after the full budget ({budget} candidates) it is ",
             "FirstFC": "and the restricted mean number of candidates it needs to its first force-closure grasp is "}
     n = max((t["n"] for t in tests), default=0)
-    text = [f"Each generator is summarised per object over its seeds and compared with the inertia generator by "
+    text = [f"{wording['each']} is summarised per object over its seeds and compared with {wording['reference']} by "
             f"a two-sided Wilcoxon signed-rank test over the {n} objects both ran on, with Holm's correction over "
             f"all {len(tests)} tests at $\\alpha = {analysis['alpha']:g}$; the effect is the median over "
-            f"objects of the per-object ratio inertia/baseline with a {level}\\,\\% bootstrap interval over objects."]
+            f"objects of the per-object ratio {wording['ratio']} with a {level}\\,\\% bootstrap interval over objects."]
     clauses = []
     for measure, _, higher in CLAIM_MEASURES:
         parts = [f"{words[higher][t['outcome']]} {name(t['baseline'])}'s (ratio {fmt_ratio(t['ratio'][0])} "
@@ -500,6 +509,124 @@ def generators(conn, res, out_dir):
     write_test_table(out_dir, tests, analysis, budget)
     res.put("GenFinding", finding_text(tests, analysis, budget))
     res.put("GenVerdict", verdict_text(tests, analysis, none_found, rescued))
+
+
+# The ablation experiment's reference: its generator_options set of the
+# paper's full method (bench/experiments/ablations.json), and its
+# randomised variant, whose spread over seeds is reported.
+ABLATION_REFERENCE = "full"
+ABLATION_RANDOMISED = "jitter"
+
+
+def ablation_runs(conn, exp_id):
+    """The ablation experiment's runs, each labelled by its configuration's
+    generator_options name in place of the generator id, so that the
+    generator comparison's per-object summaries and tests group by variant.
+    Runs of an unnamed set keep the generator id."""
+    names = pl.generator_option_names(conn, exp_id)
+    return [dict(r, generator=names.get(r["config_id"]) or r["generator"])
+            for r in pl.comparison_runs(conn, exp_id, "ablation runs")]
+
+
+def describe_ablations(res, runs, summaries):
+    """Per variant: its runs, how many found a grasp, and the medians over
+    objects of the per-object summaries (the numbers the tests compare)."""
+    for variant in sorted({r["generator"] for r in runs}):
+        key = "Abl" + generator_key(variant)
+        rs = [r for r in runs if r["generator"] == variant]
+        res.put(key + "Runs", len(rs))
+        res.put(key + "FoundPercent", 100.0 * sum(r["first_force_closure_candidate"] is not None for r in rs)
+                / len(rs), 3)
+        mine = [v for (_, g), v in summaries.items() if g == variant]
+        res.put(key + "BestAtSmall", float(np.median([v["small"] for v in mine])))
+        res.put(key + "BestAtFull", float(np.median([v["full"] for v in mine])))
+        res.put(key + "FirstFCRestricted", float(np.median([v["first_fc"] for v in mine])))
+
+
+def randomised_spread(res, runs, scores, analysis, budget):
+    """The jittered variant's spread over its seeds, per object, summarised
+    by the median over objects: the standard deviation over seeds of the
+    best quality after the small and the full budget, its coefficient of
+    variation (objects with a positive mean), the range of the candidates
+    to the first force-closure grasp (a run without one counts its
+    candidates, as censored); and on how many objects the full method's
+    best quality lies within the jittered seeds' range."""
+    jittered = [r for r in runs if r["generator"] == ABLATION_RANDOMISED]
+    if not jittered:
+        return
+    by_object = defaultdict(list)
+    for r in jittered:
+        by_object[r["object_name"]].append(r)
+    reference = {r["object_name"]: r for r in runs if r["generator"] == ABLATION_REFERENCE}
+    sd_small, sd_full, cv_full, first_range, inside, varies = [], [], [], [], 0, 0
+    for obj, rs in by_object.items():
+        small = [pl.best_at_budget(r, scores, analysis["small_budget"]) for r in rs]
+        full = [pl.best_at_budget(r, scores, budget) for r in rs]
+        sd_small.append(float(np.std(small, ddof=1)) if len(rs) > 1 else 0.0)
+        sd_full.append(float(np.std(full, ddof=1)) if len(rs) > 1 else 0.0)
+        if np.mean(full) > 0:
+            cv_full.append(100.0 * sd_full[-1] / float(np.mean(full)))
+        firsts = [pl.first_fc_observation(r)[0] for r in rs]
+        first_range.append(max(firsts) - min(firsts))
+        varies += len(set(full)) > 1 or len(set(firsts)) > 1
+        if obj in reference:
+            inside += min(full) <= pl.best_at_budget(reference[obj], scores, budget) <= max(full)
+    res.put("AblJitterSeeds", max(len({r["seed"] for r in rs}) for rs in by_object.values()))
+    res.put("AblJitterObjects", len(by_object))
+    res.put("AblJitterSdSmall", float(np.median(sd_small)))
+    res.put("AblJitterSdFull", float(np.median(sd_full)))
+    res.put("AblJitterCvFullPercent", float(np.median(cv_full)) if cv_full else None)
+    res.put("AblJitterFirstFCRange", float(np.median(first_range)))
+    res.put("AblJitterVariesObjects", varies)
+    res.put("AblJitterFullInsideObjects", inside)
+
+
+def significant_ablations(tests):
+    """AblSignificant: the variants whose test rejected on some measure,
+    with the direction, in words; "none" when no test rejected."""
+    labels = {"Small": "early quality", "Full": "quality at the full budget", "FirstFC": "candidates to the first FC grasp"}
+    parts = []
+    for variant in dict.fromkeys(t["baseline"] for t in tests):
+        found = [f"{labels[t['measure']]}: full method {t['outcome']}" for t in tests
+                 if t["baseline"] == variant and t["outcome"] != "none"]
+        if found:
+            parts.append(f"{pl.latex_escape(variant)} ({'; '.join(found)})")
+    return "; ".join(parts) if parts else "none"
+
+
+def ablations(conn, res):
+    """Issue 16: the full inertia method against each ablation of it, per
+    object, with the generator comparison's statistics (claim_tests), and
+    the randomised (jittered) variant's spread over seeds."""
+    exp_id = pl.experiment_id(conn, "ablations")
+    runs = ablation_runs(conn, exp_id)
+    scores = pl.accepted_scores(conn, exp_id)
+    budget = max(r["budget"] for r in runs)
+    variants = sorted({r["generator"] for r in runs} - {ABLATION_REFERENCE})
+    res.put("AblObjects", len({r["object_name"] for r in runs}))
+    res.put("AblBudget", budget)
+    res.put("AblVariantCount", len(variants))
+    res.put("AblVariants", ", ".join(pl.texttt(v) for v in variants) if variants else "none")
+    try:
+        analysis = read_analysis(conn, exp_id)
+        if ABLATION_REFERENCE not in {r["generator"] for r in runs} or not variants:
+            raise NotTested(f'it lacks the "{ABLATION_REFERENCE}" option set or a variant')
+    except NotTested as e:
+        res.put("AblFinding", f"The ablations are not tested in this build: {e}.")
+        return
+    res.put("AblSmallBudget", analysis["small_budget"])
+    res.put("AblAlpha", f"{analysis['alpha']:g}")
+    res.put("AblBootstrapResamples", analysis["bootstrap_resamples"])
+    res.put("AblIntervalPercent", f"{100 * analysis['interval_level']:g}")
+    res.put("AblSeeds", max(len({r["seed"] for r in runs if r["config_id"] == c}) for c in {r["config_id"] for r in runs}))
+    summaries = pl.object_summaries(runs, scores, analysis["small_budget"])
+    describe_ablations(res, runs, summaries)
+    tests = claim_tests(summaries, variants, analysis, reference=ABLATION_REFERENCE)
+    res.put("AblTestCount", len(tests))
+    put_tests(res, tests, prefix="AblTest", reference="full method")
+    res.put("AblFinding", finding_text(tests, analysis, budget, ABLATION_WORDING))
+    res.put("AblSignificant", significant_ablations(tests))
+    randomised_spread(res, runs, scores, analysis, budget)
 
 
 def closure(conn, res):
@@ -794,7 +921,8 @@ def main():
     conn = pl.connect(args.db)
     res = Results()
     sections = [("meta", lambda: meta(conn, res, args.out)), ("table1", lambda: table1(conn, res, args.paper_table)),
-                ("generator_compare", lambda: generators(conn, res, args.out)), ("closure_compare", lambda: closure(conn, res)),
+                ("generator_compare", lambda: generators(conn, res, args.out)),
+                ("ablations", lambda: ablations(conn, res)), ("closure_compare", lambda: closure(conn, res)),
                 ("metric_compare", lambda: metrics(conn, res)), ("scaling", lambda: scaling(conn, res)),
                 ("obstacles", lambda: obstacles(conn, res)), ("refinement", lambda: refinement(conn, res)),
                 ("physics_prediction", lambda: prediction.results(conn, res))]

@@ -145,6 +145,28 @@ class SameCandidateComparisons(unittest.TestCase):
             ro.close()
 
 
+class GeneratorOptionNames(unittest.TestCase):
+    def test_names_come_from_the_configuration_key(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "db.sqlite")
+            conn = sqlite3.connect(path)
+            with open(os.path.join(REPO, "bench", "harness", "schema.sql"), encoding="utf-8") as schema:
+                conn.executescript(schema.read())
+            conn.execute("INSERT INTO experiments (id, name, size, config_json) VALUES (1, 'e', 'tiny', '{}')")
+            conn.execute("INSERT INTO experiments (id, name, size, config_json) VALUES (2, 'f', 'tiny', '{}')")
+            for cid, exp, params in ((1, 1, '{"generator_options_name": "jitter"}'), (2, 1, "{}"),
+                                     (3, 1, "not json"), (4, 2, '{"generator_options_name": "other"}')):
+                conn.execute("INSERT INTO configurations (id, experiment_id, key, object_name, object_file, gripper,"
+                             " generator, closure, metric, budget, params_json, status)"
+                             " VALUES (?, ?, ?, 'box', 'box.off', 'g', 'inertia', 'c', 'm', 10, ?, 'ok')",
+                             (cid, exp, str(cid), params))
+            conn.commit()
+            conn.close()
+            ro = pl.connect(path)
+            self.assertEqual(pl.generator_option_names(ro, 1), {1: "jitter", 2: None, 3: None})
+            ro.close()
+
+
 class Numbers(unittest.TestCase):
     def test_loglog_slope(self):
         self.assertAlmostEqual(pl.loglog_slope([10, 100, 1000], [3e2, 3e4, 3e6]), 2.0, places=12)

@@ -53,6 +53,13 @@ failures = []
 # The generator comparison's tests: measures x baselines, each with these fields.
 CLAIM_TESTS = [f"GenTest{m}{b}" for m in ("Small", "Full", "FirstFC") for b in ("Borst", "Surface")]
 CLAIM_FIELDS = ("N", "Used", "W", "P", "HolmP", "Ratio", "RatioLow", "RatioHigh", "Better", "Worse", "Outcome")
+# The ablations' tests: the full inertia method against each variant (tests/paper/synthetic_db.py ABLATION_WORLD).
+ABLATION_TESTS = [f"AblTest{m}{v}" for m in ("Small", "Full", "FirstFC")
+                  for v in ("BoundingBox", "RandomDirections", "Shuffled", "FinerGrid", "Jitter")]
+ABLATION_NUMBERS = ["AblObjects", "AblBudget", "AblSeeds", "AblIntervalPercent", "AblVariantCount", "AblVariants", "AblTestCount", "AblFinding",
+                    "AblSignificant", "AblFullBestAtSmall", "AblShuffledFirstFCRestricted", "AblJitterSeeds",
+                    "AblJitterSdSmall", "AblJitterSdFull", "AblJitterCvFullPercent", "AblJitterFirstFCRange",
+                    "AblJitterVariesObjects", "AblJitterFullInsideObjects"]
 
 
 def check(condition, message):
@@ -163,6 +170,26 @@ def check_claim_worlds(repo, schema, tmp):
         check(m.get("GenTestCount") == "6", f"{world}: expected 6 tests, results.tex has {m.get('GenTestCount')}")
 
 
+def check_ablations(m):
+    """The ablation macros on the synthetic world: every test of the family,
+    the shuffled order (clearly worse there) found significantly worse than
+    the full method, the deterministic variants not, and the jittered
+    variant's spread over its seeds measured."""
+    for name in ABLATION_NUMBERS + [t + f for t in ABLATION_TESTS for f in CLAIM_FIELDS]:
+        check(name in m, f"synthetic: results.tex lacks {name}")
+    check(m.get("AblTestCount") == "15", f"ablations: expected 15 tests, results.tex has {m.get('AblTestCount')}")
+    check(m.get("AblVariantCount") == "5", f"ablations: expected 5 variants, got {m.get('AblVariantCount')}")
+    check(m.get("AblTestFullShuffledOutcome") == "full method better",
+          f"ablations: the shuffled order is not found worse: {m.get('AblTestFullShuffledOutcome')}")
+    check("shuffled" in m.get("AblSignificant", ""), f"ablations: AblSignificant omits shuffled: {m.get('AblSignificant')}")
+    check(m.get("AblTestSmallFinerGridOutcome") == "no significant difference",
+          f"ablations: the identical finer grid differs: {m.get('AblTestSmallFinerGridOutcome')}")
+    check(m.get("AblFinding", "").startswith("Each ablation is summarised per object"),
+          f"ablations: AblFinding reads {m.get('AblFinding')}")
+    check(m.get("AblJitterSeeds") == "4", f"ablations: jitter seeds {m.get('AblJitterSeeds')}")
+    check(float(m.get("AblJitterSdFull", "0")) > 0, f"ablations: no spread over seeds: {m.get('AblJitterSdFull')}")
+
+
 def synthetic(repo):
     schema = os.path.join(repo, "bench", "harness", "schema.sql")
     sys.path.insert(0, os.path.join(repo, "tests", "paper"))
@@ -190,6 +217,7 @@ def synthetic(repo):
                      "GenInertiaBestAtSmall", "GenVerdict"] + [t + f for t in CLAIM_TESTS for f in CLAIM_FIELDS]:
             check("\\defres{" + name + "}" in results, f"synthetic: results.tex lacks {name}")
         check_claim_worlds(repo, schema, tmp)
+        check_ablations(macros(os.path.join(out, "results.tex")))
         for name in ("GenFinding", "GenInertiaFirstFC", "ClosureFastestRate", "MetricStrongestRho",
                      "ScalingCandidateSlope", "ObstObstacleSuccessPercent", "ObstRandomKeptPercent", "RefineImproved", "TabOneMaxSeconds"):
             check("\\defres{" + name + "}" in results, f"synthetic: results.tex lacks {name}")
@@ -243,6 +271,7 @@ def synthetic(repo):
         check(not drawn, f"empty: images drawn from an empty database: {drawn}")
         results = open(os.path.join(empty_out, "results.tex"), encoding="utf-8").read()
         check("\\defres{Gen" not in results, "empty: results.tex defines generator numbers without data")
+        check("\\defres{Abl" not in results, "empty: results.tex defines ablation numbers without data")
 
 
 def tiny(repo, bench_exe):

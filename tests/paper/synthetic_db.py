@@ -4,7 +4,7 @@ only: its numbers are random and must never be presented as results).
 It is created from the harness's schema file (bench/harness/schema.sql) and
 holds one experiment under each canonical config name the plots read by
 default (table1, closure_compare, metric_compare, generator_compare,
-scaling, obstacles, refinement), so every plot's full code path runs even
+ablations, scaling, obstacles, refinement), so every plot's full code path runs even
 when the tiny config exercises only part of them.
 
     synthetic_db.py SCHEMA.sql OUT.sqlite [mixed|clear|none]
@@ -31,6 +31,13 @@ GENERATOR_OBJECTS = OBJECTS + [("mug", 800), ("drill", 900), ("banana", 300), ("
 DIFFICULTY = [1.0, 0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.1, 0.03]  # scales P(force closure), per object
 ANALYSIS = {"alpha": 0.05, "small_budget": 10, "bootstrap_resamples": 500, "interval_level": 0.95}
 GENERATOR_EFFECTS = ("mixed", "clear", "none")
+# The ablation experiment's option sets (bench/experiments/ablations.json):
+# (P(force closure) factor, quality scale, random over seeds). The shuffled
+# order is clearly worse on every object, so that one of its tests rejects;
+# the others are close to the full method.
+ABLATION_WORLD = {"full": (1.0, 0.05, False), "bounding-box": (0.95, 0.05, False),
+                  "random-directions": (0.9, 0.048, True), "shuffled": (0.2, 0.02, True),
+                  "finer-grid": (1.0, 0.05, False), "jitter": (1.0, 0.05, True)}
 
 
 def generator_world(effect, object_index, generator):
@@ -70,9 +77,11 @@ def make(schema_path, out_path, generator_effect="mixed"):
 
     def configuration(exp, obj, facets, generator, closure="li-geometric", metric="epsilon-l1/fast", budget=200,
                       obstacle=None, refine=None, decimate_to=None, status="ok", preprocessing=None,
-                      obstacle_spec=None):
+                      obstacle_spec=None, options_name=None):
         params = dict(object=obj, facets=facets, generator=generator, closure=closure, metric=metric, budget=budget,
                       obstacle=obstacle_spec or obstacle, refine=refine, decimate_to=decimate_to)
+        if options_name is not None:  # a named generator_options set, as the harness keys it
+            params["generator_options_name"] = options_name
         key = json.dumps(params, sort_keys=True)
         cur = conn.execute(
             "INSERT INTO configurations (experiment_id, key, object_name, object_file, longest_side, decimate_to,"
@@ -132,6 +141,15 @@ def make(schema_path, out_path, generator_effect="mixed"):
             for seed in range(4):
                 run(c, seed, 200, p_fc, scale, seconds_per_candidate=1e-4 if gen == "inertia" else 5e-5,
                     candidates=candidates, replay=replay)
+
+    exp = experiment("ablations", {"analysis": ANALYSIS})
+    for oi, (obj, facets) in enumerate(GENERATOR_OBJECTS):
+        for variant, (factor, scale, random) in ABLATION_WORLD.items():
+            c = configuration(exp, obj, facets, "inertia", options_name=variant)
+            p_fc = 0.15 * DIFFICULTY[oi] * factor
+            replay = None if random else draw_candidates(200, p_fc, scale)
+            for seed in range(4):
+                run(c, seed, 200, p_fc, scale, replay=replay)
 
     exp = experiment("closure_compare")
     c = configuration(exp, "horse", 600, "borst-random")

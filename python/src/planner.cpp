@@ -200,6 +200,14 @@ void bind_planner(py::module_& m) {
       .done()
       .def("validate", [](const Environment& e) { validate(e); }, "InputError unless usable.");
 
+  // The names of generator_options_json's "center", "directions", "order".
+  bind_enum<InertiaCenter>(m, "InertiaCenter", "Where the inertia generator centres its frames (generator.hpp).",
+                           {{"center-of-mass", InertiaCenter::CenterOfMass},
+                            {"bounding-box", InertiaCenter::BoundingBox}});
+  bind_enum<InertiaDirections>(m, "InertiaDirections", "The inertia generator's frame directions (generator.hpp).",
+                               {{"principal", InertiaDirections::Principal}, {"random", InertiaDirections::Random}});
+  bind_enum<InertiaOrder>(m, "InertiaOrder", "The inertia generator's candidate order (generator.hpp).",
+                          {{"central", InertiaOrder::Central}, {"shuffled", InertiaOrder::Shuffled}});
   OptionsClass<InertiaGridOptions>(m, "InertiaGridOptions", "The inertia generator's grid (generator.hpp).")
       .field("tilt_step", &InertiaGridOptions::tilt_step, "Radians between tilts.")
       .field("tilt_steps", &InertiaGridOptions::tilt_steps, "Tilts in [-n, n] about X and Y.")
@@ -207,6 +215,10 @@ void bind_planner(py::module_& m) {
       .field("offset_steps", &InertiaGridOptions::offset_steps, "Shifts in [-n, n] along the axis.")
       .field("offset_step", &InertiaGridOptions::offset_step, "Shift as a fraction of the extent.")
       .field("both_z_signs", &InertiaGridOptions::both_z_signs, "Also -axis as Z.")
+      .field("center", &InertiaGridOptions::center, "InertiaCenter or its name (ablation: bounding-box).")
+      .field("directions", &InertiaGridOptions::directions, "InertiaDirections or its name (ablation: random).")
+      .field("order", &InertiaGridOptions::order, "InertiaOrder or its name (ablation: shuffled).")
+      .field("jitter", &InertiaGridOptions::jitter, "Fraction of a step in [0, 1) tilts and offsets move by at random.")
       .done();
   OptionsClass<BorstRandomOptions>(m, "BorstRandomOptions", "borst-random's options (generator.hpp).")
       .field("interior_attempts", &BorstRandomOptions::interior_attempts, "Bounding-box samples for an interior point.")

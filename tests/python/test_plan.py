@@ -93,6 +93,26 @@ def test_options_object_keywords_and_thread_counts_agree(box_off):
     assert one.stats.candidates == 300
 
 
+def test_inertia_ablation_options_by_name_and_json(box_off):
+    o = ig.GeneratorOptions(seed=3)
+    assert o.inertia.center == ig.InertiaCenter.center_of_mass and o.inertia.jitter == 0.0
+    o.inertia.center = "bounding-box"
+    o.inertia.directions = "random"
+    o.inertia.order = ig.InertiaOrder.shuffled
+    o.inertia.jitter = 0.25
+    text = o.to_json()
+    for key in ('"center":"bounding-box"', '"directions":"random"', '"order":"shuffled"', '"jitter":0.25'):
+        assert key in text
+    assert ig.GeneratorOptions.from_json(text).inertia.order == ig.InertiaOrder.shuffled
+    with pytest.raises(ig.InputError, match="center-of-mass"):
+        ig.InertiaCenter("middle")
+    # A randomised option makes the inertia plan follow the seed.
+    obj = box_object(box_off)
+    plans = [ig.plan(obj, budget=200, generation={"seed": s, "inertia": {"jitter": 0.5}}, threads=1) for s in (0, 1)]
+    assert plans[0].stats.candidates == 200
+    assert not np.array_equal(plans[0].poses, plans[1].poses)
+
+
 def test_result_views_are_read_only_and_keep_the_result_alive(box_off):
     result = ig.plan(box_object(box_off), max_grasps=3)
     poses, scores = result.poses, result.scores

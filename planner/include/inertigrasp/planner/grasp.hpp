@@ -26,11 +26,13 @@ namespace inertigrasp::planner {
 struct GraspOrigin {
   std::string generator;      ///< registry id, e.g. "inertia"
   std::uint64_t sample = 0;   ///< index of the candidate in the generator's sequence
-  int axis = -1;              ///< principal axis used as Z_G (inertia generator), else -1
+  /// Principal axis used as Z_G (inertia generator; with its random
+  /// directions, that column of the candidate's random frame), else -1.
+  int axis = -1;
   double tilt_x = 0.0;        ///< rotation of the frame about its X axis, radians
   double tilt_y = 0.0;        ///< rotation about its Y axis, radians
   double roll = 0.0;          ///< rotation about Z (the first ray's direction in the plane), radians
-  double offset = 0.0;        ///< shift of the frame origin along the axis from the CM, metres
+  double offset = 0.0;        ///< shift of the frame origin along the axis from the CM (or box centre), metres
 };
 
 struct Grasp {

@@ -134,13 +134,18 @@ TEST_F(LPrism, RandomDirectionsAreOrthonormalAndDrawnFromSeedAndK) {
     EXPECT_NEAR(f.axes.determinant(), 1.0, 1e-12) << k;
     expect_same_frame(f, inertia_frame(again, k), "same seed, k=" + std::to_string(k));
     EXPECT_GT((f.axes - inertia_frame(other_seed, k).axes).norm(), 1e-6) << k;
-    if (k > 0) EXPECT_GT((f.axes - inertia_frame(setup, k - 1).axes).norm(), 1e-6) << k;
+    if (k > 0) {
+      EXPECT_GT((f.axes - inertia_frame(setup, k - 1).axes).norm(), 1e-6) << k;
+    }
     // The CM stays; offsets move along the frame's own (random) axis, which
     // is its Z when untilted.
     const Vector3d along = f.origin - object->mass().center_of_mass;
-    if (f.record.offset == 0.0) EXPECT_EQ(along.norm(), 0.0) << k;
-    if (f.record.tilt_x == 0.0 && f.record.tilt_y == 0.0)
+    if (f.record.offset == 0.0) {
+      EXPECT_EQ(along.norm(), 0.0) << k;
+    }
+    if (f.record.tilt_x == 0.0 && f.record.tilt_y == 0.0) {
       EXPECT_NEAR(std::abs(along.dot(f.axes.col(2))), std::abs(f.record.offset), 1e-12) << k;
+    }
     z_sum += f.axes.col(2);
     if (HasFailure()) return;
   }

@@ -106,7 +106,9 @@ def our_rows(conn, exp_id):
             # runs.total_seconds is setup + planning; the configuration's
             # preprocessing (import, repair, decimation, mass properties, BVH)
             # is measured once and added for the paper's "whole process".
-            row["planning"] = statistics.mean(r["total_seconds"] for r in rs if r["total_seconds"] is not None)
+            # The inertia sequence is deterministic: its seeds are timing
+            # repeats, summarised by their median.
+            row["planning"] = statistics.median(r["total_seconds"] for r in rs if r["total_seconds"] is not None)
             row["preprocessing"] = c["preprocessing_seconds"]
             row["seconds"] = row["planning"] + (c["preprocessing_seconds"] or 0.0)
             row["grasps"] = statistics.median(pl.fc_grasp_counts(rs))

@@ -133,15 +133,26 @@ def make_db(path):
     conn.close()
 
 
+def run_script(script, db, out):
+    return subprocess.run([sys.executable, os.path.join(PLOTS, script + ".py"), "--db", db, "--out", out],
+                          capture_output=True, text=True, timeout=300)
+
+
 class EndToEnd(unittest.TestCase):
+    def expect_skipped(self, db, out, needle):
+        """physics_prediction.py skips with `needle` in its message and draws nothing."""
+        proc = run_script("physics_prediction", db, out)
+        self.assertEqual(proc.returncode, 0, proc.stderr)
+        self.assertIn(needle, proc.stderr)
+        self.assertFalse(os.path.exists(os.path.join(out, "physics_auc.png")))
+
     def test_figure_table_and_results_on_a_known_database(self):
         with tempfile.TemporaryDirectory() as tmp:
             db = os.path.join(tmp, "p.sqlite")
             make_db(db)
             out = os.path.join(tmp, "out")
             for script in ("physics_prediction", "results"):
-                proc = subprocess.run([sys.executable, os.path.join(PLOTS, script + ".py"), "--db", db, "--out", out],
-                                      capture_output=True, text=True, timeout=300)
+                proc = run_script(script, db, out)
                 self.assertEqual(proc.returncode, 0, proc.stderr)
             for name in ("physics_auc.png", "physics_auc.pdf", "physics_hold.png", "physics_auc_table.tex"):
                 self.assertGreater(os.path.getsize(os.path.join(out, name)), 100, name)
@@ -170,11 +181,7 @@ class EndToEnd(unittest.TestCase):
             conn.execute("UPDATE experiments SET config_json = '{}'")
             conn.commit()
             conn.close()
-            proc = subprocess.run([sys.executable, os.path.join(PLOTS, "physics_prediction.py"), "--db", db, "--out",
-                                   os.path.join(tmp, "out")], capture_output=True, text=True, timeout=120)
-            self.assertEqual(proc.returncode, 0, proc.stderr)
-            self.assertIn("analysis", proc.stderr)
-            self.assertFalse(os.path.exists(os.path.join(tmp, "out", "physics_auc.png")))
+            self.expect_skipped(db, os.path.join(tmp, "out"), "analysis")
 
     def test_an_absent_experiment_is_skipped_with_a_message(self):
         with tempfile.TemporaryDirectory() as tmp:
@@ -182,11 +189,7 @@ class EndToEnd(unittest.TestCase):
             conn = sqlite3.connect(db)
             conn.executescript(read(os.path.join(REPO, "bench", "harness", "schema.sql")))
             conn.close()
-            proc = subprocess.run([sys.executable, os.path.join(PLOTS, "physics_prediction.py"), "--db", db, "--out",
-                                   os.path.join(tmp, "out")], capture_output=True, text=True, timeout=120)
-            self.assertEqual(proc.returncode, 0, proc.stderr)
-            self.assertIn("skipped", proc.stderr)
-            self.assertFalse(os.path.exists(os.path.join(tmp, "out", "physics_auc.png")))
+            self.expect_skipped(db, os.path.join(tmp, "out"), "skipped")
 
 
 if __name__ == "__main__":

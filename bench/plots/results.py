@@ -839,6 +839,13 @@ def scaling(conn, res):
     res.put("ScalingCandidateSlope", slope_c, 2)
     res.put("ScalingCandidateSlopeMin", min(slopes) if slopes else None, 2)
     res.put("ScalingCandidateSlopeMax", max(slopes) if slopes else None, 2)
+    if len(slopes) > 1:
+        # The series are the units (each object's surface at its own
+        # resolutions): a percentile bootstrap interval of the mean slope.
+        mean, lo, hi = pl.bootstrap_mean_ci(slopes)
+        res.put("ScalingCandidateSlopeMean", mean, 2)
+        res.put("ScalingCandidateSlopeLow", lo, 2)
+        res.put("ScalingCandidateSlopeHigh", hi, 2)
     if slope_c is not None:
         res.put("ScalingCandidateVerdict", "nearly independent of the facet count" if slope_c < 0.15 else
                 "sublinear in the facet count, but not constant" if slope_c < 0.85 else "about linear in the facet count"

@@ -544,6 +544,47 @@ def generators(conn, res, out_dir, experiment="generator_compare", table="genera
     write_test_table(out_dir, tests, analysis, budget, table)
     res.put("GenFinding", finding_text(tests, analysis, budget))
     res.put("GenVerdict", verdict_text(tests, analysis, none_found, rescued))
+    best_grasp_physics(conn, exp_id, res, baselines, analysis)
+
+
+BEST_PHYSICS_SQL = """
+SELECT c.object_name, c.generator, p.success FROM physics p JOIN runs r ON r.id = p.run_id
+JOIN configurations c ON c.id = r.configuration_id JOIN candidates k ON k.run_id = p.run_id AND k.idx = p.idx
+WHERE c.experiment_id = ? AND c.status = 'ok' AND r.status = 'ok' AND p.status = 'completed'
+"""
+
+
+def best_grasp_physics(conn, exp_id, res, baselines, analysis):
+    """The physical outcome of each run's best grasp (the config's
+    "simulate": {"grasps": 1}, executed in MuJoCo): per generator the
+    fraction that held, and per baseline a paired Wilcoxon test over objects
+    of the per-object hold rates (Holm over the baselines, at the config's
+    alpha): the generator comparison with a ground truth beside its metric."""
+    held = defaultdict(list)  # (object, generator) -> 0/1 per run
+    for r in conn.execute(BEST_PHYSICS_SQL, (exp_id,)):
+        held[(r["object_name"], r["generator"])].append(r["success"])
+    if not held:
+        return
+    res.put("GenPhysRuns", sum(len(v) for v in held.values()))
+    for gen in sorted({g for _, g in held}, key=pl.generator_sort_key):
+        outcomes = [x for (o, g), v in held.items() if g == gen for x in v]
+        res.put(f"GenPhys{generator_key(gen)}HeldPercent", 100.0 * float(np.mean(outcomes)))
+    rate = {k: float(np.mean(v)) for k, v in held.items()}
+    objects = sorted({o for o, _ in held})
+    tests = []
+    for baseline in baselines:
+        pairs = [(rate[(o, "inertia")], rate[(o, baseline)]) for o in objects
+                 if (o, "inertia") in rate and (o, baseline) in rate]
+        if pairs:
+            tests.append((baseline, pl.paired_wilcoxon([a for a, _ in pairs], [b for _, b in pairs])))
+    for (baseline, t), p_holm in zip(tests, pl.holm([t["p"] for _, t in tests])):
+        key = f"GenPhysVs{generator_key(baseline)}"
+        res.put(key + "Objects", t["n"])
+        res.put(key + "Better", t["plus"])
+        res.put(key + "Worse", t["minus"])
+        res.put(key + "PHolm", fmt_p(p_holm))
+        res.put(key + "Verdict", ("higher" if t["rank_plus"] > t["rank_minus"] else "lower") +
+                ", significant at the family-wise level" if p_holm <= analysis["alpha"] else "no significant difference")
 
 
 # The ablation experiment's reference: its generator_options set of the

@@ -139,8 +139,12 @@ def make(schema_path, out_path, generator_effect="mixed"):
             # The inertia generator is deterministic: its seeds repeat one run.
             replay = draw_candidates(candidates, p_fc, scale) if gen == "inertia" else None
             for seed in range(4):
-                run(c, seed, 200, p_fc, scale, seconds_per_candidate=1e-4 if gen == "inertia" else 5e-5,
-                    candidates=candidates, replay=replay)
+                run_id, scores = run(c, seed, 200, p_fc, scale, seconds_per_candidate=1e-4 if gen == "inertia" else 5e-5,
+                                     candidates=candidates, replay=replay)
+                if scores:  # the best grasp executed in simulation (the config's "simulate": {"grasps": 1})
+                    best = max(scores, key=scores.get)
+                    conn.execute("INSERT INTO physics (run_id, idx, success, status) VALUES (?, ?, ?, 'completed')",
+                                 (run_id, best, int(rng.random() < (0.7 if gen == "inertia" else 0.5))))
 
     exp = experiment("ablations", {"analysis": ANALYSIS})
     for oi, (obj, facets) in enumerate(GENERATOR_OBJECTS):

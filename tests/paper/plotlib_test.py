@@ -26,6 +26,17 @@ sys.path.insert(0, os.path.join(REPO, "bench", "plots"))
 import plotlib as pl  # noqa: E402
 
 
+def schema_database(directory):
+    """A database of the harness's schema holding one experiment (id 1):
+    its path and an open connection."""
+    path = os.path.join(directory, "db.sqlite")
+    conn = sqlite3.connect(path)
+    with open(os.path.join(REPO, "bench", "harness", "schema.sql"), encoding="utf-8") as schema:
+        conn.executescript(schema.read())
+    conn.execute("INSERT INTO experiments (id, name, size, config_json) VALUES (1, 'e', 'tiny', '{}')")
+    return path, conn
+
+
 def run(**fields):
     """A runs-with-configuration row as ok_runs returns it, with defaults."""
     row = dict(id=1, config_id=1, seed=0, object_name="box", facets=12, gripper="g", generator="inertia",
@@ -110,11 +121,7 @@ class SameCandidateComparisons(unittest.TestCase):
 
     def test_closure_decisions_and_metric_values_from_a_database(self):
         with tempfile.TemporaryDirectory() as tmp:
-            path = os.path.join(tmp, "db.sqlite")
-            conn = sqlite3.connect(path)
-            with open(os.path.join(REPO, "bench", "harness", "schema.sql"), encoding="utf-8") as schema:
-                conn.executescript(schema.read())
-            conn.execute("INSERT INTO experiments (id, name, size, config_json) VALUES (1, 'e', 'tiny', '{}')")
+            path, conn = schema_database(tmp)
             for cid, status in ((1, "ok"), (2, "skipped")):
                 conn.execute("INSERT INTO configurations (id, experiment_id, key, object_name, object_file, gripper,"
                              " generator, closure, metric, budget, params_json, status)"
@@ -148,11 +155,7 @@ class SameCandidateComparisons(unittest.TestCase):
 class GeneratorOptionNames(unittest.TestCase):
     def test_names_come_from_the_configuration_key(self):
         with tempfile.TemporaryDirectory() as tmp:
-            path = os.path.join(tmp, "db.sqlite")
-            conn = sqlite3.connect(path)
-            with open(os.path.join(REPO, "bench", "harness", "schema.sql"), encoding="utf-8") as schema:
-                conn.executescript(schema.read())
-            conn.execute("INSERT INTO experiments (id, name, size, config_json) VALUES (1, 'e', 'tiny', '{}')")
+            path, conn = schema_database(tmp)
             conn.execute("INSERT INTO experiments (id, name, size, config_json) VALUES (2, 'f', 'tiny', '{}')")
             for cid, exp, params in ((1, 1, '{"generator_options_name": "jitter"}'), (2, 1, "{}"),
                                      (3, 1, "not json"), (4, 2, '{"generator_options_name": "other"}')):

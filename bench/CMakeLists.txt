@@ -110,7 +110,8 @@ inertigrasp_warnings(simulation_bench)
 # flat subdivisions, generated in the benchmark.
 add_executable(resolution_bench resolution_bench.cpp)
 target_compile_definitions(resolution_bench PRIVATE INERTIGRASP_CGAL_DATA="${INERTIGRASP_CGAL_DATA}")
-target_link_libraries(resolution_bench PRIVATE inertigrasp::planner benchmark::benchmark TBB::tbb)
+target_include_directories(resolution_bench PRIVATE ${PROJECT_SOURCE_DIR}/geometry/src)
+target_link_libraries(resolution_bench PRIVATE inertigrasp::planner benchmark::benchmark TBB::tbb embree)
 inertigrasp_warnings(resolution_bench)
 
 # Quality under uncertainty: 100 samples per grasp (planner/robust_quality.hpp).

@@ -20,6 +20,9 @@
 #include <inertigrasp/geometry/simplify.hpp>
 #include <inertigrasp/planner/plan.hpp>
 
+#include "closest_points_embree.hpp"  // geometry/src: the two closest-point searches
+#include "patch_tree.hpp"
+
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 #include <tbb/global_control.h>
@@ -35,7 +38,9 @@
 #include <iomanip>
 #include <map>
 #include <memory>
+#include <random>
 #include <string>
+#include <vector>
 
 namespace inertigrasp {
 namespace {
@@ -177,6 +182,81 @@ void BM_Plan(benchmark::State& state, int level) {
   state.counters["best_quality"] = last.grasps.empty() ? 0.0 : last.grasps.front().score;
 }
 
+/// The elephant at `level`, scaled as the planner sees it (longest side
+/// 0.12 m), in memory; empty when the demo data is absent.
+const geometry::TriangleMesh& scaled_mesh(int level) {
+  static std::map<int, geometry::TriangleMesh> meshes;
+  if (auto it = meshes.find(level); it != meshes.end()) return it->second;
+  geometry::TriangleMesh mesh;
+  if (std::filesystem::exists(elephant_path())) {
+    mesh = geometry::subdivide_midpoint(geometry::import_mesh(elephant_path()), level);
+    const geometry::Box3 box = geometry::bounding_box(mesh);
+    const double factor = 0.12 / (box.max - box.min).maxCoeff();
+    for (Eigen::Vector3d& v : mesh.vertices) v = factor * (v - box.min);
+  }
+  return meshes[level] = std::move(mesh);
+}
+
+/// A fingertip-like query: a point `height` above a surface point of the
+/// original facets (the same points at every level), and the triangle that
+/// answers the same query 0.5 mm away, as the march's hint.
+struct FingertipQuery {
+  Eigen::Vector3d p;
+  std::uint32_t hint;
+};
+
+template <class Search>
+std::vector<FingertipQuery> fingertip_queries(const Search& search, double height) {
+  const geometry::TriangleMesh& original = scaled_mesh(0);
+  std::mt19937_64 rng(7);
+  std::uniform_int_distribution<std::size_t> pick(0, original.num_triangles() - 1);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  std::normal_distribution<double> g;
+  std::vector<FingertipQuery> queries;
+  while (queries.size() < 2000) {
+    const std::size_t f = pick(rng);
+    const Eigen::Vector3d n = geometry::area_vector(original, f).normalized();
+    double a = u01(rng), b = u01(rng);
+    if (a + b > 1.0) a = 1.0 - a, b = 1.0 - b;
+    const Eigen::Vector3d on = original.corner(f, 0) + a * (original.corner(f, 1) - original.corner(f, 0)) +
+                               b * (original.corner(f, 2) - original.corner(f, 0));
+    const Eigen::Vector3d p = on + height * n;
+    const Eigen::Vector3d before = p + 5e-4 * Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
+    geometry::detail::ClosestCandidate best{std::numeric_limits<double>::infinity(), 0, Eigen::Vector3d::Zero()};
+    search.closest(before, std::numeric_limits<double>::infinity(), best);
+    queries.push_back({p, best.triangle});
+  }
+  return queries;
+}
+
+/// Closest/<search>/xN/<height in mm>: the hinted closest-point query of
+/// the fingertip march, by the Embree reference or the patch tree.
+template <class Search>
+void BM_Closest(benchmark::State& state, int level, double height) {
+  const geometry::TriangleMesh& mesh = scaled_mesh(level);
+  if (mesh.triangles.empty())
+    return state.SkipWithError(("skipped: " + elephant_path().string() + " not found").c_str());
+  std::vector<std::uint32_t> start, faces;
+  geometry::detail::vertex_faces(mesh, start, faces);
+  const Search search = [&] {
+    if constexpr (std::is_same_v<Search, geometry::detail::PatchTree>) return Search(mesh, start, faces);
+    else return Search(mesh);
+  }();
+  const std::vector<FingertipQuery> queries = fingertip_queries(search, height);
+  double checksum = 0.0;
+  for (auto _ : state) {
+    for (const FingertipQuery& q : queries) {
+      const Eigen::Vector3d c = mesh.corner(q.hint, 0);
+      geometry::detail::ClosestCandidate best{(c - q.p).squaredNorm(), q.hint, c};
+      search.closest(q.p, std::numeric_limits<double>::infinity(), best);
+      checksum += best.d2;
+    }
+  }
+  benchmark::DoNotOptimize(checksum);
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(queries.size()));
+  state.counters["facets"] = static_cast<double>(mesh.num_triangles());
+}
+
 }  // namespace
 }  // namespace inertigrasp
 
@@ -197,6 +277,17 @@ int main(int argc, char** argv) {
                                  [level](benchmark::State& s) { inertigrasp::BM_Plan(s, level); })
         ->Unit(benchmark::kMillisecond)
         ->Iterations(3);
+  }
+  for (int level : inertigrasp::kLevels) {
+    for (double height : {1e-3, 8e-3, 16e-3}) {
+      const std::string name = inertigrasp::label(level) + "/" + std::to_string(static_cast<int>(height * 1e3)) + "mm";
+      benchmark::RegisterBenchmark(("Closest/embree/" + name).c_str(), [level, height](benchmark::State& s) {
+        inertigrasp::BM_Closest<inertigrasp::geometry::detail::EmbreeClosestPoints>(s, level, height);
+      })->Unit(benchmark::kMicrosecond);
+      benchmark::RegisterBenchmark(("Closest/patch/" + name).c_str(), [level, height](benchmark::State& s) {
+        inertigrasp::BM_Closest<inertigrasp::geometry::detail::PatchTree>(s, level, height);
+      })->Unit(benchmark::kMicrosecond);
+    }
   }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

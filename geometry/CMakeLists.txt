@@ -29,6 +29,8 @@ add_library(inertigrasp_geometry
   # queries
   src/embree_support.cpp
   src/ray_scene_embree.cpp
+  src/patch_tree.cpp
+  src/closest_points_embree.cpp
   src/aabb_reference_cgal.cpp
   # features
   src/feature_edges.cpp

@@ -11,4 +11,7 @@ inertigrasp_add_test(NAME features_test SOURCES features_test.cpp LIBS inertigra
 inertigrasp_add_test(NAME simplify_test SOURCES simplify_test.cpp LIBS inertigrasp::geometry)
 # Reaches into repair's private stages (geometry/src/repair_internal.hpp) for
 # the differential test of the self-intersection count.
+# Reaches into the ray scene's private closest-point searches
+# (geometry/src/patch_tree.hpp, closest_points_embree.hpp).
+inertigrasp_add_test(NAME patch_tree_test SOURCES patch_tree_test.cpp LIBS inertigrasp::geometry)
 inertigrasp_add_test(NAME self_intersections_test SOURCES self_intersections_test.cpp LIBS inertigrasp::geometry)

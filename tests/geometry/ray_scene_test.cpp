@@ -32,40 +32,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Axis-aligned box [lo, hi], 12 triangles, counter-clockwise from outside.
 using test::box_mesh;  // tests/support/analytic_meshes.hpp
 
-// Icosphere of radius r: an icosahedron subdivided `levels` times, vertices
-// pushed to the sphere. 20 * 4^levels triangles, outward.
-TriangleMesh icosphere(double r, int levels) {
-  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-  TriangleMesh m;
-  m.vertices = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  m.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-                 {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-                 {3, 8, 9},  {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
-  for (int level = 0; level < levels; ++level) {
-    std::map<std::pair<Index, Index>, Index> midpoint;
-    auto mid = [&](Index a, Index b) {
-      const auto key = std::minmax(a, b);
-      auto it = midpoint.find(key);
-      if (it != midpoint.end()) return it->second;
-      m.vertices.push_back(0.5 * (m.vertices[a] + m.vertices[b]));
-      const Index id = static_cast<Index>(m.vertices.size() - 1);
-      midpoint.emplace(key, id);
-      return id;
-    };
-    std::vector<Triangle> next;
-    for (const Triangle& f : m.triangles) {
-      const Index ab = mid(f[0], f[1]), bc = mid(f[1], f[2]), ca = mid(f[2], f[0]);
-      next.push_back({f[0], ab, ca});
-      next.push_back({f[1], bc, ab});
-      next.push_back({f[2], ca, bc});
-      next.push_back({ab, bc, ca});
-    }
-    m.triangles = std::move(next);
-  }
-  for (Eigen::Vector3d& v : m.vertices) v = r * v.normalized();
-  return m;
-}
+using test::icosphere;  // tests/support/analytic_meshes.hpp
 
 // The shared files exactly as stored (no vertex joining), through the
 // project's importer.
@@ -330,7 +297,7 @@ void expect_closest_points_agree(const TriangleMesh& mesh, int n, double tol, st
 }
 
 // The planner's queries: points a fingertip radius or less above the surface
-// of a fine mesh, where the per-triangle float bounds (ray_scene_embree.cpp)
+// of a fine mesh, where the patch bounds (patch_tree.hpp)
 // cull hardest, plain, bounded and seeded with a hint (a random triangle
 // near or far: the answer must not depend on it).
 void expect_near_surface_closest_points_agree(const TriangleMesh& mesh, int n, std::uint64_t seed) {

@@ -1,6 +1,6 @@
 // Closed test solids with known mass properties, for any test or benchmark:
 // axis-aligned boxes, the corner and the regular tetrahedron, regular N-gon
-// prisms, an L-shaped prism, plus a rigid transform, an orientation flip and
+// prisms, an L-shaped prism, an icosphere, plus a rigid transform, an orientation flip and
 // random rotations.
 // Every generator returns a closed, manifold geometry::TriangleMesh with
 // triangles counter-clockwise seen from outside (outward normals). Closed
@@ -14,6 +14,8 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <map>
+#include <vector>
 #include <numbers>
 #include <random>
 #include <stdexcept>
@@ -43,6 +45,41 @@ inline geometry::TriangleMesh box_mesh(const Eigen::Vector3d& min, const Eigen::
     mesh.triangles.push_back({q[0], q[2], q[3]});
   }
   return mesh;
+}
+
+/// Icosphere of radius r: an icosahedron subdivided `levels` times, vertices
+/// pushed to the sphere. 20 * 4^levels triangles, outward.
+inline geometry::TriangleMesh icosphere(double r, int levels) {
+  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+  geometry::TriangleMesh m;
+  m.vertices = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  m.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+                 {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+                 {3, 8, 9},  {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+  for (int level = 0; level < levels; ++level) {
+    std::map<std::pair<geometry::Index, geometry::Index>, geometry::Index> midpoint;
+    auto mid = [&](geometry::Index a, geometry::Index b) {
+      const auto key = std::minmax(a, b);
+      auto it = midpoint.find(key);
+      if (it != midpoint.end()) return it->second;
+      m.vertices.push_back(0.5 * (m.vertices[a] + m.vertices[b]));
+      const geometry::Index id = static_cast<geometry::Index>(m.vertices.size() - 1);
+      midpoint.emplace(key, id);
+      return id;
+    };
+    std::vector<geometry::Triangle> next;
+    for (const geometry::Triangle& f : m.triangles) {
+      const geometry::Index ab = mid(f[0], f[1]), bc = mid(f[1], f[2]), ca = mid(f[2], f[0]);
+      next.push_back({f[0], ab, ca});
+      next.push_back({f[1], bc, ab});
+      next.push_back({f[2], ca, bc});
+      next.push_back({ab, bc, ca});
+    }
+    m.triangles = std::move(next);
+  }
+  for (Eigen::Vector3d& v : m.vertices) v = r * v.normalized();
+  return m;
 }
 
 /// Box of the given size centred on the origin.

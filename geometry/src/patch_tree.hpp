@@ -1,0 +1,125 @@
+// Exact closest-point queries whose cost grows little with the mesh's
+// resolution on a smooth or piecewise-flat surface (docs/geometry.md,
+// "Closest points: the patch tree").
+//
+// Why not the ray scene's BVH: a sphere of radius d tangent to a surface
+// meshed with triangles of edge e overlaps the axis-aligned boxes of about
+// d / e triangles about the tangent point (a box is as thick as its
+// triangle is wide unless the triangle is axis aligned), so a fingertip
+// query at d = R_f visits 16 times more triangles when e shrinks 16 times.
+// Here the triangles are grouped into *patches*, connected regions whose
+// normals lie within a small angle of the patch's mean normal, and each
+// patch has its own tree of boxes in a frame whose third axis is that mean
+// normal: a box of such a tree is as thick as its triangles tilt, not as
+// they are wide, so the tangent sphere opens only the boxes that hold the
+// tangent point, and a patch whose outline (the convex hull of its vertices
+// in its plane, with its height range) is farther than the best answer so
+// far is skipped before its tree is opened. Embree's BVH over the patches'
+// world boxes finds the patches near a query.
+//
+// Answers are exact: the minimum over all triangles of (squared distance
+// in double, triangle index), the bounds being conservative (float boxes
+// rounded outwards, the search radius padded far beyond the double
+// rounding of the frame changes). So the answer does not depend on the
+// patches, the trees or the order of the search.
+#pragma once
+
+#include <inertigrasp/geometry/triangle_mesh.hpp>
+
+#include <Eigen/Core>
+#include <embree3/rtcore.h>
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <vector>
+
+namespace inertigrasp::geometry::detail {
+
+/// The triangles around each vertex as CSR: those of vertex v are
+/// faces[start[v] .. start[v + 1]).
+void vertex_faces(const TriangleMesh& mesh, std::vector<std::uint32_t>& start, std::vector<std::uint32_t>& faces);
+
+struct PatchTreeOptions {
+  /// A triangle joins a patch when its normal is within this angle of the
+  /// patch's first triangle's normal.
+  double max_normal_angle_deg = 3.0;
+  std::uint32_t leaf_triangles = 4;
+};
+
+/// The best answer so far: a query starts from a real candidate (a hint
+/// triangle's exact closest point) and improves it.
+struct ClosestCandidate {
+  double d2 = std::numeric_limits<double>::infinity();
+  std::uint32_t triangle = 0;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+};
+
+class PatchTree {
+ public:
+  /// Groups and indexes the triangles of `mesh`, which must outlive the
+  /// tree and not change. `vertex_start` / `vertex_faces`: the triangles
+  /// around each vertex (CSR). Degenerate triangles become patches of one.
+  PatchTree(const TriangleMesh& mesh, std::span<const std::uint32_t> vertex_start,
+            std::span<const std::uint32_t> vertex_faces, const PatchTreeOptions& options = {});
+  ~PatchTree();
+  PatchTree(const PatchTree&) = delete;
+  PatchTree& operator=(const PatchTree&) = delete;
+
+  /// Improves `best` to the minimum of (d2, triangle) over every triangle
+  /// whose distance to p could be at most min(max_distance, current best).
+  void closest(const Eigen::Vector3d& p, double max_distance, ClosestCandidate& best) const;
+
+  /// True when some triangle lies within max_distance of p (the distance
+  /// computed as closest() does: sqrt of the double squared distance).
+  [[nodiscard]] bool any_within(const Eigen::Vector3d& p, double max_distance) const;
+
+  [[nodiscard]] std::size_t patch_count() const { return patches_.size(); }
+  [[nodiscard]] std::size_t memory_bytes() const;
+
+ private:
+  // A box in some frame (the world's or a patch's), 32 bytes, so that the
+  // two children of a node, stored side by side, fill one cache line.
+  // count == 0: an inner node, children at first and first + 1; else a leaf
+  // holding items [first, first + count) of its item list.
+  struct alignas(32) Node {
+    std::array<float, 3> lo, hi;
+    std::uint32_t first, count;
+  };
+  // A patch lies in the prism (hull grown by hull_slack) x [z_lo, z_hi] of
+  // its frame: the convex hull of its vertices projected on the frame's
+  // first two axes, and their heights along the third. On a flat patch that
+  // prism is the patch's own outline, so a query whose nearest point lies
+  // on a neighbouring patch across a crease skips this one at once.
+  struct Patch {
+    Eigen::Matrix3d rotation;  // rows: the frame's axes in world coordinates
+    Eigen::Vector3d origin;
+    double z_lo, z_hi, hull_slack;
+    std::uint32_t root;        // in patch_nodes_
+    std::uint32_t hull_begin, hull_size;  // in hull_, counter-clockwise
+  };
+  struct Search;
+
+  const TriangleMesh* mesh_;
+  double scale_;  // bounding-box diagonal: the absolute part of the margins
+  std::vector<Patch> patches_;
+  std::vector<Node> patch_nodes_;     // every patch's tree
+  std::vector<std::uint32_t> triangles_;  // patch-tree leaf items: mesh triangles
+  std::vector<std::array<Eigen::Vector3d, 3>> corners_;  // of triangles_[k], side by side
+  std::vector<Eigen::Vector2d> hull_;  // every patch's hull
+  std::vector<std::array<float, 6>> world_boxes_;  // by patch: lo xyz, hi xyz
+  RTCScene top_ = nullptr;  // Embree's BVH over world_boxes_
+  double float_pad_ = 0.0;  // float rounding of the scene's coordinates
+
+  [[nodiscard]] double patch_distance2(const Patch& patch, const Eigen::Vector3d& q) const;
+  struct Query;
+  void build_top_scene(std::span<const std::array<float, 6>> world);
+  void run(Query& query) const;
+  static bool search_callback(RTCPointQueryFunctionArguments* args);
+  bool search_patch(Query& query, std::uint32_t id) const;
+  static std::uint32_t build(std::vector<Node>& nodes, std::span<std::uint32_t> items, std::uint32_t items_offset,
+                             std::span<const std::array<float, 6>> boxes, std::uint32_t leaf_size);
+};
+
+}  // namespace inertigrasp::geometry::detail

@@ -94,7 +94,8 @@ def experiment_id(conn, name, size=None):
 
 OK_RUNS_SQL = """
 SELECT r.*, c.object_name, c.object_file, c.facets, c.gripper, c.generator, c.closure, c.metric, c.budget,
-       c.stop_after, c.obstacle, c.refine, c.decimate_to, c.longest_side, c.preprocessing_seconds, c.id AS config_id
+       c.stop_after, c.obstacle, c.refine, c.decimate_to, c.longest_side, c.preprocessing_seconds, c.id AS config_id,
+       c.params_json
 FROM runs r JOIN configurations c ON c.id = r.configuration_id
 WHERE c.experiment_id = ? AND c.status = 'ok' AND r.status = 'ok'
 ORDER BY c.id, r.seed
@@ -139,19 +140,48 @@ def largest_budget_runs(runs):
     return [r for r in runs if (r["budget"] or 0, r["refine"] in (None, "", "none")) == best[family(r)]]
 
 
-# Generators whose candidates do not depend on the seed (planner/generator.hpp):
-# their runs with different seeds repeat one run.
+# Generators whose candidates do not depend on the seed with their default
+# options (planner/generator.hpp): their runs with different seeds repeat one run.
 DETERMINISTIC_GENERATORS = {"inertia"}
+# The inertia options that draw from the seed (InertiaGridOptions), as the
+# planner's JSON form names them: (key, is random given the value).
+RANDOM_INERTIA_OPTIONS = (("jitter", lambda v: v > 0), ("order", lambda v: v == "shuffled"),
+                          ("directions", lambda v: v == "random"))
+
+
+def repeats_one_run(run):
+    """Whether the run's seeds repeat one run, decided from its
+    configuration as recorded (configurations.params_json: "generator" and
+    "generator_options", bench/harness/config.cpp), not from the generator
+    id alone: the inertia generator is random when jittered, shuffled or
+    given random directions (the ablations' variants), and any generator
+    repeats when its options fix the "seed" (it overrides the run's). Without
+    a recorded key (or not JSON) the options are the defaults."""
+    try:
+        params = json.loads(run.get("params_json") or "{}")
+    except ValueError:
+        params = {}
+    params = params if isinstance(params, dict) else {}
+    options = params.get("generator_options") or {}
+    if "seed" in options:
+        return True
+    # ablation_runs relabels "generator" by the option set's name; the key has the id.
+    if params.get("generator", run["generator"]) not in DETERMINISTIC_GENERATORS:
+        return False
+    inertia = options.get("inertia") or {}
+    return not any(key in inertia and random(inertia[key]) for key, random in RANDOM_INERTIA_OPTIONS)
 
 
 def distinct_runs(runs):
-    """Drops the seed repeats of deterministic generators (keeps the lowest
-    seed per configuration), so pooled counts do not count one run n times."""
+    """Drops the seed repeats of deterministic configurations (repeats_one_run;
+    keeps the lowest seed per configuration), so pooled counts do not count
+    one run n times; every seed of a random one is kept."""
+    repeats = [repeats_one_run(r) for r in runs]
     lowest = {}
-    for r in runs:
-        if r["generator"] in DETERMINISTIC_GENERATORS:
+    for r, repeat in zip(runs, repeats):
+        if repeat:
             lowest[r["config_id"]] = min(lowest.get(r["config_id"], r["seed"]), r["seed"])
-    return [r for r in runs if r["generator"] not in DETERMINISTIC_GENERATORS or r["seed"] == lowest[r["config_id"]]]
+    return [r for r, repeat in zip(runs, repeats) if not repeat or r["seed"] == lowest[r["config_id"]]]
 
 
 def accepted_scores(conn, exp_id):

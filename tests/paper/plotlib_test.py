@@ -9,6 +9,7 @@ they share, so that a change to one of them shows here with the value that
 moved, not only as a changed figure.
 """
 
+import json
 import math
 import os
 import sqlite3
@@ -74,6 +75,48 @@ class RunSelections(unittest.TestCase):
         runs = [run(id=1, seed=3), run(id=2, seed=1), run(id=3, seed=0, generator="borst-random"),
                 run(id=4, seed=1, generator="borst-random")]
         self.assertEqual([r["id"] for r in pl.distinct_runs(runs)], [2, 3, 4])
+
+    def test_distinct_runs_keep_every_seed_of_a_random_configuration(self):
+        def key(generator, options):  # configurations.params_json as the harness writes it
+            return json.dumps({"generator": generator, "generator_options": options})
+
+        pairs = [  # (generator as the run row names it, params_json, both seeds kept)
+            ("inertia", key("inertia", {"inertia": {"jitter": 0.5}}), True),
+            ("inertia", key("inertia", {"inertia": {"order": "shuffled"}}), True),
+            ("inertia", key("inertia", {"inertia": {"directions": "random"}}), True),
+            ("inertia", key("inertia", {"inertia": {"jitter": 0, "order": "central"}}), False),
+            ("inertia", key("inertia", {}), False),
+            ("surface-random", key("surface-random", {"seed": 5}), False),  # the options fix the seed
+            ("surface-random", key("surface-random", {}), True),
+            # ablation_runs names the row by its option set; the key keeps the generator id.
+            ("jitter", key("inertia", {"inertia": {"jitter": 0.25}}), True),
+            ("finer-grid", key("inertia", {"inertia": {"tilt_steps": 4}}), False),
+        ]
+        runs, expected = [], []
+        for c, (generator, params, random) in enumerate(pairs, start=1):
+            runs += [run(id=2 * c, config_id=c, seed=1, generator=generator, params_json=params),
+                     run(id=2 * c + 1, config_id=c, seed=0, generator=generator, params_json=params)]
+            expected += [2 * c, 2 * c + 1] if random else [2 * c + 1]  # the lowest seed, 0
+        self.assertEqual([r["id"] for r in pl.distinct_runs(runs)], expected)
+
+    def test_distinct_runs_read_the_options_from_the_database(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            path, conn = schema_database(tmp)
+            for cid, params in ((1, '{"generator": "inertia", "generator_options": {"inertia": {"jitter": 0.5}}}'),
+                                (2, '{"generator": "inertia", "generator_options": {}}')):
+                conn.execute("INSERT INTO configurations (id, experiment_id, key, object_name, object_file, gripper,"
+                             " generator, closure, metric, budget, params_json, status)"
+                             " VALUES (?, 1, ?, 'box', 'box.off', 'g', 'inertia', 'c', 'm', 10, ?, 'ok')",
+                             (cid, str(cid), params))
+                for seed in (0, 1, 2):
+                    conn.execute("INSERT INTO runs (id, configuration_id, seed, threads, status)"
+                                 " VALUES (?, ?, ?, 1, 'ok')", (10 * cid + seed, cid, seed))
+            conn.commit()
+            conn.close()
+            ro = pl.connect(path)
+            # The jittered configuration keeps its three seeds, the exact grid its seed 0.
+            self.assertEqual([r["id"] for r in pl.distinct_runs(pl.ok_runs(ro, 1))], [10, 11, 12, 20])
+            ro.close()
 
     def test_median_or_none(self):
         self.assertIsNone(pl.median_or_none([]))

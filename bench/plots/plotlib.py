@@ -571,16 +571,23 @@ def km_restricted_mean(event_times, survival, horizon):
     return float(np.sum(np.diff(edges) * levels))
 
 
+def cpu_seconds(run):
+    """runs.cpu_seconds: the process CPU time of plan(), setup excluded;
+    None where not recorded (databases older than the column)."""
+    return run.get("cpu_seconds")
+
+
 def best_at_seconds(run, scores, seconds):
     """Best quality (higher-is-better, 0 before the first force-closure
-    grasp) a run would return if stopped after each of `seconds` of
-    planning. The database stores no time per candidate, so the run's
-    planning_seconds is spread evenly over its candidates: the budget
-    reached at s seconds is floor(s * candidates / planning_seconds).
-    None for a run without a planning time or candidates."""
-    if not run["planning_seconds"] or not run["candidates"]:
+    grasp) a run would return if stopped after each of `seconds` CPU
+    seconds of planning (cpu_seconds, not the wall clock, which a loaded
+    machine inflates). The database stores no time per candidate, so the
+    run's CPU time is spread evenly over its candidates: the budget reached
+    at s seconds is floor(s * candidates / cpu_seconds). None for a run
+    without a CPU time or candidates."""
+    if not cpu_seconds(run) or not run["candidates"]:
         return None
-    budgets = np.floor(np.asarray(seconds, dtype=float) * run["candidates"] / run["planning_seconds"])
+    budgets = np.floor(np.asarray(seconds, dtype=float) * run["candidates"] / cpu_seconds(run))
     return budget_curve(budgets.astype(int), scores.get(run["id"], []), run["candidates"], False)
 
 

@@ -12,6 +12,10 @@ set_tests_properties(paper_plots_synthetic_test PROPERTIES TIMEOUT 600)
 add_test(NAME paper_plotlib_test
          COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plotlib_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(paper_plotlib_test PROPERTIES TIMEOUT 120)
+# The plot and table scripts on small databases of hand-chosen rows.
+add_test(NAME paper_scripts_test
+         COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(paper_scripts_test PROPERTIES TIMEOUT 300)
 # The physics-prediction analysis (bench/plots/prediction.py): ROC AUC against
 # hand-worked values and SciPy, and its scripts on a database of known answer.
 add_test(NAME paper_prediction_test

@@ -314,13 +314,16 @@ class ClaimStatistics(unittest.TestCase):
         self.assertEqual((point, hi), (math.inf, math.inf))
         self.assertFalse(math.isnan(lo))
 
-    def test_best_at_seconds_spreads_the_run_time_over_its_candidates(self):
+    def test_best_at_seconds_spreads_the_run_cpu_time_over_its_candidates(self):
         scores = {1: [(2, 0.3), (5, 0.6)]}
-        r = run(id=1, candidates=10, planning_seconds=1.0)  # 0.1 s per candidate
+        # 0.1 CPU second per candidate; the wall clock (0.05 s each) is not the axis.
+        r = run(id=1, candidates=10, cpu_seconds=1.0, planning_seconds=0.5)
         # After 0.55 s five candidates (0-4) are done, after 0.65 s six (0-5).
         np.testing.assert_allclose(pl.best_at_seconds(r, scores, [0.05, 0.3, 0.55, 0.65, 5.0]),
                                    [0.0, 0.3, 0.3, 0.6, 0.6])
-        self.assertIsNone(pl.best_at_seconds(run(candidates=10, planning_seconds=None), scores, [1.0]))
+        # No CPU time recorded (an older database): no curve, whatever the wall clock.
+        self.assertIsNone(pl.best_at_seconds(run(candidates=10, planning_seconds=1.0), scores, [1.0]))
+        self.assertIsNone(pl.best_at_seconds(run(candidates=10, cpu_seconds=None), scores, [1.0]))
 
     def test_object_summaries_keep_censored_runs(self):
         scores = {1: [(0, 0.5)], 2: [(4, 0.2)]}

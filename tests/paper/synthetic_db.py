@@ -101,12 +101,13 @@ def make(schema_path, out_path, generator_effect="mixed"):
         scores, stages = replay if replay is not None else draw_candidates(candidates, p_fc, quality_scale)
         first = min(scores) if scores else None
         total = candidates * seconds_per_candidate
+        # CPU time below the wall clock, as on a shared machine (quality_cpu reads it).
         cur = conn.execute(
             "INSERT INTO runs (configuration_id, seed, threads, status, total_seconds, planning_seconds,"
             " generate_seconds, candidates, force_closure_grasps, first_force_closure_candidate, best_quality,"
-            " finished_at) VALUES (?, ?, 1, 'ok', ?, ?, ?, ?, ?, ?, ?, '')",
+            " finished_at, cpu_seconds, load_average) VALUES (?, ?, 1, 'ok', ?, ?, ?, ?, ?, ?, ?, '', ?, 0.5)",
             (config, seed, total * 1.1, total, total * 0.6, candidates, len(scores), first,
-             max(scores.values()) if scores else None))
+             max(scores.values()) if scores else None, total * 0.9))
         run_id = cur.lastrowid
         conn.executemany("INSERT INTO candidates (run_id, idx, stage, reason, score) VALUES (?, ?, ?, ?, ?)",
                          [(run_id, *s) for s in stages])

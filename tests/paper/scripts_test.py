@@ -1,0 +1,106 @@
+"""The plot and table scripts of bench/plots on small databases of
+hand-chosen rows, against values worked out by hand (plots_test.py runs
+them end to end on random data). Run by CTest with Debian's /usr/bin/python3:
+
+    scripts_test.py REPO
+"""
+
+import json
+import os
+import sqlite3
+import subprocess
+import sys
+import tempfile
+import unittest
+
+REPO = (sys.argv.pop(1) if len(sys.argv) > 1 and os.path.isdir(os.path.join(sys.argv[1], "bench", "plots"))
+        else os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+
+
+class Database:
+    """A database of the harness's schema, filled row by row."""
+
+    def __init__(self, directory):
+        self.path = os.path.join(directory, "db.sqlite")
+        self.conn = sqlite3.connect(self.path)
+        with open(os.path.join(REPO, "bench", "harness", "schema.sql"), encoding="utf-8") as schema:
+            self.conn.executescript(schema.read())
+
+    def experiment(self, name, config):
+        return self.conn.execute("INSERT INTO experiments (name, size, config_json) VALUES (?, 'tiny', ?)",
+                                 (name, json.dumps(config))).lastrowid
+
+    def configuration(self, exp, obj="cube", file="cube.off", generator="inertia", budget=10, preprocessing=None):
+        key = json.dumps({"object": obj, "generator": generator, "budget": budget})
+        return self.conn.execute(
+            "INSERT INTO configurations (experiment_id, key, object_name, object_file, facets, gripper, generator,"
+            " closure, metric, budget, params_json, status, preprocessing_seconds)"
+            " VALUES (?, ?, ?, ?, 12, 'g', ?, 'li-geometric', 'epsilon-l1/fast', ?, ?, 'ok', ?)",
+            (exp, key, obj, file, generator, budget, key, preprocessing)).lastrowid
+
+    def run(self, config, seed, accepted=(), candidates=10, **seconds):
+        """A finished run whose accepted candidates are [(index, score)]."""
+        columns = ", ".join(["configuration_id", "seed", "threads", "status", "candidates", "force_closure_grasps",
+                             "first_force_closure_candidate", "best_quality", *seconds])
+        values = [config, seed, 1, "ok", candidates, len(accepted), min((i for i, _ in accepted), default=None),
+                  max((s for _, s in accepted), default=None), *seconds.values()]
+        run_id = self.conn.execute(f"INSERT INTO runs ({columns}) VALUES ({', '.join('?' * len(values))})",
+                                   values).lastrowid
+        self.conn.executemany("INSERT INTO candidates (run_id, idx, stage, score) VALUES (?, ?, 'accepted', ?)",
+                              [(run_id, i, s) for i, s in accepted])
+        return run_id
+
+    def close(self):
+        self.conn.commit()
+        self.conn.close()
+
+
+def script(name, db, out, *extra):
+    """Runs bench/plots/NAME.py; returns its stderr."""
+    proc = subprocess.run([sys.executable, os.path.join(REPO, "bench", "plots", name + ".py"), "--db", db,
+                           "--out", out, *extra], capture_output=True, text=True, timeout=300)
+    if proc.returncode != 0:
+        raise AssertionError(f"{name} exited {proc.returncode}: {proc.stderr[-800:]}")
+    return proc.stderr
+
+
+def tsv(path):
+    with open(path, encoding="utf-8") as f:
+        header, *rows = [line.rstrip("\n").split("\t") for line in f]
+    return [dict(zip(header, row)) for row in rows]
+
+
+class QualityCpu(unittest.TestCase):
+    def test_the_axis_is_the_runs_cpu_time_not_its_wall_clock(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            db = Database(tmp)
+            exp = db.experiment("generator_compare", {})
+            # 10 candidates in 1 CPU second (0.1 s each) but 0.5 wall seconds;
+            # force closure at candidates 2 (quality 0.3) and 5 (0.6).
+            db.run(db.configuration(exp), 0, [(2, 0.3), (5, 0.6)], cpu_seconds=1.0, planning_seconds=0.5)
+            db.close()
+            script("quality_cpu", db.path, tmp)
+            rows = tsv(os.path.join(tmp, "quality_cpu.tsv"))
+            seconds = [float(list(r.values())[1]) for r in rows]  # the x column, whatever its header
+            # From one candidate's CPU time to the run's: 0.1 to 1 s (the wall clock would give 0.05 to 0.5).
+            self.assertAlmostEqual(seconds[0], 0.1)
+            self.assertAlmostEqual(seconds[-1], 1.0)
+            self.assertEqual(list(rows[0])[1], "cpu_seconds")
+            self.assertEqual(float(rows[0]["median"]), 0.0)  # one candidate done, no grasp yet
+            self.assertEqual(float(rows[-1]["median"]), 0.6)
+            # Quality 0.6 needs candidates 0-5, 0.6 CPU seconds; the grid's steps are 1.05 apart.
+            first_best = min(s for s, r in zip(seconds, rows) if float(r["median"]) == 0.6)
+            self.assertTrue(0.6 <= first_best < 0.6 * 1.05, first_best)
+
+    def test_skips_when_no_cpu_time_was_recorded(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            db = Database(tmp)
+            exp = db.experiment("generator_compare", {})
+            db.run(db.configuration(exp), 0, [(2, 0.3)], planning_seconds=0.5)  # an older database's run
+            db.close()
+            self.assertIn("no run with a CPU time", script("quality_cpu", db.path, tmp))
+            self.assertFalse(os.path.exists(os.path.join(tmp, "quality_cpu.png")))
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=1)

@@ -117,6 +117,20 @@ def generator_option_names(conn, exp_id):
     return names
 
 
+def experiment_analysis(conn, exp_id):
+    """The "analysis" object of the experiment's stored config
+    (experiments.config_json): the thresholds and budgets of the report's
+    statistics, fixed with the experiment rather than in a script; {} when
+    the config has none or is not JSON."""
+    row = conn.execute("SELECT config_json FROM experiments WHERE id = ?", (exp_id,)).fetchone()
+    try:
+        config = json.loads(row["config_json"] or "{}") if row else {}
+    except ValueError:
+        return {}
+    analysis = config.get("analysis") if isinstance(config, dict) else None
+    return analysis if isinstance(analysis, dict) else {}
+
+
 def ok_runs(conn, exp_id):
     """Finished runs of the experiment with their configuration columns."""
     return [dict(r) for r in conn.execute(OK_RUNS_SQL, (exp_id,))]

@@ -250,7 +250,7 @@ def synthetic(repo):
         table_rows = [l.split("\t") for l in open(os.path.join(out, "generator_table.tsv")).read().splitlines()[1:]]
         check(len(table_rows) == len(direct), f"synthetic: generator_table has {len(table_rows)} rows, "
                                               f"expected {len(direct)}")
-        for obj, gen, _, found, median, _, _ in table_rows:
+        for obj, gen, _, found, median, *_ in table_rows:
             expected = direct.get((obj, gen), [])
             check(int(found) == len(expected), f"synthetic: generator_table found count for {obj}/{gen}")
             check(median == "" if not expected else abs(float(median) - float(np.median(expected))) < 1e-9,

@@ -102,5 +102,33 @@ class QualityCpu(unittest.TestCase):
             self.assertFalse(os.path.exists(os.path.join(tmp, "quality_cpu.png")))
 
 
+class GeneratorTable(unittest.TestCase):
+    def database(self, tmp, config):
+        db = Database(tmp)
+        exp = db.experiment("generator_compare", config)
+        c = db.configuration(exp, generator="borst-random", budget=10)
+        db.run(c, 0, [(1, 0.2), (4, 0.5)])  # best 0.2 after 3 candidates, 0.5 after 10
+        db.run(c, 1, [(6, 0.4)])  # none after 3, 0.4 after 10
+        db.close()
+        return db.path
+
+    def test_the_small_budget_is_the_configs(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            script("generator_table", self.database(tmp, {"analysis": {"small_budget": 3}}), tmp)
+            (row,) = tsv(os.path.join(tmp, "generator_table.tsv"))
+            self.assertEqual((row["small_budget"], row["budget"]), ("3", "10"))
+            self.assertAlmostEqual(float(row["best_at_small_budget"]), (0.2 + 0.0) / 2)  # mean over the seeds
+            self.assertAlmostEqual(float(row["best_at_budget"]), (0.5 + 0.4) / 2)
+            tex = open(os.path.join(tmp, "generator_table.tex"), encoding="utf-8").read()
+            self.assertIn("best @3 & best @10", tex)
+            self.assertIn(r"\textbf{0.100} & \textbf{0.450}", tex)  # the only generator is the best
+
+    def test_skips_without_the_configs_small_budget(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            stderr = script("generator_table", self.database(tmp, {"analysis": {"alpha": 0.05}}), tmp)
+            self.assertIn("small_budget", stderr)
+            self.assertFalse(os.path.exists(os.path.join(tmp, "generator_table.tex")))
+
+
 if __name__ == "__main__":
     unittest.main(verbosity=1)

@@ -273,6 +273,16 @@ def median_or_none(values):
     return statistics.median(values) if values else None
 
 
+def quartiles(values):
+    """(25th, 75th percentile) of values, linearly interpolated between
+    order statistics (numpy's default): the interquartile range of timing
+    repeats. None for fewer than 2 values, which have no spread."""
+    if len(values) < 2:
+        return None
+    q25, q75 = np.percentile(np.asarray(values, dtype=float), [25, 75])
+    return float(q25), float(q75)
+
+
 def budget_curve(budgets, accepted, candidates, lower_is_better):
     """q(b) for each b in budgets: the best ranking-metric value among the
     force-closure candidates with index < b, accepted being the run's

@@ -10,8 +10,11 @@ about the paper's facet count). A mesh that is not the paper's own model
 Our columns: facets after repair/decimation, preprocessing
 (configurations.preprocessing_seconds: import, repair, decimation, mass
 properties, BVH; once per configuration), planning (runs.total_seconds:
-setup + plan(), mean over seeds), their sum as the total of the paper's
-"whole process", force-closure grasps found
+setup + plan(), wall clock) and its CPU time (runs.cpu_seconds: plan()
+only, setup excluded), each the median over the seeds with their
+interquartile range in brackets (the seeds of the deterministic inertia
+sequence are timing repeats), the planning median plus preprocessing as
+the total of the paper's "whole process", force-closure grasps found
 and best quality (the ranking metric; the inertia generator is deterministic
 so seeds agree, the median is shown). A configuration the harness skipped
 (e.g. a missing mesh file) is listed with its reason, never left out.
@@ -107,8 +110,12 @@ def our_rows(conn, exp_id):
             # preprocessing (import, repair, decimation, mass properties, BVH)
             # is measured once and added for the paper's "whole process".
             # The inertia sequence is deterministic: its seeds are timing
-            # repeats, summarised by their median.
-            row["planning"] = statistics.median(r["total_seconds"] for r in rs if r["total_seconds"] is not None)
+            # repeats, summarised by their median and interquartile range.
+            # Databases older than runs.cpu_seconds have no CPU times.
+            wall = [r["total_seconds"] for r in rs if r["total_seconds"] is not None]
+            cpu = [r["cpu_seconds"] for r in rs if r.get("cpu_seconds") is not None]
+            row["planning"], row["planning_iqr"] = statistics.median(wall), pl.quartiles(wall)
+            row["cpu"], row["cpu_iqr"] = pl.median_or_none(cpu), pl.quartiles(cpu)
             row["preprocessing"] = c["preprocessing_seconds"]
             row["seconds"] = row["planning"] + (c["preprocessing_seconds"] or 0.0)
             row["grasps"] = statistics.median(pl.fc_grasp_counts(rs))
@@ -117,6 +124,24 @@ def our_rows(conn, exp_id):
             row["candidates"] = statistics.median(r["candidates"] or 0 for r in rs)
         out.append(row)
     return out
+
+
+def with_iqr(median, iqr):
+    """A time cell: the median, then the interquartile range in brackets
+    when there are repeats to have one."""
+    return pl.fmt(median) if iqr is None else f"{pl.fmt(median)} [{pl.fmt(iqr[0])}, {pl.fmt(iqr[1])}]"
+
+
+def iqr_tsv(median, iqr):
+    """median, q25, q75 as TSV cells (empty where there is none)."""
+    values = [median, *(iqr or (None, None))]
+    return "\t".join("" if v is None else f"{v:.6g}" for v in values)
+
+
+def time_cells(o):
+    """prep. & plan & CPU & total, the cells of a measured row."""
+    return (f"{pl.fmt(o['preprocessing'])} & {with_iqr(o['planning'], o['planning_iqr'])} & "
+            f"{with_iqr(o['cpu'], o['cpu_iqr'])} & {pl.fmt(o['seconds'])}")
 
 
 def describe(c):
@@ -139,17 +164,20 @@ def draw(conn, exp_id, args):
     paper = read_paper_table(args.paper_table)
     ours = our_rows(conn, exp_id)
     used = set()
-    tex = pl.tabular_head("llrrrrrrr", r"object & source & facets & prep.\ (s) & plan (s) & total (s) & FC grasps & "
-                                       "best quality & candidates")
+    tex = pl.tabular_head("llrrrrrrrr", r"object & source & facets & prep.\ (s) & plan (s) & CPU (s) & total (s) & "
+                                        "FC grasps & best quality & candidates")
+    # total_seconds = preprocessing + the planning median; then each time's median, q25, q75 over the seeds.
     tsv = ["paper_object\tsource\tobject_name\tfacets\ttotal_seconds\tfc_grasps\tbest_quality\tcandidates\t"
-           "first_fc\tstatus"]  # total_seconds = preprocessing + planning
+           "first_fc\tstatus\tplan_seconds\tplan_q25\tplan_q75\tcpu_seconds\tcpu_q25\tcpu_q75\tseeds"]
+    blank_times = "\t".join([""] * 7)
     for p in paper:
-        tex.append(f"{pl.latex_escape(p['object'])} & paper & {p['facets']} & -- & -- & "
+        tex.append(f"{pl.latex_escape(p['object'])} & paper & {p['facets']} & -- & -- & -- & "
                    f"{p['seconds']:g} & {p['grasps']} & {p['quality']:g} & -- \\\\")
-        tsv.append(f"{p['object']}\tpaper\t\t{p['facets']}\t{p['seconds']}\t{p['grasps']}\t{p['quality']}\t\t\t")
+        tsv.append(f"{p['object']}\tpaper\t\t{p['facets']}\t{p['seconds']}\t{p['grasps']}\t{p['quality']}\t\t\t\t"
+                   + blank_times)
         mine = [o for o in ours if matches(p["object"], o["configuration"])]
         if not mine:
-            tex.append(r" & ours & \multicolumn{7}{l}{not in this database} \\")
+            tex.append(r" & ours & \multicolumn{8}{l}{not in this database} \\")
         for o in sorted(mine, key=lambda o: (-(o["configuration"]["decimate_to"] or 0),
                                              o["configuration"]["stop_after"] or 0)):
             c = o["configuration"]
@@ -161,21 +189,21 @@ def draw(conn, exp_id, args):
                 label += f" ({pl.latex_escape(c['object_name'])})"
             if o["status"] != "ok" or not o["runs"]:
                 reason = o["reason"] or "no finished run"
-                tex.append(f" & {label} & \\multicolumn{{7}}{{l}}{{skipped: {pl.latex_escape(reason)[:60]}}} \\\\")
-                tsv.append(f"{p['object']}\t{describe(c)}\t{c['object_name']}\t\t\t\t\t\t\t{o['status']}")
+                tex.append(f" & {label} & \\multicolumn{{8}}{{l}}{{skipped: {pl.latex_escape(reason)[:60]}}} \\\\")
+                tsv.append(f"{p['object']}\t{describe(c)}\t{c['object_name']}\t\t\t\t\t\t\t{o['status']}\t"
+                           + blank_times)
                 continue
-            tex.append(f" & {label} & {pl.fmt(c['facets'])} & {pl.fmt(o['preprocessing'])} & "
-                       f"{pl.fmt(o['planning'])} & {pl.fmt(o['seconds'])} & {pl.fmt(o['grasps'])} & "
+            tex.append(f" & {label} & {pl.fmt(c['facets'])} & {time_cells(o)} & {pl.fmt(o['grasps'])} & "
                        f"{pl.fmt(o['quality'])} & {pl.fmt(o['candidates'])} \\\\")
             tsv.append(f"{p['object']}\t{describe(c)}\t{c['object_name']}\t{c['facets']}\t{o['seconds']:.6g}\t"
                        f"{o['grasps']}\t{o['quality'] if o['quality'] is not None else ''}\t{o['candidates']}\t"
-                       f"{o['first'] if o['first'] is not None else ''}\tok")
+                       f"{o['first'] if o['first'] is not None else ''}\tok\t"
+                       f"{iqr_tsv(o['planning'], o['planning_iqr'])}\t{iqr_tsv(o['cpu'], o['cpu_iqr'])}\t{o['runs']}")
         tex.append(r"\midrule")
     extra_rows = [o for o in ours if o["configuration"]["id"] not in used and o["runs"]]
     for o in extra_rows:  # objects of the experiment the paper did not have
         c = o["configuration"]
-        tex.append(f"{pl.latex_escape(c['object_name'])} & {describe(c)} & {pl.fmt(c['facets'])} & "
-                   f"{pl.fmt(o['preprocessing'])} & {pl.fmt(o['planning'])} & {pl.fmt(o['seconds'])} & "
+        tex.append(f"{pl.latex_escape(c['object_name'])} & {describe(c)} & {pl.fmt(c['facets'])} & {time_cells(o)} & "
                    f"{pl.fmt(o['grasps'])} & {pl.fmt(o['quality'])} & {pl.fmt(o['candidates'])} \\\\")
     pl.write_tabular(args.out, "table1.tex", tex)
     pl.write_tsv(args.out, "table1.tsv", tsv)

@@ -122,6 +122,14 @@ class RunSelections(unittest.TestCase):
         self.assertIsNone(pl.median_or_none([]))
         self.assertEqual(pl.median_or_none([4, 1, 2, 10]), 3)
 
+    def test_quartiles_interpolate_between_order_statistics(self):
+        # Sorted 1, 2, 4: the 25th percentile is halfway from 1 to 2, the 75th from 2 to 4.
+        self.assertEqual(pl.quartiles([4, 1, 2]), (1.5, 3.0))
+        # Sorted 1, 2, 3, 4: positions 0.75 and 2.25.
+        self.assertEqual(pl.quartiles([3, 1, 4, 2]), (1.75, 3.25))
+        self.assertIsNone(pl.quartiles([5.0]))  # one repeat has no spread
+        self.assertIsNone(pl.quartiles([]))
+
 
 class BudgetCurve(unittest.TestCase):
     accepted = [(7, 0.6), (2, 0.3), (5, 0.1)]  # (candidate index, score), any order

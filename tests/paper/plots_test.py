@@ -106,7 +106,7 @@ def check_table1(out, context, expect_ours, expect_extra=()):
     text = open(path, encoding="utf-8").read()
     for obj in PAPER_OBJECTS:
         check(f"{obj} & paper & " in text, f"{context}: table1.tex lacks the paper's {obj} row")
-    check("Horse & paper & 600 & -- & -- & 7.41 & 17 & 0.66" in text,
+    check("Horse & paper & 600 & -- & -- & -- & 7.41 & 17 & 0.66" in text,
           f"{context}: the paper's horse row (600 facets, 7.41 s, 17 grasps, 0.66) is not verbatim")
     blocks = {}
     current = None
@@ -122,10 +122,18 @@ def check_table1(out, context, expect_ours, expect_extra=()):
         measured = [l for l in blocks.get(obj.lower(), []) if "& ours" in l and "multicolumn" not in l]
         check(bool(measured), f"{context}: table1.tex has no measured row under the paper's {obj}")
         for l in measured:
+            # object, source, facets, prep., plan, CPU, total, grasps, quality, candidates; the
+            # plan and CPU cells are "median [q25, q75]" over the seeds (the median alone for one).
             cells = [c.strip() for c in l.rstrip("\\ ").split("&")]
-            check(all(c not in ("", "--") for c in cells[2:8]), f"{context}: incomplete Table I row: {l}")
-            check(abs(float(cells[3]) + float(cells[4]) - float(cells[5])) <= 0.02 * float(cells[5]) + 1e-3,
+            check(all(c not in ("", "--") for c in cells[2:9]), f"{context}: incomplete Table I row: {l}")
+            times = {k: [float(x) for x in cells[i].replace("[", " ").replace("]", " ").replace(",", " ").split()]
+                     for k, i in (("prep", 3), ("plan", 4), ("cpu", 5), ("total", 6))}
+            check(abs(times["prep"][0] + times["plan"][0] - times["total"][0]) <= 0.02 * times["total"][0] + 1e-3,
                   f"{context}: Table I total is not preprocessing + planning: {l}")
+            for k in ("plan", "cpu"):
+                t = times[k]
+                check(len(t) == 1 or (len(t) == 3 and t[1] <= t[0] <= t[2]),
+                      f"{context}: Table I {k} cell is not a median inside its interquartile range: {l}")
     for obj in expect_extra:  # its own row, or a row under the paper object it stands in for
         check(any("& ours" in l and (l.startswith(f"{obj} & ") or f"({obj})" in l) for l in text.splitlines()),
               f"{context}: table1.tex has no row for {obj}")

@@ -64,6 +64,11 @@ def script(name, db, out, *extra):
     return proc.stderr
 
 
+def read(path):
+    with open(path, encoding="utf-8") as f:
+        return f.read()
+
+
 def tsv(path):
     with open(path, encoding="utf-8") as f:
         header, *rows = [line.rstrip("\n").split("\t") for line in f]
@@ -102,6 +107,31 @@ class QualityCpu(unittest.TestCase):
             self.assertFalse(os.path.exists(os.path.join(tmp, "quality_cpu.png")))
 
 
+class TableOne(unittest.TestCase):
+    def test_times_are_medians_with_their_interquartile_range_over_the_seeds(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            db = Database(tmp)
+            exp = db.experiment("table1", {})
+            c = db.configuration(exp, budget=0, preprocessing=0.25)
+            # Wall 4, 1, 2 s and CPU 1.0, 0.5, 0.6 s: medians 2 and 0.6; linear quartiles
+            # 1 + (2 - 1) / 2 = 1.5 and 2 + (4 - 2) / 2 = 3, 0.55 and 0.8.
+            for seed, (wall, cpu) in enumerate(((4.0, 1.0), (1.0, 0.5), (2.0, 0.6))):
+                db.run(c, seed, total_seconds=wall, cpu_seconds=cpu)
+            one = db.configuration(exp, obj="cube-once", file="cube.off", budget=0, preprocessing=0.25)
+            db.run(one, 0, total_seconds=3.0, cpu_seconds=2.0)  # a single run has no spread
+            db.close()
+            script("table1", db.path, tmp)
+            tex = read(os.path.join(tmp, "table1.tex"))
+            self.assertIn(r" & ours, full resolution & 12 & 0.250 & 2.00 [1.50, 3.00] & 0.600 [0.550, 0.800] & "
+                          r"2.25 & 0 & -- & 10 \\", tex)
+            self.assertIn(r" & ours, full resolution (cube-once) & 12 & 0.250 & 3.00 & 2.00 & 3.25 & 0 & -- & 10 \\",
+                          tex)
+            row = next(r for r in tsv(os.path.join(tmp, "table1.tsv")) if r["object_name"] == "cube")
+            self.assertEqual([row[k] for k in ("plan_seconds", "plan_q25", "plan_q75", "cpu_seconds", "cpu_q25",
+                                               "cpu_q75", "seeds", "total_seconds")],
+                             ["2", "1.5", "3", "0.6", "0.55", "0.8", "3", "2.25"])
+
+
 class GeneratorTable(unittest.TestCase):
     def database(self, tmp, config):
         db = Database(tmp)
@@ -119,7 +149,7 @@ class GeneratorTable(unittest.TestCase):
             self.assertEqual((row["small_budget"], row["budget"]), ("3", "10"))
             self.assertAlmostEqual(float(row["best_at_small_budget"]), (0.2 + 0.0) / 2)  # mean over the seeds
             self.assertAlmostEqual(float(row["best_at_budget"]), (0.5 + 0.4) / 2)
-            tex = open(os.path.join(tmp, "generator_table.tex"), encoding="utf-8").read()
+            tex = read(os.path.join(tmp, "generator_table.tex"))
             self.assertIn("best @3 & best @10", tex)
             self.assertIn(r"\textbf{0.100} & \textbf{0.450}", tex)  # the only generator is the best
 

@@ -205,11 +205,14 @@ PatchTree::PatchTree(const TriangleMesh& mesh, std::span<const std::uint32_t> ve
   const std::size_t nf = mesh.triangles.size();
   scale_ = std::max(bounding_box(mesh).diagonal(), std::numeric_limits<double>::min());
 
-  std::vector<Eigen::Vector3d> area(nf), normal(nf);
+  // Unit normals in float (zero for a degenerate triangle): they only decide
+  // the grouping, which the answers do not depend on, and the build's peak
+  // memory counts (issue 18's bytes per facet).
+  std::vector<Eigen::Vector3f> normal(nf);
   for (std::size_t f = 0; f < nf; ++f) {
-    area[f] = area_vector(mesh, f);
-    const double a = area[f].norm();
-    normal[f] = a > 0.0 && std::isfinite(a) ? Eigen::Vector3d(area[f] / a) : Eigen::Vector3d::Zero();
+    const Eigen::Vector3d area = area_vector(mesh, f);
+    const double a = area.norm();
+    normal[f] = a > 0.0 && std::isfinite(a) ? Eigen::Vector3f((area / a).cast<float>()) : Eigen::Vector3f::Zero();
   }
 
   // Region growing over triangles that share a vertex, seeds in index order.
@@ -223,13 +226,13 @@ PatchTree::PatchTree(const TriangleMesh& mesh, std::span<const std::uint32_t> ve
     patch_begin.push_back(static_cast<std::uint32_t>(triangles_.size()));
     patch_of[seed] = id;
     triangles_.push_back(seed);
-    const Eigen::Vector3d n0 = normal[seed];
+    const Eigen::Vector3f n0 = normal[seed];
     if (n0.isZero()) continue;  // degenerate: a patch of its own
     for (std::size_t k = patch_begin.back(); k < triangles_.size(); ++k) {
       for (Index v : mesh.triangles[triangles_[k]]) {
         for (std::uint32_t j = vertex_start[v]; j < vertex_start[v + 1]; ++j) {
           const std::uint32_t g = vertex_faces[j];
-          if (patch_of[g] != kUnassigned || !(normal[g].dot(n0) >= cos_tol)) continue;
+          if (patch_of[g] != kUnassigned || !(normal[g].dot(n0) >= static_cast<float>(cos_tol))) continue;
           patch_of[g] = id;
           triangles_.push_back(g);
         }
@@ -237,19 +240,21 @@ PatchTree::PatchTree(const TriangleMesh& mesh, std::span<const std::uint32_t> ve
     }
   }
   patch_begin.push_back(static_cast<std::uint32_t>(triangles_.size()));
+  std::vector<Eigen::Vector3f>().swap(normal);
+  std::vector<std::uint32_t>().swap(patch_of);
 
   // Per patch: its frame, its triangles' boxes in it, its outline, its
   // tree; and its world box for Embree.
   const std::size_t np = patch_begin.size() - 1;
   patches_.resize(np);
-  std::vector<Box> local(nf), world(np);
+  std::vector<Box> local, world(np);  // local: the current patch's triangles
   patch_nodes_.reserve(nf);
   for (std::size_t p = 0; p < np; ++p) {
     const std::uint32_t begin = patch_begin[p], end = patch_begin[p + 1];
     Eigen::Vector3d sum = Eigen::Vector3d::Zero(), centroid = Eigen::Vector3d::Zero();
     for (std::uint32_t k = begin; k < end; ++k) {
       const std::uint32_t f = triangles_[k];
-      sum += area[f];
+      sum += area_vector(mesh, f);
       centroid += (mesh.corner(f, 0) + mesh.corner(f, 1) + mesh.corner(f, 2)) / 3.0;
     }
     Patch& patch = patches_[p];
@@ -259,13 +264,14 @@ PatchTree::PatchTree(const TriangleMesh& mesh, std::span<const std::uint32_t> ve
     std::vector<Eigen::Vector2d> flat;
     patch.z_lo = kInf, patch.z_hi = -kInf;
     double extent = 0.0;
+    local.resize(end - begin);
     for (std::uint32_t k = begin; k < end; ++k) {
       const std::uint32_t f = triangles_[k];
       const std::array<Eigen::Vector3d, 3> corners{mesh.corner(f, 0), mesh.corner(f, 1), mesh.corner(f, 2)};
       const std::array<Eigen::Vector3d, 3> in_patch{patch.rotation * (corners[0] - patch.origin),
                                                     patch.rotation * (corners[1] - patch.origin),
                                                     patch.rotation * (corners[2] - patch.origin)};
-      local[k] = box_of(in_patch);
+      local[k - begin] = box_of(in_patch);
       world[p] = k == begin ? box_of(corners) : merge(world[p], box_of(corners));
       for (const Eigen::Vector3d& x : in_patch) {
         flat.emplace_back(x.x(), x.y());
@@ -281,13 +287,10 @@ PatchTree::PatchTree(const TriangleMesh& mesh, std::span<const std::uint32_t> ve
     patch.hull_size = static_cast<std::uint32_t>(hull.size());
     hull_.insert(hull_.end(), hull.begin(), hull.end());
     patch.root = build(patch_nodes_, std::span(triangles_).subspan(begin, end - begin), begin,
-                       std::span<const Box>(local).subspan(begin, end - begin), options.leaf_triangles);
+                       local, options.leaf_triangles);
   }
   patch_nodes_.shrink_to_fit();
   build_top_scene(world);
-  corners_.resize(nf);
-  for (std::size_t k = 0; k < nf; ++k)
-    corners_[k] = {mesh.corner(triangles_[k], 0), mesh.corner(triangles_[k], 1), mesh.corner(triangles_[k], 2)};
 }
 
 namespace {
@@ -351,9 +354,9 @@ struct PatchTree::Query {
   Eigen::Vector3d p;
   double float_pad;  // the float rounding of p and of the scene, for Embree's radius
   Search search;
-  // Visits one triangle (its mesh id and corners); returns true to end the
-  // search, after setting search's reach for what is left.
-  bool (*visit)(Query&, std::uint32_t, const std::array<Eigen::Vector3d, 3>&);
+  // Visits one triangle; returns true to end the search, after setting
+  // search's reach for what is left.
+  bool (*visit)(Query&, std::uint32_t);
   void* state;
   bool done = false;  // a visit ended the search
 };
@@ -435,7 +438,7 @@ bool PatchTree::search_patch(Query& query, std::uint32_t id) const {
   const Eigen::Vector3d q = patch.rotation * (query.p - patch.origin);
   return descend(patch_nodes_, patch.root, q, query.search.limit2, [&](const Node& leaf) {
     for (std::uint32_t k = leaf.first; k < leaf.first + leaf.count; ++k)
-      if (query.visit(query, triangles_[k], corners_[k])) return true;
+      if (query.visit(query, triangles_[k])) return true;
     return false;
   });
 }
@@ -447,9 +450,10 @@ void PatchTree::closest(const Eigen::Vector3d& p, double max_distance, ClosestCa
   } state{&best, max_distance};
   Query query{this, p, float_pad_ + 4.0 * std::numeric_limits<float>::epsilon() * p.cwiseAbs().maxCoeff(),
               Search{1e-12 * (scale_ + p.cwiseAbs().maxCoeff())},
-              [](Query& q, std::uint32_t f, const std::array<Eigen::Vector3d, 3>& t) {
+              [](Query& q, std::uint32_t f) {
                 auto& st = *static_cast<State*>(q.state);
-                const Eigen::Vector3d c = closest_on_triangle(q.p, t[0], t[1], t[2]);
+                const TriangleMesh& m = *q.tree->mesh_;
+                const Eigen::Vector3d c = closest_on_triangle(q.p, m.corner(f, 0), m.corner(f, 1), m.corner(f, 2));
                 const double d2 = (c - q.p).squaredNorm();
                 // Ties go to the smaller triangle index: the answer is the
                 // minimum of (d2, f), whatever the seed and the search order.
@@ -471,12 +475,13 @@ bool PatchTree::any_within(const Eigen::Vector3d& p, double max_distance) const 
   } state{max_distance};
   Query query{this, p, float_pad_ + 4.0 * std::numeric_limits<float>::epsilon() * p.cwiseAbs().maxCoeff(),
               Search{1e-12 * (scale_ + p.cwiseAbs().maxCoeff())},
-              [](Query& q, std::uint32_t, const std::array<Eigen::Vector3d, 3>& t) {
+              [](Query& q, std::uint32_t f) {
                 auto& st = *static_cast<State*>(q.state);
                 // Embree may still hand over patches after the first find
                 // (its sphere shrinks to a point, not to nothing).
                 if (st.found) return true;
-                const Eigen::Vector3d c = closest_on_triangle(q.p, t[0], t[1], t[2]);
+                const TriangleMesh& m = *q.tree->mesh_;
+                const Eigen::Vector3d c = closest_on_triangle(q.p, m.corner(f, 0), m.corner(f, 1), m.corner(f, 2));
                 // The same comparison as closest(): the rounded distance.
                 st.found = std::sqrt((c - q.p).squaredNorm()) <= st.max_distance;
                 return st.found;
@@ -489,8 +494,7 @@ bool PatchTree::any_within(const Eigen::Vector3d& p, double max_distance) const 
 
 std::size_t PatchTree::memory_bytes() const {
   return patches_.capacity() * sizeof(Patch) + patch_nodes_.capacity() * sizeof(Node) +
-         world_boxes_.capacity() * sizeof(Box) + triangles_.capacity() * sizeof(std::uint32_t) + hull_.capacity() * sizeof(Eigen::Vector2d) +
-         corners_.capacity() * sizeof(corners_[0]);
+         world_boxes_.capacity() * sizeof(Box) + triangles_.capacity() * sizeof(std::uint32_t) + hull_.capacity() * sizeof(Eigen::Vector2d);
 }
 
 }  // namespace inertigrasp::geometry::detail

@@ -106,7 +106,6 @@ class PatchTree {
   std::vector<Patch> patches_;
   std::vector<Node> patch_nodes_;     // every patch's tree
   std::vector<std::uint32_t> triangles_;  // patch-tree leaf items: mesh triangles
-  std::vector<std::array<Eigen::Vector3d, 3>> corners_;  // of triangles_[k], side by side
   std::vector<Eigen::Vector2d> hull_;  // every patch's hull
   std::vector<std::array<float, 6>> world_boxes_;  // by patch: lo xyz, hi xyz
   RTCScene top_ = nullptr;  // Embree's BVH over world_boxes_

@@ -239,7 +239,8 @@ void BM_Closest(benchmark::State& state, int level, double height) {
   std::vector<std::uint32_t> start, faces;
   geometry::detail::vertex_faces(mesh, start, faces);
   const Search search = [&] {
-    if constexpr (std::is_same_v<Search, geometry::detail::PatchTree>) return Search(mesh, start, faces);
+    if constexpr (std::is_same_v<Search, geometry::detail::PatchTree>)
+      return Search(mesh, geometry::detail::group_into_patches(mesh, start, faces));
     else return Search(mesh);
   }();
   const std::vector<FingertipQuery> queries = fingertip_queries(search, height);

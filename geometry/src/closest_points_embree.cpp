@@ -12,6 +12,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace inertigrasp::geometry::detail {
 namespace {
@@ -151,16 +152,29 @@ bool within_callback(RTCPointQueryFunctionArguments* args) {
 }  // namespace
 
 EmbreeClosestPoints::EmbreeClosestPoints(const TriangleMesh& mesh) : mesh_(&mesh) {
-  const Box3 box = bounding_box(mesh);
+  triangle_of_ = morton_order(mesh, bounding_box(mesh));
+  scene_ = new_triangle_scene(mesh, triangle_of_, RTC_BUILD_QUALITY_MEDIUM);
+  build_bounds();
+}
+
+EmbreeClosestPoints::EmbreeClosestPoints(const TriangleMesh& mesh, RTCScene scene,
+                                         std::vector<std::uint32_t> triangle_of)
+    : mesh_(&mesh), triangle_of_(std::move(triangle_of)), scene_(scene) {
+  rtcRetainScene(scene_);
+  build_bounds();
+}
+
+// Morton order (the scene's primitive order) keeps the bounds one query
+// reads close together in memory.
+void EmbreeClosestPoints::build_bounds() {
+  const Box3 box = bounding_box(*mesh_);
   const double max_abs = std::max(box.min.cwiseAbs().maxCoeff(), box.max.cwiseAbs().maxCoeff());
   float_pad_ = 8.0 * std::numeric_limits<float>::epsilon() * max_abs;
-  triangle_of_ = morton_order(mesh, box);
-  bounds_.resize(mesh.triangles.size());
-  for (std::size_t k = 0; k < mesh.triangles.size(); ++k) {
+  bounds_.resize(triangle_of_.size());
+  for (std::size_t k = 0; k < triangle_of_.size(); ++k) {
     const std::uint32_t f = triangle_of_[k];
-    bounds_[k] = build_bound(mesh.corner(f, 0), mesh.corner(f, 1), mesh.corner(f, 2));
+    bounds_[k] = build_bound(mesh_->corner(f, 0), mesh_->corner(f, 1), mesh_->corner(f, 2));
   }
-  scene_ = new_triangle_scene(mesh, triangle_of_, RTC_BUILD_QUALITY_MEDIUM);
 }
 
 EmbreeClosestPoints::~EmbreeClosestPoints() {

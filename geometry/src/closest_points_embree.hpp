@@ -1,12 +1,14 @@
-// The ray scene's former closest-point search, kept as the reference of the
-// patch tree (patch_tree.hpp) in the differential tests and the resolution
-// benchmark: Embree's float BVH of the triangles traversed with
-// rtcPointQuery, each triangle behind a float lower bound on its distance,
-// the distance computed in double. It answers the same minimum of
-// (squared distance, triangle index), so the two agree bit for bit.
+// Closest points through Embree's float BVH of the triangles, traversed
+// with rtcPointQuery, each triangle behind a float lower bound on its
+// distance, the distance computed in double. The ray scene uses it on
+// meshes whose patches are small (a coarse or noisy tessellation, where the
+// patch tree only adds work; docs/geometry.md), and it is the reference of
+// the patch tree in the differential tests and the resolution benchmark:
+// both answer the same minimum of (squared distance, triangle index), bit
+// for bit.
 #pragma once
 
-#include "patch_tree.hpp"
+#include "closest_point_search.hpp"
 
 #include <inertigrasp/geometry/triangle_mesh.hpp>
 
@@ -17,18 +19,19 @@
 
 namespace inertigrasp::geometry::detail {
 
-class EmbreeClosestPoints {
+class EmbreeClosestPoints final : public ClosestPointSearch {
  public:
-  /// `mesh` must outlive this object and not change.
+  /// Builds its own scene of `mesh`, which must outlive this object and
+  /// not change.
   explicit EmbreeClosestPoints(const TriangleMesh& mesh);
-  ~EmbreeClosestPoints();
+  /// Shares `scene`, whose primitive k is mesh triangle triangle_of[k].
+  EmbreeClosestPoints(const TriangleMesh& mesh, RTCScene scene, std::vector<std::uint32_t> triangle_of);
+  ~EmbreeClosestPoints() override;
   EmbreeClosestPoints(const EmbreeClosestPoints&) = delete;
   EmbreeClosestPoints& operator=(const EmbreeClosestPoints&) = delete;
 
-  /// As PatchTree::closest.
-  void closest(const Eigen::Vector3d& p, double max_distance, ClosestCandidate& best) const;
-  /// As PatchTree::any_within.
-  [[nodiscard]] bool any_within(const Eigen::Vector3d& p, double max_distance) const;
+  void closest(const Eigen::Vector3d& p, double max_distance, ClosestCandidate& best) const override;
+  [[nodiscard]] bool any_within(const Eigen::Vector3d& p, double max_distance) const override;
 
   struct alignas(32) TriangleBound {
     std::array<float, 3> center;
@@ -45,6 +48,7 @@ class EmbreeClosestPoints {
   RTCScene scene_ = nullptr;
 
   double query_pad(const Eigen::Vector3d& p) const;
+  void build_bounds();
 };
 
 }  // namespace inertigrasp::geometry::detail

@@ -196,15 +196,11 @@ std::uint32_t PatchTree::build(std::vector<Node>& nodes, std::span<std::uint32_t
   return root;
 }
 
-PatchTree::PatchTree(const TriangleMesh& mesh, std::span<const std::uint32_t> vertex_start,
-                     std::span<const std::uint32_t> vertex_faces, const PatchTreeOptions& options)
-    : mesh_(&mesh) {
-  if (!(options.max_normal_angle_deg >= 0.0 && options.max_normal_angle_deg < 90.0) ||
-      options.leaf_triangles == 0)
-    throw std::invalid_argument("PatchTree: needs an angle in [0, 90) degrees and leaves of at least one item");
+PatchGrouping group_into_patches(const TriangleMesh& mesh, std::span<const std::uint32_t> vertex_start,
+                                 std::span<const std::uint32_t> vertex_faces, double max_normal_angle_deg) {
+  if (!(max_normal_angle_deg >= 0.0 && max_normal_angle_deg < 90.0))
+    throw std::invalid_argument("group_into_patches: needs an angle in [0, 90) degrees");
   const std::size_t nf = mesh.triangles.size();
-  scale_ = std::max(bounding_box(mesh).diagonal(), std::numeric_limits<double>::min());
-
   // Unit normals in float (zero for a degenerate triangle): they only decide
   // the grouping, which the answers do not depend on, and the build's peak
   // memory counts (issue 18's bytes per facet).
@@ -216,32 +212,41 @@ PatchTree::PatchTree(const TriangleMesh& mesh, std::span<const std::uint32_t> ve
   }
 
   // Region growing over triangles that share a vertex, seeds in index order.
-  const double cos_tol = std::cos(options.max_normal_angle_deg * std::numbers::pi / 180.0);
+  const auto cos_tol = static_cast<float>(std::cos(max_normal_angle_deg * std::numbers::pi / 180.0));
   std::vector<std::uint32_t> patch_of(nf, kUnassigned);
-  triangles_.reserve(nf);
-  std::vector<std::uint32_t> patch_begin;
+  PatchGrouping out;
+  out.triangles.reserve(nf);
   for (std::uint32_t seed = 0; seed < nf; ++seed) {
     if (patch_of[seed] != kUnassigned) continue;
-    const auto id = static_cast<std::uint32_t>(patch_begin.size());
-    patch_begin.push_back(static_cast<std::uint32_t>(triangles_.size()));
+    const auto id = static_cast<std::uint32_t>(out.begin.size());
+    out.begin.push_back(static_cast<std::uint32_t>(out.triangles.size()));
     patch_of[seed] = id;
-    triangles_.push_back(seed);
+    out.triangles.push_back(seed);
     const Eigen::Vector3f n0 = normal[seed];
     if (n0.isZero()) continue;  // degenerate: a patch of its own
-    for (std::size_t k = patch_begin.back(); k < triangles_.size(); ++k) {
-      for (Index v : mesh.triangles[triangles_[k]]) {
+    for (std::size_t k = out.begin.back(); k < out.triangles.size(); ++k) {
+      for (Index v : mesh.triangles[out.triangles[k]]) {
         for (std::uint32_t j = vertex_start[v]; j < vertex_start[v + 1]; ++j) {
           const std::uint32_t g = vertex_faces[j];
-          if (patch_of[g] != kUnassigned || !(normal[g].dot(n0) >= static_cast<float>(cos_tol))) continue;
+          if (patch_of[g] != kUnassigned || !(normal[g].dot(n0) >= cos_tol)) continue;
           patch_of[g] = id;
-          triangles_.push_back(g);
+          out.triangles.push_back(g);
         }
       }
     }
   }
-  patch_begin.push_back(static_cast<std::uint32_t>(triangles_.size()));
-  std::vector<Eigen::Vector3f>().swap(normal);
-  std::vector<std::uint32_t>().swap(patch_of);
+  out.begin.push_back(static_cast<std::uint32_t>(out.triangles.size()));
+  return out;
+}
+
+PatchTree::PatchTree(const TriangleMesh& mesh, PatchGrouping patches, const PatchTreeOptions& options)
+    : mesh_(&mesh), triangles_(std::move(patches.triangles)) {
+  if (options.leaf_triangles == 0) throw std::invalid_argument("PatchTree: leaves need at least one triangle");
+  if (triangles_.size() != mesh.triangles.size() || patches.begin.empty() || patches.begin.back() != triangles_.size())
+    throw std::invalid_argument("PatchTree: the grouping does not cover the mesh's triangles");
+  const std::size_t nf = mesh.triangles.size();
+  scale_ = std::max(bounding_box(mesh).diagonal(), std::numeric_limits<double>::min());
+  const std::vector<std::uint32_t>& patch_begin = patches.begin;
 
   // Per patch: its frame, its triangles' boxes in it, its outline, its
   // tree; and its world box for Embree.
@@ -405,7 +410,8 @@ bool PatchTree::search_callback(RTCPointQueryFunctionArguments* args) {
   // The root's box first: a few comparisons reject most patches.
   const Node& root = tree.patch_nodes_[patch.root];
   if (box_distance2(root.lo, root.hi, q) > query.search.limit2) return false;
-  if (tree.patch_distance2(patch, q) > query.search.limit2) return false;
+  // A patch of a few triangles (one leaf) is cheaper to test than to bound.
+  if (root.count == 0 && tree.patch_distance2(patch, q) > query.search.limit2) return false;
   const double before = query.search.limit2;
   if (tree.search_patch(query, args->primID)) {
     query.done = true;

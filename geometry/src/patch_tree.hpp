@@ -24,6 +24,8 @@
 // patches, the trees or the order of the search.
 #pragma once
 
+#include "closest_point_search.hpp"
+
 #include <inertigrasp/geometry/triangle_mesh.hpp>
 
 #include <Eigen/Core>
@@ -37,43 +39,36 @@
 
 namespace inertigrasp::geometry::detail {
 
-/// The triangles around each vertex as CSR: those of vertex v are
-/// faces[start[v] .. start[v + 1]).
-void vertex_faces(const TriangleMesh& mesh, std::vector<std::uint32_t>& start, std::vector<std::uint32_t>& faces);
+/// The triangles in patches: patch k holds triangles[begin[k] .. begin[k + 1]).
+struct PatchGrouping {
+  std::vector<std::uint32_t> triangles, begin;
+  [[nodiscard]] double mean_size() const {
+    return begin.size() > 1 ? static_cast<double>(triangles.size()) / static_cast<double>(begin.size() - 1) : 0.0;
+  }
+};
+
+/// Region growing over triangles that share a vertex (`vertex_start` /
+/// `vertex_faces`, CSR), seeds in index order: a triangle joins a patch when
+/// its normal is within `max_normal_angle_deg` of the seed's. A degenerate
+/// triangle is a patch of its own.
+PatchGrouping group_into_patches(const TriangleMesh& mesh, std::span<const std::uint32_t> vertex_start,
+                                 std::span<const std::uint32_t> vertex_faces, double max_normal_angle_deg = 3.0);
 
 struct PatchTreeOptions {
-  /// A triangle joins a patch when its normal is within this angle of the
-  /// patch's first triangle's normal.
-  double max_normal_angle_deg = 3.0;
   std::uint32_t leaf_triangles = 4;
 };
 
-/// The best answer so far: a query starts from a real candidate (a hint
-/// triangle's exact closest point) and improves it.
-struct ClosestCandidate {
-  double d2 = std::numeric_limits<double>::infinity();
-  std::uint32_t triangle = 0;
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();
-};
-
-class PatchTree {
+class PatchTree final : public ClosestPointSearch {
  public:
-  /// Groups and indexes the triangles of `mesh`, which must outlive the
-  /// tree and not change. `vertex_start` / `vertex_faces`: the triangles
-  /// around each vertex (CSR). Degenerate triangles become patches of one.
-  PatchTree(const TriangleMesh& mesh, std::span<const std::uint32_t> vertex_start,
-            std::span<const std::uint32_t> vertex_faces, const PatchTreeOptions& options = {});
-  ~PatchTree();
+  /// Indexes the triangles of `mesh` (which must outlive the tree and not
+  /// change) in the given patches.
+  PatchTree(const TriangleMesh& mesh, PatchGrouping patches, const PatchTreeOptions& options = {});
+  ~PatchTree() override;
   PatchTree(const PatchTree&) = delete;
   PatchTree& operator=(const PatchTree&) = delete;
 
-  /// Improves `best` to the minimum of (d2, triangle) over every triangle
-  /// whose distance to p could be at most min(max_distance, current best).
-  void closest(const Eigen::Vector3d& p, double max_distance, ClosestCandidate& best) const;
-
-  /// True when some triangle lies within max_distance of p (the distance
-  /// computed as closest() does: sqrt of the double squared distance).
-  [[nodiscard]] bool any_within(const Eigen::Vector3d& p, double max_distance) const;
+  void closest(const Eigen::Vector3d& p, double max_distance, ClosestCandidate& best) const override;
+  [[nodiscard]] bool any_within(const Eigen::Vector3d& p, double max_distance) const override;
 
   [[nodiscard]] std::size_t patch_count() const { return patches_.size(); }
   [[nodiscard]] std::size_t memory_bytes() const;

@@ -12,6 +12,7 @@
 
 #include "closest_points.hpp"
 #include "embree_support.hpp"
+#include "closest_points_embree.hpp"
 #include "patch_tree.hpp"
 
 #include <embree3/rtcore.h>
@@ -34,6 +35,12 @@ using detail::round_down;
 using detail::round_up;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The patch tree pays off only when patches hold many triangles (a fine
+// tessellation of a smooth or flat surface). On a coarse or noisy mesh a
+// patch is a triangle or two, and its frame and outline cost more than
+// Embree's per-triangle test. The crossover, measured: docs/performance.md.
+constexpr double kPatchTreeMinMeanSize = 8.0;
 
 // Double-precision ray/triangle intersection. Returns false for a ray parallel
 // to (or a triangle without) a plane. u, v, t are filled in either way they
@@ -97,11 +104,12 @@ struct RayScene::Impl {
   // primitive k is mesh triangle triangle_of[k]); every answer is reported
   // in mesh triangle ids.
   std::vector<std::uint32_t> triangle_of;
-  // Closest points and the within test: the patch tree (patch_tree.hpp),
-  // whose cost grows far less with the resolution than that of Embree's
-  // point queries over triangle boxes (docs/performance.md). Built on
-  // `mesh` above, which never moves (Impl lives on the heap).
-  std::optional<detail::PatchTree> points;
+  // Closest points and the within test: the patch tree (patch_tree.hpp)
+  // when the mesh's patches are large, else Embree's point query over the
+  // triangles (closest_points_embree.hpp); the same answers either way
+  // (docs/geometry.md). Built on `mesh` above, which never moves (Impl
+  // lives on the heap).
+  std::unique_ptr<const detail::ClosestPointSearch> points;
 
   ~Impl() {
     if (scene != nullptr) rtcReleaseScene(scene);
@@ -269,7 +277,11 @@ RayScene::RayScene(TriangleMesh mesh, BuildQuality quality) : impl_(std::make_un
   s.device = detail::shared_embree_device();
   s.scene = detail::new_triangle_scene(
       m, s.triangle_of, quality == BuildQuality::high ? RTC_BUILD_QUALITY_HIGH : RTC_BUILD_QUALITY_MEDIUM);
-  s.points.emplace(m, s.vertex_start, s.vertex_faces);
+  detail::PatchGrouping patches = detail::group_into_patches(m, s.vertex_start, s.vertex_faces);
+  if (patches.mean_size() >= kPatchTreeMinMeanSize)
+    s.points = std::make_unique<detail::PatchTree>(m, std::move(patches));
+  else
+    s.points = std::make_unique<detail::EmbreeClosestPoints>(m, s.scene, s.triangle_of);
 }
 
 RayScene::~RayScene() = default;

@@ -95,7 +95,7 @@ template <class Reference>
 void expect_agreement(const TriangleMesh& mesh, const Reference& reference, int n, std::uint64_t seed,
                       const std::string& name) {
   const Indexed index(mesh);
-  const PatchTree tree(mesh, index.start, index.faces);
+  const PatchTree tree(mesh, detail::group_into_patches(mesh, index.start, index.faces));
   std::mt19937_64 rng(seed);
   std::uniform_int_distribution<std::uint32_t> pick(0, static_cast<std::uint32_t>(mesh.num_triangles() - 1));
   const std::vector<Eigen::Vector3d> points = query_points(mesh, n, seed);
@@ -173,7 +173,7 @@ TEST(PatchTree, TiesGoToTheSmallestTriangleIndex) {
   // face's centre lies on the shared diagonal of its two triangles.
   const TriangleMesh cube = test::box_mesh({-1, -1, -1}, {1, 1, 1});
   const Indexed index(cube);
-  const PatchTree tree(cube, index.start, index.faces);
+  const PatchTree tree(cube, detail::group_into_patches(cube, index.start, index.faces));
   ClosestCandidate best;
   tree.closest(Eigen::Vector3d::Zero(), kInf, best);
   EXPECT_EQ(best.d2, 1.0);
@@ -204,15 +204,31 @@ TEST(PatchTree, MatchesTheEmbreeSearchOnEverySharedMesh) {
   }
 }
 
+TEST(PatchTree, GroupsCoplanarTrianglesIntoOnePatch) {
+  // A box subdivided 3 times: 6 faces of 128 coplanar triangles each.
+  const TriangleMesh box = subdivide_midpoint(test::box_mesh({0, 0, 0}, {1, 2, 3}), 3);
+  const Indexed index(box);
+  const detail::PatchGrouping patches = detail::group_into_patches(box, index.start, index.faces);
+  ASSERT_EQ(patches.begin.size(), 7u);
+  EXPECT_DOUBLE_EQ(patches.mean_size(), 128.0);
+  for (std::size_t k = 0; k < 6; ++k) {
+    const Eigen::Vector3d n = area_vector(box, patches.triangles[patches.begin[k]]).normalized();
+    for (std::uint32_t i = patches.begin[k]; i < patches.begin[k + 1]; ++i)
+      EXPECT_NEAR(area_vector(box, patches.triangles[i]).normalized().dot(n), 1.0, 1e-12);
+  }
+}
+
 TEST(PatchTree, RejectsImpossibleOptions) {
   const TriangleMesh box = test::box_mesh({0, 0, 0}, {1, 1, 1});
   const Indexed index(box);
+  EXPECT_THROW((void)detail::group_into_patches(box, index.start, index.faces, 90.0), std::invalid_argument);
   detail::PatchTreeOptions options;
-  options.max_normal_angle_deg = 90.0;
-  EXPECT_THROW(PatchTree(box, index.start, index.faces, options), std::invalid_argument);
-  options = {};
   options.leaf_triangles = 0;
-  EXPECT_THROW(PatchTree(box, index.start, index.faces, options), std::invalid_argument);
+  EXPECT_THROW(PatchTree(box, detail::group_into_patches(box, index.start, index.faces), options),
+               std::invalid_argument);
+  detail::PatchGrouping partial = detail::group_into_patches(box, index.start, index.faces);
+  partial.triangles.pop_back();
+  EXPECT_THROW(PatchTree(box, partial), std::invalid_argument);
 }
 
 }  // namespace

@@ -12,6 +12,11 @@
 //   gripper (setup excluded, as in plan_bench); counters: CPU microseconds
 //   per candidate (us_per_candidate), per stage, and the best quality
 //   (the same surface gives the same plan at every resolution).
+// - Closest/{embree,patch}/xN/Hmm: the fingertip march's query alone, 2000
+//   points H mm above the original facets, each seeded with the answer for
+//   a point 0.5 mm away, by the two closest-point searches of the ray scene
+//   (geometry/src/closest_points_embree.hpp, patch_tree.hpp), whichever
+//   one the scene itself would pick.
 // Goals (issue 18, docs/performance.md): preprocessing of x256 at most 2 s
 // and 300 bytes per facet; per-candidate time at most 2x from x1 to x256.
 //   build/bench/resolution_bench [--benchmark_filter=Plan]

@@ -25,6 +25,7 @@ import argparse
 import json
 import math
 import os
+import re
 import sqlite3
 import statistics
 import sys
@@ -705,12 +706,15 @@ def holm(pvalues):
     return adjusted.tolist()
 
 
+# Each special character and its LaTeX form. Replaced in one pass, so that the
+# braces a replacement adds (\textbackslash{}) are not escaped again.
+LATEX_SPECIALS = {"\\": r"\textbackslash{}", "&": r"\&", "%": r"\%", "$": r"\$", "#": r"\#", "_": r"\_",
+                  "{": r"\{", "}": r"\}", "~": r"\textasciitilde{}", "^": r"\^{}"}
+LATEX_SPECIAL_RE = re.compile("|".join(re.escape(c) for c in LATEX_SPECIALS))
+
+
 def latex_escape(text):
-    text = str(text)
-    for a, b in (("\\", r"\textbackslash{}"), ("&", r"\&"), ("%", r"\%"), ("$", r"\$"), ("#", r"\#"),
-                 ("_", r"\_"), ("{", r"\{"), ("}", r"\}"), ("~", r"\textasciitilde{}"), ("^", r"\^{}")):
-        text = text.replace(a, b)
-    return text
+    return LATEX_SPECIAL_RE.sub(lambda m: LATEX_SPECIALS[m.group(0)], str(text))
 
 
 def texttt(text):

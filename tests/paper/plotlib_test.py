@@ -352,6 +352,12 @@ class Tables(unittest.TestCase):
                          "\\begin{tabular}{lr}\n\\toprule\nname & value \\\\\n\\midrule\na & 1 \\\\\n"
                          "\\bottomrule\n\\end{tabular}\n")
 
+    def test_latex_escape_escapes_each_character_once(self):
+        # The braces of \textbackslash{} are LaTeX, not text: escaped again
+        # they would print "\{\}" after the backslash.
+        self.assertEqual(pl.latex_escape("a\\b"), r"a\textbackslash{}b")
+        self.assertEqual(pl.latex_escape("{x}_1 & 5% ~$#^"), r"\{x\}\_1 \& 5\% \textasciitilde{}\$\#\^{}")
+
     def test_texttt_and_fmt(self):
         self.assertEqual(pl.texttt("epsilon_l1/fast"), r"\texttt{epsilon\_l1/fast}")
         self.assertEqual(pl.fmt(0.012345), "0.0123")

@@ -132,6 +132,33 @@ def experiment_analysis(conn, exp_id):
     return analysis if isinstance(analysis, dict) else {}
 
 
+def is_number(value):
+    """A finite JSON number (not a boolean), the form of every threshold."""
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+
+
+def is_fraction(value):
+    return is_number(value) and 0 < value < 1
+
+
+def is_count(value):
+    return isinstance(value, int) and not isinstance(value, bool) and value >= 1
+
+
+def analysis_values(conn, exp_id, keys):
+    """{key: value} of the experiment's "analysis" object (experiment_analysis)
+    for keys = {key: (is valid, what it must be)}. A threshold belongs to the
+    experiment's design, so a missing or invalid one is a MissingData naming
+    the config and the key, never a default of the script."""
+    analysis = experiment_analysis(conn, exp_id)
+    row = conn.execute("SELECT name FROM experiments WHERE id = ?", (exp_id,)).fetchone()
+    config = f"bench/experiments/{row['name']}.json" if row else f"experiment {exp_id}"
+    bad = [f"{key} ({what})" for key, (valid, what) in keys.items() if key not in analysis or not valid(analysis[key])]
+    if bad:
+        raise MissingData(f'the config {config} has no valid "analysis" {", ".join(bad)}')
+    return {key: analysis[key] for key in keys}
+
+
 def ok_runs(conn, exp_id):
     """Finished runs of the experiment with their configuration columns."""
     return [dict(r) for r in conn.execute(OK_RUNS_SQL, (exp_id,))]

@@ -20,7 +20,6 @@ Used by physics_prediction.py (figures, table) and results.py (the
 numbers the text quotes), so both read the same computation.
 """
 
-import json
 import math
 from collections import defaultdict
 
@@ -168,14 +167,12 @@ def analysis(conn, exp_id):
     """The experiment config's "analysis" object: the family-wise alpha of
     the tests, the bootstrap resamples and the interval level; MissingData
     when absent or out of range (the numbers are the config's, not ours)."""
-    config = json.loads(conn.execute("SELECT config_json FROM experiments WHERE id = ?", (exp_id,)).fetchone()[0]
-                        or "{}")
-    a = config.get("analysis") if isinstance(config, dict) else None
-    if not isinstance(a, dict) or set(a) != ANALYSIS_KEYS:
+    a = pl.experiment_analysis(conn, exp_id)
+    if set(a) != ANALYSIS_KEYS:
         raise pl.MissingData(f'its config has no "analysis" object with exactly {sorted(ANALYSIS_KEYS)}')
-    if not (0 < a["alpha"] < 1 and 0 < a["interval_level"] < 1 and int(a["bootstrap_resamples"]) >= 100):
-        raise pl.MissingData('its "analysis" values are out of range')
-    return a
+    return pl.analysis_values(conn, exp_id, {
+        "alpha": (pl.is_fraction, "in (0, 1)"), "interval_level": (pl.is_fraction, "in (0, 1)"),
+        "bootstrap_resamples": (lambda v: pl.is_count(v) and v >= 100, "an integer >= 100")})
 
 
 def paired_auc(per_object, a, b):

@@ -128,26 +128,8 @@ def table1(conn, res, paper_table):
         for o in mine:
             if o["seconds"]:
                 (stop_speedups if o["configuration"]["stop_after"] else speedups).append(p["seconds"] / o["seconds"])
-    # Decimations that stopped far above their target (edge collapse keeps
-    # the mesh closed and may refuse collapses on thin parts or many shells).
-    misses = sorted({(o["configuration"]["object_name"], o["configuration"]["facets"], o["configuration"]["decimate_to"])
-                     for o in ours if o["configuration"]["decimate_to"] and o["configuration"]["facets"]
-                     and o["configuration"]["facets"] > 1.5 * o["configuration"]["decimate_to"]})
-    res.put("TabOneDecimationMisses", ", ".join(f"{pl.latex_escape(n)} ({f} facets for a target of {t})"
-                                                for n, f, t in misses) if misses else "none")
-    res.put("TabOneDecimationMissCount", len(misses))
-    decimated_rows = [o for o in ours if o["configuration"]["decimate_to"]]
-    if not decimated_rows:
-        sentence = "No configuration was decimated."
-    elif not misses:
-        sentence = ("Decimation reached the paper's facet counts to within 50\\% "
-                    f"on all {len({o['configuration']['object_name'] for o in decimated_rows})} decimated objects.")
-    else:
-        sentence = ("Decimation stopped well above the paper's facet counts for "
-                    + ", ".join(f"{pl.latex_escape(n)} ({f} facets for a target of {t})" for n, f, t in misses)
-                    + ": CGAL's edge collapse only performs collapses that keep the surface a closed manifold "
-                      "(the cause per mesh was not investigated).")
-    res.put("TabOneDecimationSentence", sentence)
+    thresholded(conn, res, exp_id, TABLE1_ANALYSIS, "table1 decimation misses",
+                lambda t: decimation(res, ours, t["decimation_miss_factor"]))
     full = [o for o in ours if not o["configuration"]["decimate_to"] and not o["configuration"]["stop_after"]]
     if full:
         res.put("TabOneFullMaxSeconds", max(o["seconds"] for o in full))
@@ -200,6 +182,59 @@ def table1(conn, res, paper_table):
         res.put("TabOneStopMaxSpeedup", max(stop_speedups), 2)
 
 
+# The thresholds of each experiment's statistics, in its config's "analysis"
+# object (pl.analysis_values): {key: (is valid, what it must be)}.
+TABLE1_ANALYSIS = {"decimation_miss_factor": (lambda v: pl.is_number(v) and v > 1, "a number > 1")}
+METRIC_ANALYSIS = {k: (lambda v: pl.is_number(v) and 0 < v <= 1, "a number in (0, 1]")
+                   for k in ("cluster_rho", "moderate_rho", "strong_rho")}
+SCALING_ANALYSIS = {**{k: (lambda v: pl.is_number(v) and v >= 0, "a number >= 0")
+                       for k in ("constant_slope_below", "linear_slope_from", "linear_slope_to")},
+                    "bootstrap_resamples": (pl.is_count, "a positive integer"),
+                    "interval_level": (pl.is_fraction, "in (0, 1)")}
+OBSTACLE_ANALYSIS = {"bootstrap_resamples": (pl.is_count, "a positive integer"),
+                     "interval_level": (pl.is_fraction, "in (0, 1)")}
+
+
+def thresholded(conn, res, exp_id, keys, what, use):
+    """use(the config's thresholds keys, pl.analysis_values) for the macros
+    that need them; without them those macros are left undefined (the text
+    prints "not measured") and stderr and results.tex say which key of which
+    config is missing, while the section's other numbers are still written."""
+    try:
+        values = pl.analysis_values(conn, exp_id, keys)
+    except pl.MissingData as e:
+        res.comment(f"{what}: not computed ({e})")
+        print(f"results: {what} not computed: {e}", file=sys.stderr)
+        return
+    use(values)
+
+
+def decimation(res, ours, factor):
+    """Decimations that stopped above factor x their target (edge collapse
+    keeps the mesh closed and may refuse collapses on thin parts or many
+    shells), as macros and a sentence."""
+    res.put("TabOneDecimationMissFactor", f"{factor:g}")
+    res.put("TabOneDecimationMissPercent", f"{100 * (factor - 1):g}")
+    misses = sorted({(o["configuration"]["object_name"], o["configuration"]["facets"], o["configuration"]["decimate_to"])
+                     for o in ours if o["configuration"]["decimate_to"] and o["configuration"]["facets"]
+                     and o["configuration"]["facets"] > factor * o["configuration"]["decimate_to"]})
+    res.put("TabOneDecimationMisses", ", ".join(f"{pl.latex_escape(n)} ({f} facets for a target of {t})"
+                                                for n, f, t in misses) if misses else "none")
+    res.put("TabOneDecimationMissCount", len(misses))
+    decimated_rows = [o for o in ours if o["configuration"]["decimate_to"]]
+    if not decimated_rows:
+        sentence = "No configuration was decimated."
+    elif not misses:
+        sentence = (f"Decimation reached the paper's facet counts to within {100 * (factor - 1):g}\\% "
+                    f"on all {len({o['configuration']['object_name'] for o in decimated_rows})} decimated objects.")
+    else:
+        sentence = (f"Decimation stopped above {factor:g} times the paper's facet counts for "
+                    + ", ".join(f"{pl.latex_escape(n)} ({f} facets for a target of {t})" for n, f, t in misses)
+                    + ": CGAL's edge collapse only performs collapses that keep the surface a closed manifold "
+                      "(the cause per mesh was not investigated).")
+    res.put("TabOneDecimationSentence", sentence)
+
+
 # --- generator comparison: the paper's central claim, tested per object ----
 
 # The measures the claim is tested on: (macro part, object_summaries key,
@@ -224,23 +259,16 @@ def read_analysis(conn, exp_id):
     design, fixed before its data, not to this script. All four keys are
     required and nothing else is accepted, so a typo cannot silently fall
     back to some default."""
-    row = conn.execute("SELECT config_json FROM experiments WHERE id = ?", (exp_id,)).fetchone()
-    try:
-        config = json.loads(row["config_json"] or "{}")
-    except ValueError:
-        raise NotTested("its stored config is not JSON")
-    analysis = config.get("analysis") if isinstance(config, dict) else None
-    if not isinstance(analysis, dict):
+    analysis = pl.experiment_analysis(conn, exp_id)
+    if not analysis:
         raise NotTested('its config has no "analysis" object (alpha, small budget, bootstrap resamples)')
     unknown, missing = sorted(set(analysis) - ANALYSIS_KEYS), sorted(ANALYSIS_KEYS - set(analysis))
     if unknown or missing:
         raise NotTested('its "analysis" object ' + "; ".join(
             ([f"has unknown keys {', '.join(unknown)}"] if unknown else []) +
             ([f"lacks {', '.join(missing)}"] if missing else [])))
-    whole = lambda v: isinstance(v, int) and not isinstance(v, bool) and v >= 1  # noqa: E731
-    fraction = lambda v: isinstance(v, (int, float)) and not isinstance(v, bool) and 0 < v < 1  # noqa: E731
-    if not (fraction(analysis["alpha"]) and fraction(analysis["interval_level"])
-            and whole(analysis["small_budget"]) and whole(analysis["bootstrap_resamples"])):
+    if not (pl.is_fraction(analysis["alpha"]) and pl.is_fraction(analysis["interval_level"])
+            and pl.is_count(analysis["small_budget"]) and pl.is_count(analysis["bootstrap_resamples"])):
         raise NotTested('its "analysis" values are out of range (alpha and interval_level in (0, 1), '
                         "small_budget and bootstrap_resamples positive integers)")
     return analysis
@@ -812,22 +840,8 @@ def metrics(conn, res):
     if impl_pairs:
         res.put("MetricImplMinRho", min(p[0] for p in impl_pairs), 4)
     pairs = [p for p in pairs if family(p[1]) != family(p[2])]
-    # Clusters of metric families that rank alike (rho_s >= 0.9).
-    fams = sorted({family(m) for m in names})
-    linked = {f: {f} for f in fams}
-    for r, a, b in pairs:
-        if r >= 0.9:
-            merged = linked[family(a)] | linked[family(b)]
-            for f in merged:
-                linked[f] = merged
-    clusters = sorted({tuple(sorted(c)) for c in linked.values() if len(c) > 1})
-    res.put("MetricClusters", "; ".join("\\{" + ", ".join(pl.texttt(f) for f in c) + "\\}"
-                                        for c in clusters) if clusters else "none")
-    res.put("MetricClusterCount", len(clusters))
-    for r, a, b in pairs:
-        if {family(a), family(b)} == {"epsilon-l1", "cm-distance"} and (a == "epsilon-l1/fast" or b == "epsilon-l1/fast"):
-            res.put("MetricEpsCmRho", r, 2)
-            res.put("MetricEpsCmStrength", "weak" if abs(r) < 0.4 else "moderate" if abs(r) < 0.7 else "strong")
+    thresholded(conn, res, exp_id, METRIC_ANALYSIS, "metric clusters and strength",
+                lambda t: metric_words(res, pairs, t))
     if pairs:
         hi, lo = max(pairs), min(pairs)
         res.put("MetricStrongestPair", f"{pl.texttt(hi[1])} and {pl.texttt(hi[2])}")
@@ -845,6 +859,34 @@ def metrics(conn, res):
     slowest = max(med, key=med.get)
     res.put("MetricSlowest", pl.texttt(slowest))
     res.put("MetricSlowestMicros", med[slowest])
+
+
+def metric_words(res, pairs, thresholds):
+    """The clusters of metric families that rank alike (rho_s >= the
+    config's cluster_rho, over the pairs (rho, a, b) of different families)
+    and the strength word of the Q1--CM-distance correlation (|rho_s| below
+    moderate_rho weak, below strong_rho moderate, else strong)."""
+    res.put("MetricClusterRho", f"{thresholds['cluster_rho']:g}")
+    res.put("MetricModerateRho", f"{thresholds['moderate_rho']:g}")
+    res.put("MetricStrongRho", f"{thresholds['strong_rho']:g}")
+    family = lambda m: m.split("/")[0]  # noqa: E731
+    names = {m for _, a, b in pairs for m in (a, b)}
+    fams = sorted({family(m) for m in names})
+    linked = {f: {f} for f in fams}
+    for r, a, b in pairs:
+        if r >= thresholds["cluster_rho"]:
+            merged = linked[family(a)] | linked[family(b)]
+            for f in merged:
+                linked[f] = merged
+    clusters = sorted({tuple(sorted(c)) for c in linked.values() if len(c) > 1})
+    res.put("MetricClusters", "; ".join("\\{" + ", ".join(pl.texttt(f) for f in c) + "\\}"
+                                        for c in clusters) if clusters else "none")
+    res.put("MetricClusterCount", len(clusters))
+    for r, a, b in pairs:
+        if {family(a), family(b)} == {"epsilon-l1", "cm-distance"} and (a == "epsilon-l1/fast" or b == "epsilon-l1/fast"):
+            res.put("MetricEpsCmRho", r, 2)
+            res.put("MetricEpsCmStrength", "weak" if abs(r) < thresholds["moderate_rho"] else "moderate"
+                    if abs(r) < thresholds["strong_rho"] else "strong")
 
 
 def scaling(conn, res):
@@ -880,17 +922,8 @@ def scaling(conn, res):
     res.put("ScalingCandidateSlope", slope_c, 2)
     res.put("ScalingCandidateSlopeMin", min(slopes) if slopes else None, 2)
     res.put("ScalingCandidateSlopeMax", max(slopes) if slopes else None, 2)
-    if len(slopes) > 1:
-        # The series are the units (each object's surface at its own
-        # resolutions): a percentile bootstrap interval of the mean slope.
-        mean, lo, hi = pl.bootstrap_mean_ci(slopes)
-        res.put("ScalingCandidateSlopeMean", mean, 2)
-        res.put("ScalingCandidateSlopeLow", lo, 2)
-        res.put("ScalingCandidateSlopeHigh", hi, 2)
-    if slope_c is not None:
-        res.put("ScalingCandidateVerdict", "nearly independent of the facet count" if slope_c < 0.15 else
-                "sublinear in the facet count, but not constant" if slope_c < 0.85 else "about linear in the facet count"
-                if slope_c < 1.15 else "superlinear in the facet count")
+    thresholded(conn, res, exp_id, SCALING_ANALYSIS, "scaling verdict and interval",
+                lambda t: scaling_words(res, slopes, slope_c, t))
     res.put("ScalingCandidateRatio", float(np.median(ratios)) if ratios else None, 2)
     res.put("ScalingFacetRatio", float(np.median(facet_ratios)) if facet_ratios else None, 2)
     if pre:
@@ -898,6 +931,29 @@ def scaling(conn, res):
         pre_slopes = [s for s in pre_slopes if s is not None]
         res.put("ScalingPreprocSlope", float(np.median(pre_slopes)) if pre_slopes else None, 2)
         res.put("ScalingMaxPreprocSeconds", max(v for by_f in pre.values() for v in by_f.values()))
+
+
+def scaling_words(res, slopes, slope_c, thresholds):
+    """The mean slope's bootstrap interval over the series (the units: each
+    object's surface at its own resolutions) and the verdict on the median
+    slope, at the config's thresholds: below constant_slope_below "nearly
+    independent", below linear_slope_from sublinear, below linear_slope_to
+    about linear, else superlinear."""
+    level = thresholds["interval_level"]
+    res.put("ScalingIntervalPercent", f"{100 * level:g}")
+    res.put("ScalingConstantSlopeBelow", f"{thresholds['constant_slope_below']:g}")
+    res.put("ScalingLinearSlopeFrom", f"{thresholds['linear_slope_from']:g}")
+    res.put("ScalingLinearSlopeTo", f"{thresholds['linear_slope_to']:g}")
+    if len(slopes) > 1:
+        mean, lo, hi = pl.bootstrap_mean_ci(slopes, level, thresholds["bootstrap_resamples"])
+        res.put("ScalingCandidateSlopeMean", mean, 2)
+        res.put("ScalingCandidateSlopeLow", lo, 2)
+        res.put("ScalingCandidateSlopeHigh", hi, 2)
+    if slope_c is not None:
+        res.put("ScalingCandidateVerdict", "nearly independent of the facet count"
+                if slope_c < thresholds["constant_slope_below"] else "sublinear in the facet count, but not constant"
+                if slope_c < thresholds["linear_slope_from"] else "about linear in the facet count"
+                if slope_c < thresholds["linear_slope_to"] else "superlinear in the facet count")
 
 
 def obstacles(conn, res):
@@ -972,10 +1028,19 @@ def random_boxes(conn, exp_id, inertia, free_first, res):
     kept = [(r["force_closure_grasps"] or 0) / free_grasps[r["object_name"]] for r in runs
             if free_grasps.get(r["object_name"])]
     if kept:
-        mean, lo, hi = pl.bootstrap_mean_ci(kept)
-        res.put("ObstRandomKeptPercent", 100.0 * mean, 3)
-        res.put("ObstRandomKeptLow", 100.0 * lo, 3)
-        res.put("ObstRandomKeptHigh", 100.0 * hi, 3)
+        thresholded(conn, res, exp_id, OBSTACLE_ANALYSIS, "obstacles' kept-grasps interval",
+                    lambda t: kept_interval(res, kept, t))
+
+
+def kept_interval(res, kept, thresholds):
+    """The mean fraction of the free plan's grasps kept, with its bootstrap
+    interval over runs at the config's level and resamples."""
+    level = thresholds["interval_level"]
+    mean, lo, hi = pl.bootstrap_mean_ci(kept, level, thresholds["bootstrap_resamples"])
+    res.put("ObstRandomIntervalPercent", f"{100 * level:g}")
+    res.put("ObstRandomKeptPercent", 100.0 * mean, 3)
+    res.put("ObstRandomKeptLow", 100.0 * lo, 3)
+    res.put("ObstRandomKeptHigh", 100.0 * hi, 3)
 
 
 def refinement(conn, res):

@@ -183,6 +183,18 @@ class EndToEnd(unittest.TestCase):
             conn.close()
             self.expect_skipped(db, os.path.join(tmp, "out"), "analysis")
 
+    def test_an_invalid_analysis_value_names_the_config_and_key(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            db = os.path.join(tmp, "p.sqlite")
+            make_db(db)
+            conn = sqlite3.connect(db)
+            conn.execute("UPDATE experiments SET config_json = ?", (json.dumps(
+                {"analysis": {"alpha": 0.05, "bootstrap_resamples": 50, "interval_level": 0.9}}),))  # 50 < 100
+            conn.commit()
+            conn.close()
+            self.expect_skipped(db, os.path.join(tmp, "out"), 'bench/experiments/physics_prediction.json has no '
+                                                              'valid "analysis" bootstrap_resamples (an integer >= 100)')
+
     def test_an_absent_experiment_is_skipped_with_a_message(self):
         with tempfile.TemporaryDirectory() as tmp:
             db = os.path.join(tmp, "empty.sqlite")

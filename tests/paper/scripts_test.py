@@ -7,6 +7,7 @@ them end to end on random data). Run by CTest with Debian's /usr/bin/python3:
 
 import json
 import os
+import re
 import sqlite3
 import subprocess
 import sys
@@ -30,13 +31,14 @@ class Database:
         return self.conn.execute("INSERT INTO experiments (name, size, config_json) VALUES (?, 'tiny', ?)",
                                  (name, json.dumps(config))).lastrowid
 
-    def configuration(self, exp, obj="cube", file="cube.off", generator="inertia", budget=10, preprocessing=None):
-        key = json.dumps({"object": obj, "generator": generator, "budget": budget})
+    def configuration(self, exp, obj="cube", file="cube.off", generator="inertia", budget=10, preprocessing=None,
+                      facets=12, decimate_to=None):
+        key = json.dumps({"object": obj, "generator": generator, "budget": budget, "facets": facets})
         return self.conn.execute(
             "INSERT INTO configurations (experiment_id, key, object_name, object_file, facets, gripper, generator,"
-            " closure, metric, budget, params_json, status, preprocessing_seconds)"
-            " VALUES (?, ?, ?, ?, 12, 'g', ?, 'li-geometric', 'epsilon-l1/fast', ?, ?, 'ok', ?)",
-            (exp, key, obj, file, generator, budget, key, preprocessing)).lastrowid
+            " closure, metric, budget, params_json, status, preprocessing_seconds, decimate_to)"
+            " VALUES (?, ?, ?, ?, ?, 'g', ?, 'li-geometric', 'epsilon-l1/fast', ?, ?, 'ok', ?, ?)",
+            (exp, key, obj, file, facets, generator, budget, key, preprocessing, decimate_to)).lastrowid
 
     def run(self, config, seed, accepted=(), candidates=10, **seconds):
         """A finished run whose accepted candidates are [(index, score)]."""
@@ -53,6 +55,12 @@ class Database:
     def close(self):
         self.conn.commit()
         self.conn.close()
+
+
+def macros(path):
+    """{name: value} of the \\defres lines of a results.tex."""
+    pattern = re.compile(r"^\\defres\{([^}]*)\}\{(.*)\}$")
+    return dict(m.groups() for m in map(pattern.match, read(path).splitlines()) if m)
 
 
 def script(name, db, out, *extra):
@@ -158,6 +166,73 @@ class GeneratorTable(unittest.TestCase):
             stderr = script("generator_table", self.database(tmp, {"analysis": {"alpha": 0.05}}), tmp)
             self.assertIn("small_budget", stderr)
             self.assertFalse(os.path.exists(os.path.join(tmp, "generator_table.tex")))
+
+
+class AnalysisThresholds(unittest.TestCase):
+    """results.py words its findings at the thresholds of the experiment's
+    config ("analysis"), not at numbers of its own; values chosen so that
+    the thresholds the script once hard-coded (rho 0.9, 0.4 / 0.7; slopes
+    0.15 / 0.85 / 1.15; decimation 1.5 x) would give other words."""
+
+    def metric_database(self, tmp, analysis):
+        db = Database(tmp)
+        exp = db.experiment("metric_compare", {"analysis": analysis})
+        run_id = db.run(db.configuration(exp, generator="borst-random"), 0)
+        # Q1 1, 2, 3, 4 and CM distances 4, 2, 3, 1 (lower is better, so ranks
+        # 1, 3, 2, 4): sum d^2 = 2, rho_s = 1 - 6 * 2 / (4 * 15) = 0.8.
+        for idx, (q1, cm) in enumerate(((1, 4), (2, 2), (3, 3), (4, 1))):
+            db.conn.executemany("INSERT INTO metric_values (run_id, idx, metric, value, seconds) VALUES (?, ?, ?, ?, ?)",
+                                [(run_id, idx, "epsilon-l1/fast", q1, 1e-5), (run_id, idx, "cm-distance", cm, 1e-6)])
+        db.close()
+        return db.path
+
+    def test_metric_clusters_and_strength_at_the_configs_rho(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            db = self.metric_database(tmp, {"cluster_rho": 0.75, "moderate_rho": 0.4, "strong_rho": 0.85})
+            script("results", db, tmp)
+            m = macros(os.path.join(tmp, "results.tex"))
+            self.assertEqual(m["MetricEpsCmRho"], "0.80")
+            self.assertEqual(m["MetricClusters"], r"\{\texttt{cm-distance}, \texttt{epsilon-l1}\}")  # 0.8 >= 0.75
+            self.assertEqual(m["MetricEpsCmStrength"], "moderate")  # 0.4 <= 0.8 < 0.85
+            self.assertEqual((m["MetricClusterRho"], m["MetricModerateRho"], m["MetricStrongRho"]),
+                             ("0.75", "0.4", "0.85"))
+
+    def test_a_missing_threshold_names_the_config_and_key(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            stderr = script("results", self.metric_database(tmp, {"cluster_rho": 0.9, "moderate_rho": 0.4}), tmp)
+            self.assertIn('bench/experiments/metric_compare.json has no valid "analysis" strong_rho', stderr)
+            m = macros(os.path.join(tmp, "results.tex"))
+            self.assertNotIn("MetricEpsCmStrength", m)  # no default word
+            self.assertNotIn("MetricClusters", m)
+            self.assertEqual(m["MetricStrongestRho"], "0.80")  # the section's other numbers stay
+
+    def test_scaling_verdict_at_the_configs_slopes(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            db = Database(tmp)
+            exp = db.experiment("scaling", {"analysis": {
+                "constant_slope_below": 0.6, "linear_slope_from": 0.85, "linear_slope_to": 1.15,
+                "bootstrap_resamples": 100, "interval_level": 0.9}})
+            # 1 ms per candidate at 100 facets, 10 ms at 10,000: slope log 10 / log 100 = 0.5.
+            for facets, seconds in ((100, 0.01), (10000, 0.1)):
+                db.run(db.configuration(exp, facets=facets), 0, planning_seconds=seconds)
+            db.close()
+            script("results", db.path, tmp)
+            m = macros(os.path.join(tmp, "results.tex"))
+            self.assertEqual(m["ScalingCandidateSlope"], "0.50")
+            self.assertEqual(m["ScalingCandidateVerdict"], "nearly independent of the facet count")  # 0.5 < 0.6
+            self.assertEqual((m["ScalingConstantSlopeBelow"], m["ScalingIntervalPercent"]), ("0.6", "90"))
+
+    def test_decimation_misses_at_the_configs_factor(self):
+        sys.path.insert(0, os.path.join(REPO, "bench", "plots"))
+        import results  # noqa: E402
+        # 800 facets for a target of 600 is 1.33 x: a miss above 1.25 x, not above 1.5 x.
+        ours = [{"configuration": {"object_name": "horse", "facets": 800, "decimate_to": 600}}]
+        for factor, count, percent in ((1.25, "1", "25"), (1.5, "0", "50")):
+            res = results.Results()
+            results.decimation(res, ours, factor)
+            m = dict(re.match(r"\\defres\{([^}]*)\}\{(.*)\}$", line).groups() for line in res.lines[1:])
+            self.assertEqual((m["TabOneDecimationMissCount"], m["TabOneDecimationMissPercent"]), (count, percent))
+        self.assertIn("to within 50\\% on all 1 decimated objects", m["TabOneDecimationSentence"])
 
 
 if __name__ == "__main__":

@@ -14,6 +14,7 @@ The optional last argument picks the generator comparison's world
 """
 
 import json
+import os
 import sqlite3
 import sys
 
@@ -31,6 +32,14 @@ GENERATOR_OBJECTS = OBJECTS + [("mug", 800), ("drill", 900), ("banana", 300), ("
 DIFFICULTY = [1.0, 0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.1, 0.03]  # scales P(force closure), per object
 ANALYSIS = {"alpha": 0.05, "small_budget": 10, "bootstrap_resamples": 500, "interval_level": 0.95}
 GENERATOR_EFFECTS = ("mixed", "clear", "none")
+EXPERIMENTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "bench", "experiments")
+
+
+def config_analysis(name):
+    """The "analysis" object of bench/experiments/NAME.json, so that the
+    fixture's thresholds are the committed configs'."""
+    with open(os.path.join(EXPERIMENTS, name + ".json"), encoding="utf-8") as f:
+        return {"analysis": json.load(f)["analysis"]}
 # The ablation experiment's option sets (bench/experiments/ablations.json):
 # (P(force closure) factor, quality scale, random over seeds). The shuffled
 # order is clearly worse on every object, so that one of its tests rejects;
@@ -125,7 +134,7 @@ def make(schema_path, out_path, generator_effect="mixed"):
                 stages.append((idx, stage, "synthetic" if stage == "generation" else None, None))
         return scores, stages
 
-    exp = experiment("table1")
+    exp = experiment("table1", config_analysis("table1"))
     for obj, facets in OBJECTS:
         for decimate in (None, facets):
             c = configuration(exp, obj, facets * (1 if decimate else 50), "inertia", decimate_to=decimate)
@@ -167,7 +176,7 @@ def make(schema_path, out_path, generator_effect="mixed"):
             rows.append((run_id, idx, test, decision, 1e-5 * (1 + 10 * ti) * rng.uniform(0.5, 1.5)))
     conn.executemany("INSERT INTO closure_decisions (run_id, idx, test, decision, seconds) VALUES (?, ?, ?, ?, ?)", rows)
 
-    exp = experiment("metric_compare")
+    exp = experiment("metric_compare", config_analysis("metric_compare"))
     c = configuration(exp, "horse", 600, "borst-random")
     run_id, scores = run(c, 0, 200, 0.3, 0.05)
     rows = []
@@ -177,13 +186,13 @@ def make(schema_path, out_path, generator_effect="mixed"):
             rows.append((run_id, idx, metric, None if rng.random() < 0.02 else value, 1e-5 * (mi + 1)))
     conn.executemany("INSERT INTO metric_values (run_id, idx, metric, value, seconds) VALUES (?, ?, ?, ?, ?)", rows)
 
-    exp = experiment("scaling")
+    exp = experiment("scaling", config_analysis("scaling"))
     for facets in (1000, 10000, 100000):
         for gen in ("inertia", "surface-random"):
             c = configuration(exp, "bunny", facets, gen, preprocessing=2e-6 * facets)
             run(c, 0, 50, 0.2, 0.05, seconds_per_candidate=1e-5 * np.log10(facets))
 
-    exp = experiment("obstacles")
+    exp = experiment("obstacles", config_analysis("obstacles"))
     for obj, facets in OBJECTS:
         for obstacle in (None, "box-near-cm", "random-boxes"):
             # The harness's params_json holds the obstacle spec as an object.

@@ -115,6 +115,20 @@ def meta(conn, res, out_dir):
         pl.write_text(out_dir, "skipped.tex", "No configuration was skipped.\n")
 
 
+def paper_values(res, paper_table):
+    """The seed paper's published Table I figures, from its data file
+    (bench/experiments/paper_table1.tsv, as table1.py reads it), so the text
+    quotes them instead of typing them: the ranges over its objects and
+    each object's facet count. Printed as the file writes them (%g)."""
+    paper = pl.require(table1_mod.read_paper_table(paper_table), "rows in the paper's Table I file")
+    for key, field in (("Grasps", "grasps"), ("Seconds", "seconds"), ("Quality", "quality")):
+        values = [p[field] for p in paper]
+        res.put(f"TabOnePaperMin{key}", f"{min(values):g}")
+        res.put(f"TabOnePaperMax{key}", f"{max(values):g}")
+    for p in paper:
+        res.put(f"TabOnePaper{generator_key(p['object'])}Facets", p["facets"])
+
+
 def table1(conn, res, paper_table):
     exp_id = pl.experiment_id(conn, "table1")
     paper = table1_mod.read_paper_table(paper_table)
@@ -1068,7 +1082,8 @@ def main():
     args = pl.parse_args(__doc__, "all", table1_mod.add_paper_table_option)
     conn = pl.connect(args.db)
     res = Results()
-    sections = [("meta", lambda: meta(conn, res, args.out)), ("table1", lambda: table1(conn, res, args.paper_table)),
+    sections = [("meta", lambda: meta(conn, res, args.out)), ("paper_table1", lambda: paper_values(res, args.paper_table)),
+                ("table1", lambda: table1(conn, res, args.paper_table)),
                 ("generator_compare", lambda: generators(conn, res, args.out)),
                 ("corpus_generators", lambda: corpus_generators(conn, res, args.out)),
                 ("ablations", lambda: ablations(conn, res)), ("closure_compare", lambda: closure(conn, res)),

@@ -235,5 +235,34 @@ class AnalysisThresholds(unittest.TestCase):
         self.assertIn("to within 50\\% on all 1 decimated objects", m["TabOneDecimationSentence"])
 
 
+class PaperValues(unittest.TestCase):
+    """The seed paper's figures the text quotes come from its data file."""
+
+    def paper_macros(self, tmp, *extra):
+        db = Database(tmp)  # no experiment: the paper's values need none
+        db.close()
+        script("results", db.path, tmp, *extra)
+        return macros(os.path.join(tmp, "results.tex"))
+
+    def test_ranges_and_facets_from_the_file(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            table = os.path.join(tmp, "paper.tsv")
+            with open(table, "w", encoding="utf-8") as f:
+                f.write("object\tfacets\tfc_grasps\ttotal_seconds\tquality\n"
+                        "Horse\t600\t17\t7.41\t0.66\nCube\t12\t30\t2.45\t0.13\n")
+            m = self.paper_macros(tmp, "--paper-table", table)
+            self.assertEqual([m[f"TabOnePaper{k}"] for k in ("MinGrasps", "MaxGrasps", "MinSeconds", "MaxSeconds",
+                                                             "MinQuality", "MaxQuality", "HorseFacets", "CubeFacets")],
+                             ["17", "30", "2.45", "7.41", "0.13", "0.66", "600", "12"])
+
+    def test_the_committed_file_holds_the_published_ranges(self):
+        # The paper's Table I: 17 to 30 grasps, 2.45 to 10.77 s, quality 0.13 to 0.87.
+        with tempfile.TemporaryDirectory() as tmp:
+            m = self.paper_macros(tmp)
+            self.assertEqual([m[f"TabOnePaper{k}"] for k in ("MinGrasps", "MaxGrasps", "MinSeconds", "MaxSeconds",
+                                                             "MinQuality", "MaxQuality", "HorseFacets")],
+                             ["17", "30", "2.45", "10.77", "0.13", "0.87", "600"])
+
+
 if __name__ == "__main__":
     unittest.main(verbosity=1)

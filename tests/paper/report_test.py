@@ -33,12 +33,31 @@ def pdf_text_chunks(path):
     return b"\n".join(chunks)
 
 
+# Tables that list every experiment with its size themselves.
+ALL_EXPERIMENT_TABLES = {"experiments.tex", "skipped.tex"}
+
+
+def tables_without_size(repo):
+    """The generated tables of paper/sections whose caption does not say
+    which experiment size produced them (\\tablesize): checked without TeX."""
+    missing = []
+    sections = os.path.join(repo, "paper", "sections")
+    for name in sorted(os.listdir(sections)):
+        text = open(os.path.join(sections, name), encoding="utf-8").read()
+        for m in re.finditer(r"\\resulttable(?:fit)?\{([^}]*)\}(.*?)\\end\{table\}", text, re.S):
+            if m.group(1) not in ALL_EXPERIMENT_TABLES and "\\tablesize{" not in m.group(2):
+                missing.append(f"{name}: {m.group(1)}")
+    return missing
+
+
 def main():
     repo = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
+    failures = [f"the caption of {t} does not state the experiment size (\\tablesize)" for t in tables_without_size(repo)]
     if not (shutil.which("latexmk") and shutil.which("pdflatex")):
-        print("skipped: latexmk or pdflatex is not installed")
-        return SKIP
-    failures = []
+        for f in failures:
+            print("FAIL:", f, file=sys.stderr)
+        print("skipped: latexmk or pdflatex is not installed" if not failures else f"{len(failures)} failure(s)")
+        return 1 if failures else SKIP
     with tempfile.TemporaryDirectory() as tmp:
         empty = os.path.join(tmp, "generated")  # what scripts/paper puts on TEXINPUTS, here holding nothing
         os.makedirs(empty)

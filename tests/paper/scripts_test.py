@@ -264,5 +264,18 @@ class PaperValues(unittest.TestCase):
                              ["17", "30", "2.45", "10.77", "0.13", "0.87", "600"])
 
 
+class TableSizes(unittest.TestCase):
+    def test_each_experiment_has_the_size_of_the_row_the_scripts_read(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            db = Database(tmp)
+            # Two sizes of table1: the scripts read the latest row (paper), not the first (tiny).
+            for name, size in (("table1", "tiny"), ("table1", "paper"), ("generator_compare", "full")):
+                db.conn.execute("INSERT INTO experiments (name, size, config_json) VALUES (?, ?, '{}')", (name, size))
+            db.close()
+            script("results", db.path, tmp)
+            m = macros(os.path.join(tmp, "results.tex"))
+            self.assertEqual((m["SizeTable1"], m["SizeGeneratorCompare"]), ("paper", "full"))
+
+
 if __name__ == "__main__":
     unittest.main(verbosity=1)

@@ -50,9 +50,24 @@ def tables_without_size(repo):
     return missing
 
 
+def abstract_claims(repo):
+    """What the abstract says of Table I's objects: it must not call them the
+    paper's (three are stand-ins, named couch-standin-sofa etc. in
+    bench/experiments/table1.json), and must say so."""
+    text = open(os.path.join(repo, "paper", "report.tex"), encoding="utf-8").read()
+    abstract = " ".join(text.split("\\begin{abstract}")[1].split("\\end{abstract}")[0].split())
+    problems = []
+    if "with its objects" in abstract:
+        problems.append('the abstract says Table I is repeated "with its objects"')
+    if "stand-in" not in abstract:
+        problems.append("the abstract does not say that Table I uses stand-ins")
+    return problems
+
+
 def main():
     repo = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
     failures = [f"the caption of {t} does not state the experiment size (\\tablesize)" for t in tables_without_size(repo)]
+    failures += abstract_claims(repo)
     if not (shutil.which("latexmk") and shutil.which("pdflatex")):
         for f in failures:
             print("FAIL:", f, file=sys.stderr)

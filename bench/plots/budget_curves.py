@@ -10,9 +10,10 @@ Before the first force-closure grasp q(b) = 0, the value of "no grasp" for
 the wrench-space metrics (Q1 of a non-force-closure grasp is 0); for a
 lower-is-better metric that point is left out instead. Past the run's last
 candidate (a finite generator exhausted, or stop_after reached) q(b) holds
-its last value. The line is the mean over seeds, the band a 95% percentile
-bootstrap interval of that mean (the inertia generator is deterministic, so
-its band has zero width).
+its last value. The line is the mean over seeds, the band a percentile
+bootstrap interval of that mean at the config's "analysis" interval_level
+with its bootstrap_resamples (the script skips without them; the inertia
+generator is deterministic, so its band has zero width).
 
 Writes budget_curves.{png,pdf} and budget_curves.tsv (the numbers drawn).
 """
@@ -29,7 +30,11 @@ def budget_grid(max_budget):
     return grid[grid >= 1]
 
 
+BAND = {"interval_level": (pl.is_fraction, "in (0, 1)"), "bootstrap_resamples": (pl.is_count, "a positive integer")}
+
+
 def draw(conn, exp_id, args):
+    band = pl.analysis_values(conn, exp_id, BAND)
     runs = pl.comparison_runs(conn, exp_id)
     scores = pl.accepted_scores(conn, exp_id)
     max_budget = max(max(r["budget"] or 0, r["candidates"] or 0) for r in runs)
@@ -52,7 +57,7 @@ def draw(conn, exp_id, args):
             stats = []
             for bi, b in enumerate(budgets):
                 column = [c[bi] for c in curves if np.isfinite(c[bi])]
-                stats.append(pl.bootstrap_mean_ci(column) if column else (np.nan,) * 3)
+                stats.append(pl.bootstrap_mean_ci(column, band["interval_level"], band["bootstrap_resamples"]) if column else (np.nan,) * 3)
                 lines.append(f"{obj}\t{gen}\t{b}\t{len(column)}\t" + "\t".join(f"{v:.6g}" for v in stats[-1]))
             stats = np.array(stats)
             color = pl.generator_color(gen, gi)
@@ -63,7 +68,8 @@ def draw(conn, exp_id, args):
         ax.set_xlabel("candidate budget")
         ax.set_ylabel("best quality")
         ax.legend(fontsize=7)
-    fig.suptitle(f"Best {', '.join(sorted(metrics))} vs candidate budget (mean over seeds, 95% bootstrap band)",
+    fig.suptitle(f"Best {', '.join(sorted(metrics))} vs candidate budget (mean over seeds, "
+                 f"{100 * band['interval_level']:g}% bootstrap band)",
                  fontsize=10)
     pl.save(fig, args.out, "budget_curves", tight_layout=True)
     pl.write_tsv(args.out, "budget_curves.tsv", lines)

@@ -227,7 +227,10 @@ def synthetic(repo):
         check_claim_worlds(repo, schema, tmp)
         check_ablations(macros(os.path.join(out, "results.tex")))
         for name in ("GenFinding", "GenInertiaFirstFC", "ClosureFastestRate", "MetricStrongestRho",
-                     "ScalingCandidateSlope", "ScalingCandidateSlopeLow", "GenPhysInertiaHeldPercent", "GenPhysVsBorstPHolm", "ObstObstacleSuccessPercent", "ObstRandomKeptPercent", "RefineImproved", "TabOneMaxSeconds"):
+                     "ScalingCandidateSlope", "ScalingCandidateSlopeLow", "GenPhysInertiaHeldPercent", "GenPhysVsBorstPHolm", "ObstObstacleSuccessPercent", "ObstRandomKeptPercent", "RefineImproved", "TabOneMaxSeconds",
+                     # the thresholds of the committed configs, the paper's figures, the sizes
+                     "TabOneDecimationMissFactor", "MetricClusterRho", "MetricEpsCmStrength", "ScalingCandidateVerdict",
+                     "ScalingConstantSlopeBelow", "ObstRandomIntervalPercent", "TabOnePaperMaxQuality", "SizeTable1"):
             check("\\defres{" + name + "}" in results, f"synthetic: results.tex lacks {name}")
         # The fixture's closure table is known: li-geometric is fastest (10 us per decision vs 110 and 210).
         check("\\defres{ClosureFastest}{\\texttt{li-geometric}}" in results,

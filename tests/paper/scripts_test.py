@@ -235,6 +235,32 @@ class AnalysisThresholds(unittest.TestCase):
         self.assertIn("to within 50\\% on all 1 decimated objects", m["TabOneDecimationSentence"])
 
 
+class BudgetCurves(unittest.TestCase):
+    def database(self, tmp, analysis):
+        db = Database(tmp)
+        exp = db.experiment("generator_compare", {"analysis": analysis})
+        c = db.configuration(exp, generator="borst-random")
+        db.run(c, 0, [(0, 1.0)])  # quality 1 from the first candidate on
+        db.run(c, 1, [])  # no grasp: 0 at every budget
+        db.close()
+        return db.path
+
+    def test_the_band_is_at_the_configs_level(self):
+        # Bootstrap means of (1, 0): 0, 0.5, 1 with chances 1/4, 1/2, 1/4. At
+        # level 0.4 the quantiles 0.3 and 0.7 both fall on 0.5; at 0.95 the
+        # band would be [0, 1].
+        with tempfile.TemporaryDirectory() as tmp:
+            script("budget_curves", self.database(tmp, {"interval_level": 0.4, "bootstrap_resamples": 2000}), tmp)
+            for row in tsv(os.path.join(tmp, "budget_curves.tsv")):
+                self.assertEqual((row["mean"], row["ci_low"], row["ci_high"]), ("0.5", "0.5", "0.5"), row)
+
+    def test_skips_without_the_configs_level(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            stderr = script("budget_curves", self.database(tmp, {"bootstrap_resamples": 2000}), tmp)
+            self.assertIn('generator_compare.json has no valid "analysis" interval_level', stderr)
+            self.assertFalse(os.path.exists(os.path.join(tmp, "budget_curves.png")))
+
+
 class PaperValues(unittest.TestCase):
     """The seed paper's figures the text quotes come from its data file."""
 

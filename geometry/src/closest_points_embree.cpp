@@ -1,4 +1,4 @@
-// The reference closest-point search (closest_points_embree.hpp). Closest
+// Embree's closest-point search (closest_points_embree.hpp). Closest
 // points are computed in double in the point-query callback (region
 // classification after Ericson, "Real-Time Collision Detection", section
 // 5.1.5); the float query radius is padded by a few float ulps of the scene
@@ -12,7 +12,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <utility>
 
 namespace inertigrasp::geometry::detail {
 namespace {
@@ -88,7 +87,6 @@ TriangleBound build_bound(const Eigen::Vector3d& a, const Eigen::Vector3d& b, co
   return t;
 }
 
-
 struct ClosestQuery {
   const TriangleMesh* mesh;
   const TriangleBound* bounds;        // by Embree primitive
@@ -148,18 +146,17 @@ bool within_callback(RTCPointQueryFunctionArguments* args) {
   return true;
 }
 
-
 }  // namespace
 
-EmbreeClosestPoints::EmbreeClosestPoints(const TriangleMesh& mesh) : mesh_(&mesh) {
-  triangle_of_ = morton_order(mesh, bounding_box(mesh));
+EmbreeClosestPoints::EmbreeClosestPoints(const TriangleMesh& mesh)
+    : mesh_(&mesh), own_order_(morton_order(mesh, bounding_box(mesh))), triangle_of_(own_order_) {
   scene_ = new_triangle_scene(mesh, triangle_of_, RTC_BUILD_QUALITY_MEDIUM);
   build_bounds();
 }
 
 EmbreeClosestPoints::EmbreeClosestPoints(const TriangleMesh& mesh, RTCScene scene,
-                                         std::vector<std::uint32_t> triangle_of)
-    : mesh_(&mesh), triangle_of_(std::move(triangle_of)), scene_(scene) {
+                                         std::span<const std::uint32_t> triangle_of)
+    : mesh_(&mesh), triangle_of_(triangle_of), scene_(scene) {
   rtcRetainScene(scene_);
   build_bounds();
 }

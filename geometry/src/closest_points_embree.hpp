@@ -15,6 +15,7 @@
 #include <embree3/rtcore.h>
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace inertigrasp::geometry::detail {
@@ -24,8 +25,9 @@ class EmbreeClosestPoints final : public ClosestPointSearch {
   /// Builds its own scene of `mesh`, which must outlive this object and
   /// not change.
   explicit EmbreeClosestPoints(const TriangleMesh& mesh);
-  /// Shares `scene`, whose primitive k is mesh triangle triangle_of[k].
-  EmbreeClosestPoints(const TriangleMesh& mesh, RTCScene scene, std::vector<std::uint32_t> triangle_of);
+  /// Shares `scene`, whose primitive k is mesh triangle triangle_of[k];
+  /// the order must outlive this object too.
+  EmbreeClosestPoints(const TriangleMesh& mesh, RTCScene scene, std::span<const std::uint32_t> triangle_of);
   ~EmbreeClosestPoints() override;
   EmbreeClosestPoints(const EmbreeClosestPoints&) = delete;
   EmbreeClosestPoints& operator=(const EmbreeClosestPoints&) = delete;
@@ -43,7 +45,8 @@ class EmbreeClosestPoints final : public ClosestPointSearch {
  private:
   const TriangleMesh* mesh_;
   double float_pad_ = 0.0;
-  std::vector<std::uint32_t> triangle_of_;  // Embree primitive -> mesh triangle
+  std::vector<std::uint32_t> own_order_;     // when the scene is this object's own
+  std::span<const std::uint32_t> triangle_of_;  // Embree primitive -> mesh triangle
   std::vector<TriangleBound> bounds_;        // by Embree primitive
   RTCScene scene_ = nullptr;
 

@@ -498,9 +498,4 @@ bool PatchTree::any_within(const Eigen::Vector3d& p, double max_distance) const 
   return state.found;
 }
 
-std::size_t PatchTree::memory_bytes() const {
-  return patches_.capacity() * sizeof(Patch) + patch_nodes_.capacity() * sizeof(Node) +
-         world_boxes_.capacity() * sizeof(Box) + triangles_.capacity() * sizeof(std::uint32_t) + hull_.capacity() * sizeof(Eigen::Vector2d);
-}
-
 }  // namespace inertigrasp::geometry::detail

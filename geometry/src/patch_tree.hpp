@@ -15,7 +15,8 @@
 // tangent point, and a patch whose outline (the convex hull of its vertices
 // in its plane, with its height range) is farther than the best answer so
 // far is skipped before its tree is opened. Embree's BVH over the patches'
-// world boxes finds the patches near a query.
+// world boxes finds the patches near a query. The ray scene uses it when
+// the patches are large (docs/geometry.md, "Which search a mesh gets").
 //
 // Answers are exact: the minimum over all triangles of (squared distance
 // in double, triangle index), the bounds being conservative (float boxes
@@ -70,12 +71,9 @@ class PatchTree final : public ClosestPointSearch {
   void closest(const Eigen::Vector3d& p, double max_distance, ClosestCandidate& best) const override;
   [[nodiscard]] bool any_within(const Eigen::Vector3d& p, double max_distance) const override;
 
-  [[nodiscard]] std::size_t patch_count() const { return patches_.size(); }
-  [[nodiscard]] std::size_t memory_bytes() const;
-
  private:
-  // A box in some frame (the world's or a patch's), 32 bytes, so that the
-  // two children of a node, stored side by side, fill one cache line.
+  // A box in its patch's frame, 32 bytes, so that the two children of a
+  // node, stored side by side, fill one cache line.
   // count == 0: an inner node, children at first and first + 1; else a leaf
   // holding items [first, first + count) of its item list.
   struct alignas(32) Node {

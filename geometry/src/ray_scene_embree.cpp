@@ -5,8 +5,9 @@
 // intersection", JGT 1997). When the float answer lands just outside the
 // double triangle (a ray through an edge or vertex), the triangles sharing a
 // vertex with it are tried in double too, so the reported triangle is one the
-// double ray really crosses. Closest points come from the patch tree
-// (patch_tree.hpp), exact in double.
+// double ray really crosses. Closest points come from one of two exact
+// searches, the patch tree or Embree's point query over the triangles
+// (closest_point_search.hpp); both give the same bits.
 #include <inertigrasp/geometry/error.hpp>
 #include <inertigrasp/geometry/ray_scene.hpp>
 

@@ -7,8 +7,11 @@
 // `RayScene` wraps an Embree 3 BVH. Embree works in float; after Embree has
 // found the triangle, the hit is recomputed in double on the double triangle
 // (Moller-Trumbore; a hit within 1e-4 barycentric of an edge is re-checked on
-// every triangle sharing a vertex, for folds and slivers), and closest points
-// are computed exactly in double inside the point-query callback. Results
+// every triangle sharing a vertex, for folds and slivers). Closest points
+// are exact in double: the minimum over the triangles of (distance, index),
+// found through a tree of near-planar patches on finely tessellated meshes,
+// whose cost grows far less with resolution, else through Embree's point
+// query (docs/geometry.md, "Closest points: the patch tree"). Results
 // agree with the CGAL reference (`AabbReference`, aabb_reference.hpp) to
 // 1e-9: closest points always; rays except where the float ray slips past a
 // silhouette or boundary edge that the double ray grazes within float

@@ -5,6 +5,7 @@
 #include <inertigrasp/geometry/error.hpp>
 #include <inertigrasp/geometry/import.hpp>
 #include <inertigrasp/geometry/ray_scene.hpp>
+#include <inertigrasp/geometry/simplify.hpp>
 
 #include <shared_meshes.hpp>
 
@@ -469,25 +470,41 @@ TEST(RayScene, BatchedAndParallelMatchSingleRays) {
   EXPECT_THROW(scene.first_hits(rays, parallel, true), InputError);
 }
 
-TEST(RayScene, ConcurrentClosestPointsMatchSerial) {
-  // The scene is shared read-only by several threads (no per-call state
-  // outside the stack): results must be identical to the serial ones.
-  const RayScene scene(icosphere(1.0, 4));
+// The scene is shared read-only by several threads (no per-call state
+// outside the stack): results must be identical to the serial ones.
+void expect_concurrent_closest_points_match_serial(const TriangleMesh& mesh, double reach) {
+  const RayScene scene(mesh);
   std::mt19937_64 rng(13);
   std::vector<Eigen::Vector3d> points(4000);
-  for (auto& p : points) p = 1.7 * std::uniform_real_distribution<double>(0, 1)(rng) * random_unit(rng);
+  for (auto& p : points) p = reach * std::uniform_real_distribution<double>(0, 1)(rng) * random_unit(rng);
   std::vector<ClosestPoint> serial, threaded(points.size());
-  for (const auto& p : points) serial.push_back(scene.closest_point(p));
+  std::vector<char> within_serial, within_threaded(points.size());
+  for (const auto& p : points) {
+    serial.push_back(scene.closest_point(p));
+    within_serial.push_back(scene.any_within(p, 0.9 * serial.back().distance + 0.01));
+  }
   std::vector<std::thread> threads;
   for (std::size_t t = 0; t < 4; ++t)
     threads.emplace_back([&, t] {
-      for (std::size_t i = t; i < points.size(); i += 4) threaded[i] = scene.closest_point(points[i]);
+      for (std::size_t i = t; i < points.size(); i += 4) {
+        threaded[i] = scene.closest_point(points[i]);
+        within_threaded[i] = scene.any_within(points[i], 0.9 * threaded[i].distance + 0.01);
+      }
     });
   for (auto& th : threads) th.join();
   for (std::size_t i = 0; i < points.size(); ++i) {
     EXPECT_EQ(serial[i].triangle, threaded[i].triangle);
     EXPECT_EQ(serial[i].distance, threaded[i].distance);
+    EXPECT_EQ(within_serial[i], within_threaded[i]);
   }
+}
+
+TEST(RayScene, ConcurrentClosestPointsMatchSerial) {
+  // Both closest-point searches (docs/geometry.md): a sphere's patches are
+  // a triangle or two (Embree's search), a subdivided box's faces are
+  // patches of 512 triangles (the patch tree).
+  expect_concurrent_closest_points_match_serial(icosphere(1.0, 4), 1.7);
+  expect_concurrent_closest_points_match_serial(subdivide_midpoint(box_mesh({-1, -1, -1}, {1, 1, 1}), 4), 2.5);
 }
 
 // Where several triangles are equally near (a query above a shared corner

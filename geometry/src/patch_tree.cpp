@@ -361,7 +361,7 @@ struct PatchTree::Query {
   Search search;
   // Visits one triangle; returns true to end the search, after setting
   // search's reach for what is left.
-  bool (*visit)(Query&, std::uint32_t);
+  VisitTriangle visit;
   void* state;
   bool done = false;  // a visit ended the search
 };
@@ -449,13 +449,20 @@ bool PatchTree::search_patch(Query& query, std::uint32_t id) const {
   });
 }
 
+// The float pad covers the rounding of p and of the scene for Embree's
+// sphere; the search margins are the ones Search documents.
+PatchTree::Query PatchTree::start_query(const Eigen::Vector3d& p, VisitTriangle visit, void* state) const {
+  const double size = p.cwiseAbs().maxCoeff();
+  return Query{this, p, float_pad_ + 4.0 * std::numeric_limits<float>::epsilon() * size,
+               Search{1e-12 * (scale_ + size)}, visit, state};
+}
+
 void PatchTree::closest(const Eigen::Vector3d& p, double max_distance, ClosestCandidate& best) const {
   struct State {
     ClosestCandidate* best;
     double max_distance;
   } state{&best, max_distance};
-  Query query{this, p, float_pad_ + 4.0 * std::numeric_limits<float>::epsilon() * p.cwiseAbs().maxCoeff(),
-              Search{1e-12 * (scale_ + p.cwiseAbs().maxCoeff())},
+  Query query = start_query(p,
               [](Query& q, std::uint32_t f) {
                 auto& st = *static_cast<State*>(q.state);
                 const TriangleMesh& m = *q.tree->mesh_;
@@ -469,7 +476,7 @@ void PatchTree::closest(const Eigen::Vector3d& p, double max_distance, ClosestCa
                 }
                 return false;
               },
-              &state};
+              &state);
   query.search.set_reach(std::min(std::sqrt(best.d2), max_distance));
   run(query);
 }
@@ -479,8 +486,7 @@ bool PatchTree::any_within(const Eigen::Vector3d& p, double max_distance) const 
     double max_distance;
     bool found = false;
   } state{max_distance};
-  Query query{this, p, float_pad_ + 4.0 * std::numeric_limits<float>::epsilon() * p.cwiseAbs().maxCoeff(),
-              Search{1e-12 * (scale_ + p.cwiseAbs().maxCoeff())},
+  Query query = start_query(p,
               [](Query& q, std::uint32_t f) {
                 auto& st = *static_cast<State*>(q.state);
                 // Embree may still hand over patches after the first find
@@ -492,7 +498,7 @@ bool PatchTree::any_within(const Eigen::Vector3d& p, double max_distance) const 
                 st.found = std::sqrt((c - q.p).squaredNorm()) <= st.max_distance;
                 return st.found;
               },
-              &state};
+              &state);
   query.search.set_reach(max_distance);
   run(query);
   return state.found;

@@ -106,6 +106,8 @@ class PatchTree final : public ClosestPointSearch {
 
   [[nodiscard]] double patch_distance2(const Patch& patch, const Eigen::Vector3d& q) const;
   struct Query;
+  using VisitTriangle = bool (*)(Query&, std::uint32_t);
+  [[nodiscard]] Query start_query(const Eigen::Vector3d& p, VisitTriangle visit, void* state) const;
   void build_top_scene(std::span<const std::array<float, 6>> world);
   void run(Query& query) const;
   static bool search_callback(RTCPointQueryFunctionArguments* args);

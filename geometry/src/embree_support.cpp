@@ -1,25 +1,13 @@
 #include "embree_support.hpp"
 
+#include "morton.hpp"
+
 #include <algorithm>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
 namespace inertigrasp::geometry::detail {
-namespace {
-
-// 21 bits of x in every third bit (Morton interleave).
-std::uint64_t spread_bits(std::uint64_t x) {
-  x &= 0x1fffff;
-  x = (x | x << 32) & 0x1f00000000ffffULL;
-  x = (x | x << 16) & 0x1f0000ff0000ffULL;
-  x = (x | x << 8) & 0x100f00f00f00f00fULL;
-  x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
-  x = (x | x << 2) & 0x1249249249249249ULL;
-  return x;
-}
-
-}  // namespace
 
 void throw_embree(RTCDevice device, const char* during) {
   const RTCError code = rtcGetDeviceError(device);
@@ -28,21 +16,8 @@ void throw_embree(RTCDevice device, const char* during) {
 }
 
 std::vector<std::uint32_t> morton_order(const TriangleMesh& m, const Box3& box) {
-  const Eigen::Vector3d extent = (box.max - box.min).cwiseMax(std::numeric_limits<double>::min());
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(m.triangles.size());
-  for (std::size_t f = 0; f < m.triangles.size(); ++f) {
-    const Eigen::Vector3d c = (m.corner(f, 0) + m.corner(f, 1) + m.corner(f, 2)) / 3.0;
-    std::uint64_t code = 0;
-    for (int k = 0; k < 3; ++k) {
-      const double unit = std::clamp((c[k] - box.min[k]) / extent[k], 0.0, 1.0);
-      code |= spread_bits(static_cast<std::uint64_t>(unit * 2097151.0)) << k;
-    }
-    keyed[f] = {code, static_cast<std::uint32_t>(f)};
-  }
-  std::sort(keyed.begin(), keyed.end());
-  std::vector<std::uint32_t> order(keyed.size());
-  for (std::size_t k = 0; k < keyed.size(); ++k) order[k] = keyed[k].second;
-  return order;
+  return morton_sort(m.triangles.size(), box,
+                     [&](std::size_t f) { return Eigen::Vector3d((m.corner(f, 0) + m.corner(f, 1) + m.corner(f, 2)) / 3.0); });
 }
 
 RTCScene new_triangle_scene(const TriangleMesh& m, std::span<const std::uint32_t> order, RTCBuildQuality quality) {

@@ -1,7 +1,10 @@
 // What the Embree-backed queries (the ray scene and the feature-edge index)
-// share: one process-wide device, and double -> float conversions rounded
-// outwards, so that a float box or radius never shrinks a double one.
+// share: one process-wide device, the Morton order of triangles, and
+// double -> float conversions rounded outwards (float_rounding.hpp), so
+// that a float box or radius never shrinks a double one.
 #pragma once
+
+#include "float_rounding.hpp"
 
 #include <inertigrasp/core/triangle_mesh.hpp>
 
@@ -30,17 +33,5 @@ std::vector<std::uint32_t> morton_order(const TriangleMesh& m, const Box3& box);
 /// shared device whose primitive k is mesh triangle order[k], vertices
 /// rounded to float. The caller releases it.
 RTCScene new_triangle_scene(const TriangleMesh& m, std::span<const std::uint32_t> order, RTCBuildQuality quality);
-
-/// The largest float <= x.
-inline float round_down(double x) {
-  const float f = static_cast<float>(x);
-  return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
-}
-
-/// The smallest float >= x.
-inline float round_up(double x) {
-  const float f = static_cast<float>(x);
-  return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
-}
 
 }  // namespace inertigrasp::geometry::detail

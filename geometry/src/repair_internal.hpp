@@ -94,8 +94,13 @@ struct SelfIntersections {
 /// test first (the default), or the exact 3-D predicates alone (the
 /// reference the differential test compares against).
 enum class NarrowPhase { ProjectionFirst, ExactOnly };
+/// How the pairs of faces whose boxes overlap are found: the Morton tree of
+/// box_overlap_pairs.hpp (the default), or CGAL's box_self_intersection_d
+/// (the reference). Either finds the same pairs, so the count is the same.
+enum class BroadPhase { MortonTree, CgalBoxes };
 SelfIntersections count_self_intersections(const TriangleMesh& oriented,
-                                           NarrowPhase narrow_phase = NarrowPhase::ProjectionFirst);
+                                           NarrowPhase narrow_phase = NarrowPhase::ProjectionFirst,
+                                           BroadPhase broad_phase = BroadPhase::MortonTree);
 
 // repair_solid_agreement.cpp --------------------------------------------------
 /// Step 6: turns every component of `surface` whose largest faces have the

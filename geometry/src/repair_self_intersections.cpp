@@ -1,41 +1,47 @@
 // Step 4 of repair_mesh(): count self-intersecting face pairs. The broad
-// phase is CGAL's box_self_intersection_d on the triangles' boxes (the
-// same streaming segment tree, cutoff and sequential order as CGAL PMP's
-// self_intersections), the narrow phase the same exact Epick predicates as
-// PMP's do_faces_intersect, applied to the indexed mesh directly: faces
-// sharing an edge intersect only when they fold onto each other (coplanar,
-// apexes on the same side of the edge), faces sharing one vertex when an
-// opposite edge crosses the other triangle, others when the triangles meet.
-// Building a CGAL Surface_mesh only to run PMP's version cost about as much
-// as the broad phase itself.
+// phase finds the pairs of faces whose closed boxes overlap: by default the
+// Morton tree of box_overlap_pairs.hpp, which reports them in an order that
+// walks the surface, so that the narrow phase finds both faces in cache;
+// CGAL's box_self_intersection_d (the streaming segment tree, cutoff and
+// sequential order of CGAL PMP's self_intersections) is kept as the
+// reference of the differential test, and finds the same pairs. The narrow
+// phase makes the same exact Epick predicates as PMP's do_faces_intersect,
+// applied to the indexed mesh directly: faces sharing an edge intersect only
+// when they fold onto each other (coplanar, apexes on the same side of the
+// edge), faces sharing one vertex when an opposite edge crosses the other
+// triangle, others when the triangles meet. Building a CGAL Surface_mesh
+// only to run PMP's version cost about as much as the broad phase itself.
 //
 // Before the 3-D predicates, a pair is tried in 2-D: both triangles are
 // projected along the dominant axis of the first one's normal (dropping a
 // coordinate is exact, and this projection is one-to-one on the first
-// triangle), and exact 2-D orientations look for a separating line along
-// one of their edges. Projections that meet only in the shared corners
-// (or edge) prove that the triangles do, so the pair is clear. Flat regions
-// of a finely tessellated scan are exactly or nearly coplanar, where the
-// 3-D filters fail and every test falls back to exact arithmetic (the
+// triangle), and 2-D orientations look for a separating line along one of
+// their edges. Projections that meet only in the shared corners (or edge)
+// prove that the triangles do, so the pair is clear. Flat regions of a
+// finely tessellated scan are exactly or nearly coplanar, where the 3-D
+// filters fail and every test falls back to exact arithmetic (the
 // subdivided elephant of bench/resolution_bench.cpp spent most of its
-// repair there); in 2-D the same pairs are well-conditioned and decided by
-// the floating-point filter. Pairs the projection cannot clear go to the
-// 3-D predicates as before, so the count is the same (tested against them
+// repair there); in 2-D the same pairs are well-conditioned. The 2-D
+// orientations are used only where a double evaluation proves their sign
+// (proven_orientation); a pair the projection cannot clear goes to the 3-D
+// predicates as before, so the count is the same (tested against them
 // alone). A face with collinear corners is reported as intersecting itself,
-// as PMP does. Sequential on purpose: CGAL's parallel
-// box intersection spends more on its concurrent containers than it saves.
+// as PMP does. Sequential on purpose: CGAL's parallel box intersection
+// spends more on its concurrent containers than it saves.
 //
 // Face pairs that share a vertex *position* but no vertex *index* are
 // found (their triangles touch) but not counted: they are the vertices
 // orient_polygon_soup split at pinches and non-manifold edges, or shells
 // touching along an edge, which do not spoil the volume.
+#include "box_overlap_pairs.hpp"
 #include "repair_internal.hpp"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/box_intersection_d.h>
 
+#include <algorithm>
 #include <array>
-#include <unordered_set>
+#include <cmath>
 #include <utility>
 
 namespace inertigrasp::geometry::repair_detail {
@@ -44,8 +50,28 @@ namespace {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
 using Point2 = Kernel::Point_2;
-using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::uint32_t,
-                                                      CGAL::Box_intersection_d::ID_FROM_BOX_ADDRESS>;
+using CgalBox = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::uint32_t,
+                                                          CGAL::Box_intersection_d::ID_FROM_BOX_ADDRESS>;
+
+/// The orientation of (p, q, r) when a double evaluation proves its sign
+/// (the error bound A of Shewchuk's orient2d, "Adaptive precision
+/// floating-point arithmetic and fast robust geometric predicates", 1997),
+/// else COLLINEAR. The projection test treats COLLINEAR as "cannot
+/// separate": an uncertain sign can only send a pair on to the exact 3-D
+/// predicates, never clear it. The triples the bound cannot decide are the
+/// collinear and nearly collinear ones (corners along a subdivided edge),
+/// where exact arithmetic cost more than the 3-D predicates it spares.
+CGAL::Orientation proven_orientation(const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r) {
+  constexpr double kEpsilon = 0x1p-53;  // Shewchuk's epsilon: half an ulp of 1
+  constexpr double kBound = (3.0 + 16.0 * kEpsilon) * kEpsilon;
+  const double left = (p.x() - r.x()) * (q.y() - r.y());
+  const double right = (p.y() - r.y()) * (q.x() - r.x());
+  const double det = left - right;
+  const double bound = kBound * (std::abs(left) + std::abs(right));
+  if (det > bound) return CGAL::LEFT_TURN;
+  if (-det > bound) return CGAL::RIGHT_TURN;
+  return CGAL::COLLINEAR;
+}
 
 class ExactFaces {
  public:
@@ -62,6 +88,15 @@ class ExactFaces {
   [[nodiscard]] CGAL::Bbox_3 bbox(std::uint32_t f) const {
     const Triangle& t = mesh_.triangles[f];
     return points_[t[0]].bbox() + points_[t[1]].bbox() + points_[t[2]].bbox();
+  }
+
+  /// The same box as bbox(f) (corner coordinates are doubles: exact).
+  [[nodiscard]] Box3 box(std::uint32_t f) const {
+    const Triangle& t = mesh_.triangles[f];
+    const Eigen::Vector3d& a = mesh_.vertices[t[0]];
+    const Eigen::Vector3d& b = mesh_.vertices[t[1]];
+    const Eigen::Vector3d& c = mesh_.vertices[t[2]];
+    return Box3{a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c)};
   }
 
   /// True when faces f and g meet beyond a shared vertex or edge.
@@ -116,14 +151,14 @@ class ExactFaces {
     normal.cwiseAbs().maxCoeff(&drop);
     const auto project = [&](Index v) {
       const Eigen::Vector3d& p = mesh_.vertices[v];
-      return Point2(p[(drop + 1) % 3], p[(drop + 2) % 3]);
+      return Eigen::Vector2d(p[(drop + 1) % 3], p[(drop + 2) % 3]);
     };
-    std::array<Point2, 3> pa, pb;
+    std::array<Eigen::Vector2d, 3> pa, pb;
     for (std::size_t i = 0; i < 3; ++i) {
       pa[i] = project(a[i]);
       pb[i] = project(b[i]);
     }
-    if (CGAL::orientation(pa[0], pa[1], pa[2]) == CGAL::COLLINEAR) return false;  // not one-to-one
+    if (proven_orientation(pa[0], pa[1], pa[2]) == CGAL::COLLINEAR) return false;  // not one-to-one (or unproven)
     std::array<bool, 3> b_shared{false, false, false};
     for (int j : in_b)
       if (j >= 0) b_shared[static_cast<std::size_t>(j)] = true;
@@ -131,20 +166,20 @@ class ExactFaces {
     // The line through edge (x, y) of one triangle, whose third corner z
     // lies on one side, separates when every unshared corner of the other
     // lies strictly on the other side and its shared corners are x or y.
-    const auto separates = [](const std::array<Point2, 3>& t, const std::array<bool, 3>& t_shared,
-                              const std::array<Point2, 3>& u, const std::array<bool, 3>& u_shared, int count) {
+    const auto separates = [](const std::array<Eigen::Vector2d, 3>& t, const std::array<bool, 3>& t_shared,
+                              const std::array<Eigen::Vector2d, 3>& u, const std::array<bool, 3>& u_shared, int count) {
       for (std::size_t e = 0; e < 3; ++e) {
-        const Point2& x = t[e];
-        const Point2& y = t[(e + 1) % 3];
-        const Point2& z = t[(e + 2) % 3];
+        const Eigen::Vector2d& x = t[e];
+        const Eigen::Vector2d& y = t[(e + 1) % 3];
+        const Eigen::Vector2d& z = t[(e + 2) % 3];
         // A shared corner off the line would sit on both sides' boundary.
         if (count == 2 && t_shared[(e + 2) % 3]) continue;
         if (count == 1 && !t_shared[e] && !t_shared[(e + 1) % 3]) continue;
-        const CGAL::Orientation side = CGAL::orientation(x, y, z);
+        const CGAL::Orientation side = proven_orientation(x, y, z);
         if (side == CGAL::COLLINEAR) continue;
         bool all_opposite = true;
         for (std::size_t k = 0; k < 3 && all_opposite; ++k)
-          if (!u_shared[k]) all_opposite = CGAL::orientation(x, y, u[k]) == -side;
+          if (!u_shared[k]) all_opposite = proven_orientation(x, y, u[k]) == -side;
         if (all_opposite) return true;
       }
       return false;
@@ -159,32 +194,43 @@ class ExactFaces {
 
 }  // namespace
 
-SelfIntersections count_self_intersections(const TriangleMesh& oriented, NarrowPhase narrow_phase) {
+SelfIntersections count_self_intersections(const TriangleMesh& oriented, NarrowPhase narrow_phase,
+                                           BroadPhase broad_phase) {
   const ExactFaces faces(oriented, narrow_phase);
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
-  std::vector<Box> boxes;
-  boxes.reserve(oriented.triangles.size());
+  std::vector<std::uint32_t> boxed;  // the faces with a box: all but those with collinear corners
+  boxed.reserve(oriented.triangles.size());
   for (std::uint32_t f = 0; f < oriented.triangles.size(); ++f) {
     if (faces.degenerate(f))
       pairs.emplace_back(f, f);
     else
-      boxes.emplace_back(faces.bbox(f), f);
+      boxed.push_back(f);
   }
-  std::vector<const Box*> box_pointers;
-  box_pointers.reserve(boxes.size());
-  for (const Box& b : boxes) box_pointers.push_back(&b);
-  const auto report = [&](const Box* b, const Box* c) {
-    if (faces.intersect(b->info(), c->info())) pairs.emplace_back(b->info(), c->info());
+  const auto report = [&](std::uint32_t f, std::uint32_t g) {
+    if (faces.intersect(f, g)) pairs.emplace_back(f, g);
   };
-  constexpr std::ptrdiff_t kCutoff = 2000;  // PMP's
-  CGAL::box_self_intersection_d<CGAL::Sequential_tag>(box_pointers.begin(), box_pointers.end(), report, kCutoff);
+  if (broad_phase == BroadPhase::MortonTree) {
+    const detail::BoxOverlapPairs overlaps(boxed.size(), [&](std::size_t i) { return faces.box(boxed[i]); });
+    overlaps.for_each([&](std::uint32_t i, std::uint32_t j) { report(boxed[i], boxed[j]); });
+  } else {
+    std::vector<CgalBox> boxes;
+    boxes.reserve(boxed.size());
+    for (std::uint32_t f : boxed) boxes.emplace_back(faces.bbox(f), f);
+    std::vector<const CgalBox*> box_pointers;
+    box_pointers.reserve(boxes.size());
+    for (const CgalBox& b : boxes) box_pointers.push_back(&b);
+    constexpr std::ptrdiff_t kCutoff = 2000;  // PMP's
+    CGAL::box_self_intersection_d<CGAL::Sequential_tag>(
+        box_pointers.begin(), box_pointers.end(),
+        [&](const CgalBox* b, const CgalBox* c) { report(b->info(), c->info()); }, kCutoff);
+  }
 
   SelfIntersections result;
   if (pairs.empty()) return result;
   // Components through shared edges: an intersection between two of them is
   // an overlap of shells (the volume is counted twice), not a local fold.
   const std::vector<std::uint32_t> component = face_components(oriented);
-  std::unordered_set<std::uint32_t> faces_involved;
+  std::vector<std::uint32_t> faces_involved;
   for (const auto& [f, g] : pairs) {
     const Triangle& a = oriented.triangles[f];
     const Triangle& b = oriented.triangles[g];
@@ -200,9 +246,13 @@ SelfIntersections count_self_intersections(const TriangleMesh& oriented, NarrowP
     }
     ++result.intersecting_pairs;
     if (component[f] != component[g]) ++result.between_components;
-    faces_involved.insert(f);
-    faces_involved.insert(g);
+    faces_involved.push_back(f);
+    faces_involved.push_back(g);
   }
+  // Summed in face order, so that the area does not depend on the order in
+  // which the broad phase found the pairs.
+  std::sort(faces_involved.begin(), faces_involved.end());
+  faces_involved.erase(std::unique(faces_involved.begin(), faces_involved.end()), faces_involved.end());
   for (std::uint32_t f : faces_involved) result.intersecting_area += 0.5 * area_vector(oriented, f).norm();
   return result;
 }

@@ -15,3 +15,5 @@ inertigrasp_add_test(NAME simplify_test SOURCES simplify_test.cpp LIBS inertigra
 # (geometry/src/patch_tree.hpp, closest_points_embree.hpp).
 inertigrasp_add_test(NAME patch_tree_test SOURCES patch_tree_test.cpp LIBS inertigrasp::geometry)
 inertigrasp_add_test(NAME self_intersections_test SOURCES self_intersections_test.cpp LIBS inertigrasp::geometry)
+# The self-intersection broad phase (geometry/src/box_overlap_pairs.hpp).
+inertigrasp_add_test(NAME box_overlap_pairs_test SOURCES box_overlap_pairs_test.cpp LIBS inertigrasp::geometry)

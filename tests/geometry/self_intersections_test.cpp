@@ -1,5 +1,6 @@
 // The self-intersection count of repair (geometry/src/repair_self_intersections.cpp):
-// its 2-D projection prefilter against the exact 3-D predicates alone, on
+// its 2-D projection prefilter against the exact 3-D predicates alone, and
+// its Morton-tree broad phase against CGAL's box_self_intersection_d, on
 // the cases the prefilter exists for (exactly and nearly coplanar faces
 // sharing edges and corners, folds and overlaps among them) and on every
 // shared mesh; and flat midpoint subdivision, which produces such surfaces.
@@ -20,17 +21,25 @@
 namespace inertigrasp::geometry {
 namespace {
 
+using repair_detail::BroadPhase;
 using repair_detail::count_self_intersections;
 using repair_detail::NarrowPhase;
 using repair_detail::SelfIntersections;
 
+void expect_equal(const SelfIntersections& a, const SelfIntersections& b, const std::string& what) {
+  EXPECT_EQ(a.intersecting_pairs, b.intersecting_pairs) << what;
+  EXPECT_EQ(a.touching_pairs, b.touching_pairs) << what;
+  EXPECT_EQ(a.between_components, b.between_components) << what;
+  EXPECT_EQ(a.intersecting_area, b.intersecting_area) << what;
+}
+
+/// The default (Morton tree, projection first) against the exact 3-D
+/// predicates alone and against CGAL's broad phase.
 void expect_same_count(const TriangleMesh& mesh, const std::string& what) {
-  const SelfIntersections fast = count_self_intersections(mesh, NarrowPhase::ProjectionFirst);
-  const SelfIntersections exact = count_self_intersections(mesh, NarrowPhase::ExactOnly);
-  EXPECT_EQ(fast.intersecting_pairs, exact.intersecting_pairs) << what;
-  EXPECT_EQ(fast.touching_pairs, exact.touching_pairs) << what;
-  EXPECT_EQ(fast.between_components, exact.between_components) << what;
-  EXPECT_EQ(fast.intersecting_area, exact.intersecting_area) << what;
+  const SelfIntersections fast = count_self_intersections(mesh);
+  expect_equal(fast, count_self_intersections(mesh, NarrowPhase::ExactOnly), what + " (exact narrow phase)");
+  expect_equal(fast, count_self_intersections(mesh, NarrowPhase::ProjectionFirst, BroadPhase::CgalBoxes),
+               what + " (CGAL broad phase)");
 }
 
 /// A soup of `faces` random triangles over a pool of `pool` random points of

@@ -253,6 +253,10 @@ PatchTree::PatchTree(const TriangleMesh& mesh, PatchGrouping patches, const Patc
   const std::size_t np = patch_begin.size() - 1;
   patches_.resize(np);
   std::vector<Box> local, world(np);  // local: the current patch's triangles
+  std::vector<Eigen::Vector3d> in_patch;  // the current patch's vertices in its frame
+  std::vector<Eigen::Vector2d> flat;      // the same, projected on its plane
+  std::vector<std::uint32_t> seen_in(mesh.vertices.size(), kUnassigned);  // the last patch that met the vertex
+  std::vector<std::uint32_t> slot(mesh.vertices.size());                  // its index in in_patch
   patch_nodes_.reserve(nf);
   for (std::size_t p = 0; p < np; ++p) {
     const std::uint32_t begin = patch_begin[p], end = patch_begin[p + 1];
@@ -266,24 +270,31 @@ PatchTree::PatchTree(const TriangleMesh& mesh, PatchGrouping patches, const Patc
     const double norm = sum.norm();
     patch.rotation = norm > 0.0 && std::isfinite(norm) ? frame_about(sum / norm) : Eigen::Matrix3d::Identity();
     patch.origin = centroid / static_cast<double>(end - begin);
-    std::vector<Eigen::Vector2d> flat;
-    patch.z_lo = kInf, patch.z_hi = -kInf;
-    double extent = 0.0;
+    // Each vertex of the patch once, in the patch's frame (a vertex is
+    // shared by about six of its triangles).
+    in_patch.clear();
+    for (std::uint32_t k = begin; k < end; ++k)
+      for (Index v : mesh.triangles[triangles_[k]])
+        if (seen_in[v] != p) {
+          seen_in[v] = static_cast<std::uint32_t>(p);
+          slot[v] = static_cast<std::uint32_t>(in_patch.size());
+          in_patch.push_back(patch.rotation * (mesh.vertices[v] - patch.origin));
+        }
     local.resize(end - begin);
     for (std::uint32_t k = begin; k < end; ++k) {
-      const std::uint32_t f = triangles_[k];
-      const std::array<Eigen::Vector3d, 3> corners{mesh.corner(f, 0), mesh.corner(f, 1), mesh.corner(f, 2)};
-      const std::array<Eigen::Vector3d, 3> in_patch{patch.rotation * (corners[0] - patch.origin),
-                                                    patch.rotation * (corners[1] - patch.origin),
-                                                    patch.rotation * (corners[2] - patch.origin)};
-      local[k - begin] = box_of(in_patch);
+      const Triangle& t = mesh.triangles[triangles_[k]];
+      local[k - begin] = box_of(std::array<Eigen::Vector3d, 3>{in_patch[slot[t[0]]], in_patch[slot[t[1]]], in_patch[slot[t[2]]]});
+      const std::array<Eigen::Vector3d, 3> corners{mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]};
       world[p] = k == begin ? box_of(corners) : merge(world[p], box_of(corners));
-      for (const Eigen::Vector3d& x : in_patch) {
-        flat.emplace_back(x.x(), x.y());
-        patch.z_lo = std::min(patch.z_lo, x.z());
-        patch.z_hi = std::max(patch.z_hi, x.z());
-        extent = std::max(extent, x.head<2>().cwiseAbs().maxCoeff());
-      }
+    }
+    flat.clear();
+    patch.z_lo = kInf, patch.z_hi = -kInf;
+    double extent = 0.0;
+    for (const Eigen::Vector3d& x : in_patch) {
+      flat.emplace_back(x.x(), x.y());
+      patch.z_lo = std::min(patch.z_lo, x.z());
+      patch.z_hi = std::max(patch.z_hi, x.z());
+      extent = std::max(extent, x.head<2>().cwiseAbs().maxCoeff());
     }
     const std::vector<Eigen::Vector2d> hull = convex_hull(flat, 1e-12 * extent * extent);
     patch.hull_slack = 0.0;

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <numeric>
 #include <string>
+#include <utility>
 
 namespace inertigrasp::geometry {
 
@@ -25,36 +26,34 @@ const char* to_string(EdgeKind kind) {
 
 MeshEdges mesh_edges(const TriangleMesh& mesh) {
   // Sort the 3F half-edges by their undirected key; runs of equal keys are
-  // the edges. O(F log F), no hash map, deterministic order.
-  struct HalfEdge {
-    std::uint64_t key;
-    std::uint32_t face;
-    std::uint8_t corner;
-  };
+  // the edges. Deterministic order, no hash map. A half-edge is its number
+  // 3 f + k (corner k to k + 1 of face f), 4 bytes: the sort holds two
+  // copies, and at a million faces 16-byte records with the key made this
+  // the peak of GraspObject::load's memory.
   const std::size_t nf = mesh.triangles.size();
-  std::vector<HalfEdge> half(3 * nf);
-  for (std::size_t f = 0; f < nf; ++f) {
-    for (std::uint8_t k = 0; k < 3; ++k) {
-      const Index a = mesh.triangles[f][k], b = mesh.triangles[f][(k + 1) % 3];
-      const std::uint64_t key = (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);
-      half[3 * f + k] = {key, static_cast<std::uint32_t>(f), k};
-    }
-  }
+  const auto ends = [&](std::uint32_t h) {
+    const Triangle& t = mesh.triangles[h / 3];
+    const Index a = t[h % 3], b = t[(h % 3 + 1) % 3];
+    return std::pair<Index, Index>{std::min(a, b), std::max(a, b)};
+  };
+  std::vector<std::uint32_t> half(3 * nf);
+  std::iota(half.begin(), half.end(), 0u);
   // Generated in (face, corner) order, so the stable sort by edge keeps the
   // order (edge, face, corner).
-  detail::sort_by_edge(half, mesh.vertices.size(), [](const HalfEdge& h) { return h.key >> 32; },
-                       [](const HalfEdge& h) { return h.key & 0xFFFFFFFFu; });
+  detail::sort_by_edge(half, mesh.vertices.size(), [&](std::uint32_t h) { return ends(h).first; },
+                       [&](std::uint32_t h) { return ends(h).second; });
   MeshEdges out;
   out.face_edges.resize(nf);
   out.faces.reserve(half.size());
   out.face_start.push_back(0);
   for (std::size_t i = 0; i < half.size();) {
-    std::size_t j = i;
+    const std::pair<Index, Index> edge = ends(half[i]);
     const auto e = static_cast<std::uint32_t>(out.vertices.size());
-    out.vertices.push_back({static_cast<Index>(half[i].key >> 32), static_cast<Index>(half[i].key & 0xFFFFFFFFu)});
-    for (; j < half.size() && half[j].key == half[i].key; ++j) {
-      out.faces.push_back(half[j].face);
-      out.face_edges[half[j].face][half[j].corner] = e;
+    out.vertices.push_back({edge.first, edge.second});
+    std::size_t j = i;
+    for (; j < half.size() && ends(half[j]) == edge; ++j) {
+      out.faces.push_back(half[j] / 3);
+      out.face_edges[half[j] / 3][half[j] % 3] = e;
     }
     out.face_start.push_back(static_cast<std::uint32_t>(out.faces.size()));
     i = j;

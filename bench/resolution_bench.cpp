@@ -8,6 +8,9 @@
 //   ns_per_facet of the whole, and peak_bytes_per_facet, the peak resident
 //   memory of a child process that does only that load, above the child's
 //   own baseline.
+// - Preprocess2T/xN: the same load allowed two TBB threads (the Embree
+//   build and the self-intersection count run in parallel); wall time, no
+//   memory counter.
 // - Plan/xN: the inertia generator's whole sequence with the paper's
 //   gripper (setup excluded, as in plan_bench); counters: CPU microseconds
 //   per candidate (us_per_candidate), per stage, and the best quality
@@ -130,10 +133,10 @@ long peak_kb_of_load(const std::filesystem::path& file) {
   return pclose(pipe) == 0 ? kb : -1;
 }
 
-void BM_Preprocess(benchmark::State& state, int level) {
+void BM_Preprocess(benchmark::State& state, int level, int threads) {
   const std::filesystem::path file = subdivided_file(level);
   if (file.empty()) return state.SkipWithError(("skipped: " + elephant_path().string() + " not found").c_str());
-  const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
+  const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
   geometry::PreprocessingTimes sum;
   std::size_t facets = 0;
   for (auto _ : state) {
@@ -151,6 +154,7 @@ void BM_Preprocess(benchmark::State& state, int level) {
   state.counters["rays_ms"] = 1e3 * sum.rays / n;
   state.counters["features_ms"] = 1e3 * sum.features / n;
   state.counters["ns_per_facet"] = 1e9 * sum.total / n / static_cast<double>(facets);
+  if (threads > 1) return;  // the memory is the one-thread load's
   const long kb = peak_kb_of_load(file);
   state.counters["peak_bytes_per_facet"] =
       kb < 0 ? -1.0 : 1024.0 * static_cast<double>(kb) / static_cast<double>(facets);
@@ -272,7 +276,15 @@ int main(int argc, char** argv) {
   for (int level : inertigrasp::kLevels) {
     const std::string x = inertigrasp::label(level);
     benchmark::RegisterBenchmark(("Preprocess/" + x).c_str(),
-                                 [level](benchmark::State& s) { inertigrasp::BM_Preprocess(s, level); })
+                                 [level](benchmark::State& s) { inertigrasp::BM_Preprocess(s, level, 1); })
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
+        ->Iterations(level >= 3 ? 1 : 5);
+  }
+  for (int level : inertigrasp::kLevels) {
+    const std::string x = inertigrasp::label(level);
+    benchmark::RegisterBenchmark(("Preprocess2T/" + x).c_str(),
+                                 [level](benchmark::State& s) { inertigrasp::BM_Preprocess(s, level, 2); })
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime()
         ->Iterations(level >= 3 ? 1 : 5);

@@ -22,6 +22,7 @@
 
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace inertigrasp::geometry::detail {
@@ -55,6 +56,54 @@ class BoxOverlapPairs {
     if (!nodes_.empty()) within(0, report);
   }
 
+  /// A part of the traversal: the pairs within node `a` (a == b) or across
+  /// nodes a and b. The parts of split() together report every pair once.
+  struct Part {
+    std::uint32_t a, b;
+  };
+
+  /// The traversal cut into at least `count` parts where the tree is deep
+  /// enough (fewer on a small tree), in a fixed order: for_each(report)
+  /// reports what run(part, report) over the parts, in that order, does.
+  [[nodiscard]] std::vector<Part> split(std::size_t count) const {
+    std::vector<Part> parts;
+    if (nodes_.empty()) return parts;
+    parts.push_back({0, 0});
+    while (parts.size() < count) {
+      std::vector<Part> finer;
+      for (const Part& part : parts) {
+        const Node& a = nodes_[part.a];
+        const Node& b = nodes_[part.b];
+        if (part.a == part.b && !a.leaf()) {
+          finer.push_back({part.a + 1, part.a + 1});
+          finer.push_back({a.right, a.right});
+          finer.push_back({part.a + 1, a.right});
+        } else if (part.a != part.b && !apart(a, b) && !(a.leaf() && b.leaf())) {
+          if (opens_second(a, b)) {
+            finer.push_back({part.a, part.b + 1});
+            finer.push_back({part.a, b.right});
+          } else {
+            finer.push_back({part.a + 1, part.b});
+            finer.push_back({a.right, part.b});
+          }
+        } else {
+          finer.push_back(part);
+        }
+      }
+      if (finer.size() == parts.size()) break;  // nothing left to open
+      parts = std::move(finer);
+    }
+    return parts;
+  }
+
+  template <class Report>
+  void run(const Part& part, Report&& report) const {
+    if (part.a == part.b)
+      within(part.a, report);
+    else
+      across(part.a, part.b, report);
+  }
+
  private:
   struct Node {
     std::array<float, 3> min, max;
@@ -82,6 +131,12 @@ class BoxOverlapPairs {
       nodes_[index].right = right;
     }
     return index;
+  }
+
+  /// Which of two nodes, not both leaves, a traversal across them opens:
+  /// the larger (by count; a leaf cannot be opened).
+  [[nodiscard]] static bool opens_second(const Node& a, const Node& b) {
+    return a.leaf() || (!b.leaf() && b.end - b.begin > a.end - a.begin);
   }
 
   [[nodiscard]] static bool apart(const Node& a, const Node& b) {
@@ -122,8 +177,7 @@ class BoxOverlapPairs {
           if (overlap(i, j)) report(ids_[i], ids_[j]);
       return;
     }
-    // Open the larger node (by count; a leaf cannot be opened).
-    if (a.leaf() || (!b.leaf() && b.end - b.begin > a.end - a.begin)) {
+    if (opens_second(a, b)) {
       across(m, n + 1, report);
       across(m, b.right, report);
     } else {

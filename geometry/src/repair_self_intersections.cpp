@@ -26,8 +26,10 @@
 // (proven_orientation); a pair the projection cannot clear goes to the 3-D
 // predicates as before, so the count is the same (tested against them
 // alone). A face with collinear corners is reported as intersecting itself,
-// as PMP does. Sequential on purpose: CGAL's parallel box intersection
-// spends more on its concurrent containers than it saves.
+// as PMP does. The Morton tree's traversal is cut into parts that TBB's
+// threads run, joined in a fixed order (the same pairs in the same order
+// on any number of threads); CGAL's own parallel box intersection spent
+// more on its concurrent containers than it saved.
 //
 // Face pairs that share a vertex *position* but no vertex *index* are
 // found (their triangles touch) but not counted: they are the vertices
@@ -38,6 +40,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/box_intersection_d.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <array>
@@ -48,6 +51,11 @@ namespace inertigrasp::geometry::repair_detail {
 namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+// Parts the broad phase's traversal is cut into for TBB: enough for two to
+// a few dozen threads to balance, few enough that a part is thousands of
+// pairs.
+constexpr std::size_t kParallelParts = 64;
 using Point = Kernel::Point_3;
 using Point2 = Kernel::Point_2;
 using CgalBox = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::uint32_t,
@@ -206,13 +214,23 @@ SelfIntersections count_self_intersections(const TriangleMesh& oriented, NarrowP
     else
       boxed.push_back(f);
   }
-  const auto report = [&](std::uint32_t f, std::uint32_t g) {
-    if (faces.intersect(f, g)) pairs.emplace_back(f, g);
-  };
   if (broad_phase == BroadPhase::MortonTree) {
+    // Parts of the traversal on TBB's threads, each collecting its own
+    // pairs, joined in the parts' order: the same pairs in the same order
+    // on any number of threads.
     const detail::BoxOverlapPairs overlaps(boxed.size(), [&](std::size_t i) { return faces.box(boxed[i]); });
-    overlaps.for_each([&](std::uint32_t i, std::uint32_t j) { report(boxed[i], boxed[j]); });
+    const auto parts = overlaps.split(kParallelParts);
+    std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> found(parts.size());
+    tbb::parallel_for(std::size_t{0}, parts.size(), [&](std::size_t k) {
+      overlaps.run(parts[k], [&](std::uint32_t i, std::uint32_t j) {
+        if (faces.intersect(boxed[i], boxed[j])) found[k].emplace_back(boxed[i], boxed[j]);
+      });
+    });
+    for (const auto& part : found) pairs.insert(pairs.end(), part.begin(), part.end());
   } else {
+    const auto report = [&](std::uint32_t f, std::uint32_t g) {
+      if (faces.intersect(f, g)) pairs.emplace_back(f, g);
+    };
     std::vector<CgalBox> boxes;
     boxes.reserve(boxed.size());
     for (std::uint32_t f : boxed) boxes.emplace_back(faces.bbox(f), f);

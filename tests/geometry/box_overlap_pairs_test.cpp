@@ -99,5 +99,24 @@ TEST(BoxOverlapPairs, ApartBoxesGiveNothing) {
   EXPECT_TRUE(from_tree(boxes).empty());
 }
 
+TEST(BoxOverlapPairs, PartsReportWhatTheWholeTraversalDoesInItsOrder) {
+  std::mt19937_64 random(1803);
+  for (std::size_t n : {1, 5, 40, 700, 3000}) {
+    const std::vector<Box3> boxes = grid_boxes(random, n, Eigen::Vector3d::Zero(), 1.0);
+    const detail::BoxOverlapPairs tree(boxes.size(), [&](std::size_t i) { return boxes[i]; });
+    std::vector<Pair> whole;
+    tree.for_each([&](std::uint32_t i, std::uint32_t j) { whole.emplace_back(i, j); });
+    for (std::size_t count : {1, 3, 64, 1000}) {
+      const auto parts = tree.split(count);
+      if (n > 100 * detail::BoxOverlapPairs::kLeafSize) {
+        EXPECT_GE(parts.size(), std::min<std::size_t>(count, 64));
+      }
+      std::vector<Pair> joined;
+      for (const auto& part : parts) tree.run(part, [&](std::uint32_t i, std::uint32_t j) { joined.emplace_back(i, j); });
+      EXPECT_EQ(joined, whole) << n << " boxes in " << parts.size() << " parts";
+    }
+  }
+}
+
 }  // namespace
 }  // namespace inertigrasp::geometry

@@ -145,6 +145,14 @@ class BoxOverlapPairs {
     return false;
   }
 
+  [[nodiscard]] static bool apart(const Box3& box, const Node& node) {
+    for (std::size_t k = 0; k < 3; ++k) {
+      const auto axis = static_cast<Eigen::Index>(k);
+      if (box.min[axis] > static_cast<double>(node.max[k]) || static_cast<double>(node.min[k]) > box.max[axis]) return true;
+    }
+    return false;
+  }
+
   [[nodiscard]] bool overlap(std::uint32_t i, std::uint32_t j) const {
     const Box3& a = boxes_[i];
     const Box3& b = boxes_[j];
@@ -172,9 +180,18 @@ class BoxOverlapPairs {
     const Node& b = nodes_[n];
     if (apart(a, b)) return;
     if (a.leaf() && b.leaf()) {
-      for (std::uint32_t i = a.begin; i < a.end; ++i)
-        for (std::uint32_t j = b.begin; j < b.end; ++j)
-          if (overlap(i, j)) report(ids_[i], ids_[j]);
+      // Only the boxes that reach the other leaf's bound can pair (leaves
+      // that meet mostly meet at a corner).
+      std::array<std::uint32_t, kLeafSize> reaching{};
+      std::size_t count = 0;
+      for (std::uint32_t j = b.begin; j < b.end; ++j)
+        if (!apart(boxes_[j], a)) reaching[count++] = j;
+      if (count == 0) return;
+      for (std::uint32_t i = a.begin; i < a.end; ++i) {
+        if (apart(boxes_[i], b)) continue;
+        for (std::size_t k = 0; k < count; ++k)
+          if (overlap(i, reaching[k])) report(ids_[i], ids_[reaching[k]]);
+      }
       return;
     }
     if (opens_second(a, b)) {

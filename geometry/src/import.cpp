@@ -11,7 +11,6 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
-#include <unordered_map>
 
 namespace inertigrasp::geometry {
 
@@ -171,15 +170,14 @@ OwnReader own_reader(const std::string& format) {
 
 /// One vertex per bitwise-equal position, in first-use order.
 void weld_identical_positions(TriangleMesh& mesh) {
-  std::unordered_map<detail::PositionKey, Index, detail::PositionHash> first;
-  first.reserve(mesh.vertices.size());
+  detail::FirstAtPosition first(mesh.vertices.size());
   std::vector<Index> remap(mesh.vertices.size());
   std::vector<Eigen::Vector3d> kept;
   kept.reserve(mesh.vertices.size());
   for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
-    const auto [it, inserted] = first.try_emplace(detail::PositionKey(mesh.vertices[v]), static_cast<Index>(kept.size()));
-    if (inserted) kept.push_back(mesh.vertices[v]);
-    remap[v] = it->second;
+    const auto next = static_cast<Index>(kept.size());
+    remap[v] = first.find_or_insert(mesh.vertices[v], next, [&](Index i) -> const Eigen::Vector3d& { return kept[i]; });
+    if (remap[v] == next) kept.push_back(mesh.vertices[v]);
   }
   for (Triangle& t : mesh.triangles)
     for (Index& i : t) i = remap[i];

@@ -4,8 +4,11 @@
 
 #include <Eigen/Core>
 
+#include <bit>
 #include <cstdint>
 #include <cstring>
+#include <limits>
+#include <vector>
 
 namespace inertigrasp::geometry::detail {
 
@@ -27,6 +30,38 @@ struct PositionHash {
     h ^= bits(k.z) + 0x85EBCA77C2B2AE63ull + (h << 6) + (h >> 2);
     return static_cast<std::size_t>(h ^ (h >> 31));
   }
+};
+
+/// The first index recorded at each position (bitwise-equal coordinates,
+/// -0 == +0), by open addressing over the indices themselves: a 4-byte slot
+/// per position where std::unordered_map allocated a node, and a probe that
+/// stays in one cache line. The positions live with the caller, which
+/// passes position(i) to read the one recorded for index i.
+class FirstAtPosition {
+ public:
+  /// Room for at most `capacity` distinct positions.
+  explicit FirstAtPosition(std::size_t capacity)
+      : slots_(std::bit_ceil(2 * capacity + 2), kEmpty), mask_(slots_.size() - 1) {}
+
+  /// The index recorded at p's position if there is one; else records
+  /// `index` for it and returns `index`.
+  template <class PositionOf>
+  std::uint32_t find_or_insert(const Eigen::Vector3d& p, std::uint32_t index, PositionOf&& position) {
+    const PositionKey key(p);
+    for (std::size_t h = PositionHash{}(key) & mask_;; h = (h + 1) & mask_) {
+      const std::uint32_t slot = slots_[h];
+      if (slot == kEmpty) {
+        slots_[h] = index;
+        return index;
+      }
+      if (PositionKey(position(slot)) == key) return slot;
+    }
+  }
+
+ private:
+  static constexpr std::uint32_t kEmpty = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint32_t> slots_;
+  std::size_t mask_;
 };
 
 }  // namespace inertigrasp::geometry::detail

@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <limits>
-#include <unordered_map>
 
 namespace inertigrasp::geometry::repair_detail {
 // Drops vertices no triangle uses and renumbers the rest in first-use order;
@@ -36,8 +35,7 @@ CleanSoup clean_soup(const TriangleMesh& mesh) {
   CleanSoup out;
   // Keep the first vertex at each position, in input order.
   std::vector<Index> remap(mesh.vertices.size());
-  std::unordered_map<detail::PositionKey, Index, detail::PositionHash> first_at;
-  first_at.reserve(mesh.vertices.size());
+  detail::FirstAtPosition first_at(mesh.vertices.size());
   out.mesh.vertices.reserve(mesh.vertices.size());
   std::vector<bool> referenced(mesh.vertices.size(), false);
   for (const Triangle& t : mesh.triangles)
@@ -45,12 +43,13 @@ CleanSoup clean_soup(const TriangleMesh& mesh) {
   for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
     if (!referenced[v]) continue;  // counted by compact_vertices below
     const Eigen::Vector3d& p = mesh.vertices[v];
-    const auto [it, inserted] = first_at.try_emplace(detail::PositionKey(p), static_cast<Index>(out.mesh.vertices.size()));
-    if (inserted)
+    const auto next = static_cast<Index>(out.mesh.vertices.size());
+    const Index first = first_at.find_or_insert(p, next, [&](Index i) -> const Eigen::Vector3d& { return out.mesh.vertices[i]; });
+    if (first == next)
       out.mesh.vertices.push_back(p);
     else
       ++out.merged_vertices;
-    remap[v] = it->second;
+    remap[v] = first;
   }
   const std::size_t referenced_count = static_cast<std::size_t>(std::count(referenced.begin(), referenced.end(), true));
   out.unreferenced_vertices = mesh.vertices.size() - referenced_count;

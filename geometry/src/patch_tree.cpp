@@ -137,12 +137,20 @@ void vertex_faces(const TriangleMesh& mesh, std::vector<std::uint32_t>& start, s
 
 std::uint32_t PatchTree::build(std::vector<Node>& nodes, std::span<std::uint32_t> items, std::uint32_t items_offset,
                                std::span<const Box> boxes, std::uint32_t leaf_size) {
+  // The items as contiguous records that the splits permute in place (an
+  // index array into boxes and centres cost a cache line per comparison).
+  struct Item {
+    std::array<float, 3> center;
+    std::uint32_t rank;  // the item's position in `items`: the tie-break
+    Box box;
+  };
   const auto count = static_cast<std::uint32_t>(items.size());
-  std::vector<std::uint32_t> order(count);
-  std::iota(order.begin(), order.end(), 0u);
-  std::vector<std::array<float, 3>> center(count);
-  for (std::uint32_t i = 0; i < count; ++i)
-    for (std::size_t k = 0; k < 3; ++k) center[i][k] = 0.5f * (boxes[i][k] + boxes[i][k + 3]);
+  std::vector<Item> work(count);
+  for (std::uint32_t i = 0; i < count; ++i) {
+    work[i].rank = i;
+    work[i].box = boxes[i];
+    for (std::size_t k = 0; k < 3; ++k) work[i].center[k] = 0.5f * (boxes[i][k] + boxes[i][k + 3]);
+  }
 
   const auto root = static_cast<std::uint32_t>(nodes.size());
   nodes.emplace_back();
@@ -154,13 +162,13 @@ std::uint32_t PatchTree::build(std::vector<Node>& nodes, std::span<std::uint32_t
   while (!tasks.empty()) {
     const Task t = tasks.back();
     tasks.pop_back();
-    Box box = boxes[order[t.begin]];
-    std::array<float, 3> clo = center[order[t.begin]], chi = clo;
+    Box box = work[t.begin].box;
+    std::array<float, 3> clo = work[t.begin].center, chi = clo;
     for (std::uint32_t i = t.begin + 1; i < t.end; ++i) {
-      box = merge(box, boxes[order[i]]);
+      box = merge(box, work[i].box);
       for (std::size_t k = 0; k < 3; ++k) {
-        clo[k] = std::min(clo[k], center[order[i]][k]);
-        chi[k] = std::max(chi[k], center[order[i]][k]);
+        clo[k] = std::min(clo[k], work[i].center[k]);
+        chi[k] = std::max(chi[k], work[i].center[k]);
       }
     }
     Node node{};
@@ -177,9 +185,9 @@ std::uint32_t PatchTree::build(std::vector<Node>& nodes, std::span<std::uint32_t
       if (chi[k] - clo[k] > chi[axis] - clo[axis]) axis = k;
     const std::uint32_t mid = t.begin + (t.end - t.begin) / 2;
     // Ties by item: the same tree on every run and platform.
-    std::nth_element(order.begin() + t.begin, order.begin() + mid, order.begin() + t.end,
-                     [&](std::uint32_t a, std::uint32_t b) {
-                       return center[a][axis] < center[b][axis] || (center[a][axis] == center[b][axis] && a < b);
+    std::nth_element(work.begin() + t.begin, work.begin() + mid, work.begin() + t.end,
+                     [axis](const Item& a, const Item& b) {
+                       return a.center[axis] < b.center[axis] || (a.center[axis] == b.center[axis] && a.rank < b.rank);
                      });
     // Children side by side at an even index: one 64-byte block.
     if (nodes.size() % 2 == 1) nodes.emplace_back();
@@ -191,7 +199,7 @@ std::uint32_t PatchTree::build(std::vector<Node>& nodes, std::span<std::uint32_t
     tasks.push_back({node.first, t.begin, mid});
   }
   std::vector<std::uint32_t> permuted(count);
-  for (std::uint32_t i = 0; i < count; ++i) permuted[i] = items[order[i]];
+  for (std::uint32_t i = 0; i < count; ++i) permuted[i] = items[work[i].rank];
   std::copy(permuted.begin(), permuted.end(), items.begin());
   return root;
 }

@@ -104,8 +104,9 @@ def meta(conn, res, out_dir):
                                 f"{pl.latex_escape((s['skip_reason'] or 'no reason recorded')[:90])} \\\\")
     # The size of each experiment's row the scripts read (pl.experiment_id:
     # the latest row of a name), for the captions of the tables drawn from it.
-    for e in experiments:
-        res.put(f"Size{generator_key(e['name'])}", pl.latex_escape(e["size"]))
+    latest = {e["name"]: e for e in experiments}  # ordered by id: the last row of a name wins
+    for name, e in latest.items():
+        res.put(f"Size{generator_key(name)}", pl.latex_escape(e["size"]))
     res.put("TotalRuns", total_runs)
     if loads_all:
         res.put("LoadMedian", float(np.median(loads_all)), 2)

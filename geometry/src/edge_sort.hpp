@@ -8,9 +8,12 @@
 // with a multi-field comparator.
 #pragma once
 
+#include <inertigrasp/core/triangle_mesh.hpp>
+
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <numeric>
 #include <utility>
 #include <vector>
 
@@ -36,6 +39,26 @@ void sort_by_edge(std::vector<T>& items, std::size_t vertices, Lo lo, Hi hi) {
       for (auto j = i; j > begin && hi(*j) < hi(*(j - 1)); --j) std::swap(*j, *(j - 1));
   }
   items = std::move(sorted);
+}
+
+/// The ends (lo, hi), lo <= hi, of half-edge h = 3 f + k: corner k to
+/// corner k + 1 of face f.
+inline std::pair<Index, Index> half_edge_ends(const TriangleMesh& mesh, std::uint32_t h) {
+  const Triangle& t = mesh.triangles[h / 3];
+  const Index a = t[h % 3], b = t[(h % 3 + 1) % 3];
+  return {std::min(a, b), std::max(a, b)};
+}
+
+/// The 3F half-edge numbers sorted by their ends, stably (within an edge
+/// in face, then corner order): runs of equal ends are the edges. Numbers
+/// of 4 bytes, the ends read from the mesh: at a million faces, records
+/// carrying their key made the sort's two copies the peak of the load.
+inline std::vector<std::uint32_t> sorted_half_edges(const TriangleMesh& mesh) {
+  std::vector<std::uint32_t> half(3 * mesh.triangles.size());
+  std::iota(half.begin(), half.end(), 0u);
+  sort_by_edge(half, mesh.vertices.size(), [&](std::uint32_t h) { return half_edge_ends(mesh, h).first; },
+               [&](std::uint32_t h) { return half_edge_ends(mesh, h).second; });
+  return half;
 }
 
 }  // namespace inertigrasp::geometry::detail

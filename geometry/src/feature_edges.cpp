@@ -25,33 +25,19 @@ const char* to_string(EdgeKind kind) {
 }
 
 MeshEdges mesh_edges(const TriangleMesh& mesh) {
-  // Sort the 3F half-edges by their undirected key; runs of equal keys are
-  // the edges. Deterministic order, no hash map. A half-edge is its number
-  // 3 f + k (corner k to k + 1 of face f), 4 bytes: the sort holds two
-  // copies, and at a million faces 16-byte records with the key made this
-  // the peak of GraspObject::load's memory.
-  const std::size_t nf = mesh.triangles.size();
-  const auto ends = [&](std::uint32_t h) {
-    const Triangle& t = mesh.triangles[h / 3];
-    const Index a = t[h % 3], b = t[(h % 3 + 1) % 3];
-    return std::pair<Index, Index>{std::min(a, b), std::max(a, b)};
-  };
-  std::vector<std::uint32_t> half(3 * nf);
-  std::iota(half.begin(), half.end(), 0u);
-  // Generated in (face, corner) order, so the stable sort by edge keeps the
-  // order (edge, face, corner).
-  detail::sort_by_edge(half, mesh.vertices.size(), [&](std::uint32_t h) { return ends(h).first; },
-                       [&](std::uint32_t h) { return ends(h).second; });
+  // Runs of equal ends among the sorted half-edges are the edges, in a
+  // deterministic order, without a hash map.
+  const std::vector<std::uint32_t> half = detail::sorted_half_edges(mesh);
   MeshEdges out;
-  out.face_edges.resize(nf);
+  out.face_edges.resize(mesh.triangles.size());
   out.faces.reserve(half.size());
   out.face_start.push_back(0);
   for (std::size_t i = 0; i < half.size();) {
-    const std::pair<Index, Index> edge = ends(half[i]);
+    const std::pair<Index, Index> edge = detail::half_edge_ends(mesh, half[i]);
     const auto e = static_cast<std::uint32_t>(out.vertices.size());
     out.vertices.push_back({edge.first, edge.second});
     std::size_t j = i;
-    for (; j < half.size() && ends(half[j]) == edge; ++j) {
+    for (; j < half.size() && detail::half_edge_ends(mesh, half[j]) == edge; ++j) {
       out.faces.push_back(half[j] / 3);
       out.face_edges[half[j] / 3][half[j] % 3] = e;
     }

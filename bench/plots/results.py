@@ -18,6 +18,7 @@ Usage: results.py --db FILE --out DIR   (experiment names are the
 canonical config names; --experiment is ignored here)
 """
 
+import datetime
 import json
 import math
 import re
@@ -107,6 +108,15 @@ def meta(conn, res, out_dir):
     latest = {e["name"]: e for e in experiments}  # ordered by id: the last row of a name wins
     for name, e in latest.items():
         res.put(f"Size{generator_key(name)}", pl.latex_escape(e["size"]))
+    # The wall clock of the full-size run, first start to last finish of its
+    # experiments (they may have run side by side, one per core).
+    stamps = [(e["started_at"], e["finished_at"]) for e in experiments
+              if e["size"] == "full" and e["started_at"] and e["finished_at"]]
+    if stamps:
+        def seconds(stamp):
+            return datetime.datetime.strptime(stamp, "%Y-%m-%dT%H:%M:%SZ").timestamp()
+        res.put("FullExperiments", len(stamps))
+        res.put("FullWallMinutes", (max(seconds(f) for _, f in stamps) - min(seconds(s) for s, _ in stamps)) / 60.0, 2)
     res.put("TotalRuns", total_runs)
     if loads_all:
         res.put("LoadMedian", float(np.median(loads_all)), 2)

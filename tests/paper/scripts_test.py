@@ -302,6 +302,22 @@ class TableSizes(unittest.TestCase):
             m = macros(os.path.join(tmp, "results.tex"))
             self.assertEqual((m["SizeTable1"], m["SizeGeneratorCompare"]), ("paper", "full"))
 
+    def test_the_full_run_wall_clock_spans_its_experiments_side_by_side(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            db = Database(tmp)
+            # Two full experiments overlapping (one per core) and a paper one
+            # outside the span: first start 10:00, last finish 11:30.
+            for name, size, start, finish in (("table1", "full", "10:00", "11:00"),
+                                               ("corpus_generators", "full", "10:20", "11:30"),
+                                               ("scaling", "paper", "08:00", "12:00")):
+                db.conn.execute("INSERT INTO experiments (name, size, config_json, started_at, finished_at)"
+                                " VALUES (?, ?, '{}', ?, ?)",
+                                (name, size, f"2026-12-25T{start}:00Z", f"2026-12-25T{finish}:00Z"))
+            db.close()
+            script("results", db.path, tmp)
+            m = macros(os.path.join(tmp, "results.tex"))
+            self.assertEqual((m["FullExperiments"], m["FullWallMinutes"]), ("2", "90"))
+
 
 if __name__ == "__main__":
     unittest.main(verbosity=1)

@@ -3,7 +3,8 @@
 //
 // The boxes are sorted along a Morton curve of their centres and grouped by
 // halving into a binary tree whose leaves hold at most kLeafSize boxes and
-// whose nodes keep their bound in float, rounded outwards. The tree is
+// whose nodes keep their bound in float, one float step outside the double
+// bound (float_rounding.hpp). The tree is
 // traversed against itself: a node's pairs are those inside each child and
 // those across the two children, and a pair of nodes whose bounds are apart
 // is dropped whole. Leaves compare their boxes in double, closed (boxes
@@ -121,8 +122,8 @@ class BoxOverlapPairs {
       bound.max = bound.max.cwiseMax(boxes_[k].max);
     }
     for (int a = 0; a < 3; ++a) {
-      nodes_[index].min[static_cast<std::size_t>(a)] = round_down(bound.min[a]);
-      nodes_[index].max[static_cast<std::size_t>(a)] = round_up(bound.max[a]);
+      nodes_[index].min[static_cast<std::size_t>(a)] = float_below(bound.min[a]);
+      nodes_[index].max[static_cast<std::size_t>(a)] = float_above(bound.max[a]);
     }
     if (end - begin > kLeafSize) {
       const std::uint32_t middle = begin + (end - begin) / 2;

@@ -22,12 +22,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 using Box = std::array<float, 6>;  // lo xyz, hi xyz
 
-// The float box of points given in double, rounded outwards: a conversion
-// lands within one float ulp, so one step further out is always outside.
-// (A priori on purpose, not by comparing the float with the double: GCC 12
-// folds that round trip away when it vectorises, docs/maintaining.md.)
-float below(double x) { return std::nextafter(static_cast<float>(x), -std::numeric_limits<float>::infinity()); }
-float above(double x) { return std::nextafter(static_cast<float>(x), std::numeric_limits<float>::infinity()); }
+// The float box of points given in double, one float step outside (a
+// priori, float_rounding.hpp: this loop is vectorised).
 
 template <class Points>
 Box box_of(const Points& points) {
@@ -35,8 +31,8 @@ Box box_of(const Points& points) {
   for (const Eigen::Vector3d& x : points) lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
   Box b{};
   for (int k = 0; k < 3; ++k) {
-    b[static_cast<std::size_t>(k)] = below(lo[k]);
-    b[static_cast<std::size_t>(k + 3)] = above(hi[k]);
+    b[static_cast<std::size_t>(k)] = float_below(lo[k]);
+    b[static_cast<std::size_t>(k + 3)] = float_above(hi[k]);
   }
   return b;
 }

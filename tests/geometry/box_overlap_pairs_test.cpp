@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <set>
 #include <utility>
@@ -84,6 +85,21 @@ TEST(BoxOverlapPairs, TouchingBoxesFarFromTheOriginAreNotLostToFloatBounds) {
     EXPECT_FALSE(expected.empty());
     EXPECT_EQ(from_tree(boxes), expected) << "trial " << trial;
   }
+}
+
+TEST(BoxOverlapPairs, BoxesTouchingBetweenTwoFloatsStillPair) {
+  // Two leaves of 8 that touch at x = 1 + 2^-40, between the floats 1 and
+  // its successor (only x varies, so the Morton order puts the left boxes
+  // in one leaf and the right ones in the other): a node bound rounded to
+  // the nearest float, 1, would put the right leaf's boxes outside the
+  // left leaf's bound.
+  const double c = 1.0 + std::ldexp(1.0, -40);
+  std::vector<Box3> boxes;
+  for (int i = 0; i < 8; ++i) boxes.push_back(Box3{Eigen::Vector3d(0.1 * i, 0, 0), Eigen::Vector3d(c, 1, 1)});
+  for (int i = 0; i < 8; ++i) boxes.push_back(Box3{Eigen::Vector3d(c, 0, 0), Eigen::Vector3d(1.2 + 0.1 * i, 1, 1)});
+  const std::vector<Pair> expected = brute_force(boxes);
+  ASSERT_EQ(expected.size(), 120u);  // all 16 boxes share the plane x = c or more
+  EXPECT_EQ(from_tree(boxes), expected);
 }
 
 TEST(BoxOverlapPairs, IdenticalBoxesAllPair) {

@@ -310,6 +310,9 @@ struct PlannerSlot {
 RunnerSummary run_experiment(const Experiment& experiment, Database& database, const RunnerOptions& options) {
   RunnerSummary summary;
   const SystemInfo system = system_info();
+  // A rerun that finds every run written leaves the finish stamp alone, so
+  // that it still says when the experiment's last run ended.
+  const bool finished_before = database.experiment_finished(experiment.name, experiment.size);
   const std::int64_t experiment_id =
       database.begin_experiment(experiment.name, experiment.size, experiment.effective_config.dump(), system);
   const std::string tag = "[" + experiment.name + "/" + experiment.size + "]";
@@ -449,7 +452,8 @@ RunnerSummary run_experiment(const Experiment& experiment, Database& database, c
     }
     if (summary.stopped_early) break;
   }
-  if (!summary.stopped_early) database.finish_experiment(experiment_id);
+  if (!summary.stopped_early && (summary.runs_written > 0 || !finished_before))
+    database.finish_experiment(experiment_id);
   return summary;
 }
 

@@ -12,6 +12,7 @@ and the best grasp of every run executed in MuJoCo at 500 kg/m^3 (simulate).
 """
 import json
 import os
+import shutil
 import signal
 import sqlite3
 import subprocess
@@ -222,6 +223,19 @@ class Resumption(unittest.TestCase):
         proc = run_bench(TINY, Reference.db)
         self.assertEqual(counts(Reference.db), before)
         self.assertIn("already in the database", proc.stderr)
+
+    def test_a_rerun_with_nothing_to_do_keeps_the_finish_stamp(self):
+        with tempfile.TemporaryDirectory() as d:
+            db = os.path.join(d, "rerun.sqlite")
+            shutil.copyfile(Reference.get(), db)
+            con = sqlite3.connect(db)
+            con.execute("UPDATE experiments SET finished_at = '2000-01-01T00:00:00Z'")
+            con.commit()
+            con.close()
+            run_bench(TINY, db)
+            con = sqlite3.connect(db)
+            self.assertEqual(con.execute("SELECT finished_at FROM experiments").fetchone()[0], "2000-01-01T00:00:00Z")
+            con.close()
 
     def test_stopped_run_resumes_to_the_same_database(self):
         with tempfile.TemporaryDirectory() as d:

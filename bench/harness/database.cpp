@@ -155,6 +155,13 @@ std::int64_t Database::begin_experiment(const std::string& name, const std::stri
   return id;
 }
 
+std::optional<std::int64_t> Database::find_experiment(const std::string& name, const std::string& size) {
+  Statement select(db_, "SELECT id FROM experiments WHERE name = ?1 AND size = ?2");
+  select.bind(1, name).bind(2, size);
+  if (!select.step()) return std::nullopt;
+  return select.column_int(0);
+}
+
 bool Database::experiment_finished(const std::string& name, const std::string& size) {
   Statement select(db_, "SELECT count(*) FROM experiments WHERE name = ?1 AND size = ?2 AND finished_at IS NOT NULL");
   select.bind(1, name).bind(2, size);

@@ -137,6 +137,8 @@ class Database {
   /// Writes the run and its rows in one transaction; returns the run's id.
   std::int64_t write_run(const RunRecord& run);
 
+  /// The experiments row for (name, size), when there is one.
+  [[nodiscard]] std::optional<std::int64_t> find_experiment(const std::string& name, const std::string& size);
   /// Whether the experiment (name, size) exists with a finished_at.
   [[nodiscard]] bool experiment_finished(const std::string& name, const std::string& size);
   /// Replaces the experiment's stress decisions by `rows`, in one transaction.

@@ -310,11 +310,15 @@ struct PlannerSlot {
 RunnerSummary run_experiment(const Experiment& experiment, Database& database, const RunnerOptions& options) {
   RunnerSummary summary;
   const SystemInfo system = system_info();
-  // A rerun that finds every run written leaves the finish stamp alone, so
-  // that it still says when the experiment's last run ended.
+  // A finished experiment's row is left as it is unless this run adds
+  // runs to it: its stamps, config, system and commit stay those of the
+  // binary that wrote its runs, not of a rerun that found nothing to do.
   const bool finished_before = database.experiment_finished(experiment.name, experiment.size);
+  const auto begin = [&] {
+    return database.begin_experiment(experiment.name, experiment.size, experiment.effective_config.dump(), system);
+  };
   const std::int64_t experiment_id =
-      database.begin_experiment(experiment.name, experiment.size, experiment.effective_config.dump(), system);
+      finished_before ? *database.find_experiment(experiment.name, experiment.size) : begin();
   const std::string tag = "[" + experiment.name + "/" + experiment.size + "]";
   tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
 
@@ -452,6 +456,7 @@ RunnerSummary run_experiment(const Experiment& experiment, Database& database, c
     }
     if (summary.stopped_early) break;
   }
+  if (finished_before && summary.runs_written > 0) (void)begin();  // the binary that added runs
   if (!summary.stopped_early && (summary.runs_written > 0 || !finished_before))
     database.finish_experiment(experiment_id);
   return summary;

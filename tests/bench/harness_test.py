@@ -224,17 +224,18 @@ class Resumption(unittest.TestCase):
         self.assertEqual(counts(Reference.db), before)
         self.assertIn("already in the database", proc.stderr)
 
-    def test_a_rerun_with_nothing_to_do_keeps_the_finish_stamp(self):
+    def test_a_rerun_with_nothing_to_do_leaves_the_experiment_row(self):
         with tempfile.TemporaryDirectory() as d:
             db = os.path.join(d, "rerun.sqlite")
             shutil.copyfile(Reference.get(), db)
             con = sqlite3.connect(db)
-            con.execute("UPDATE experiments SET finished_at = '2000-01-01T00:00:00Z'")
+            con.execute("UPDATE experiments SET finished_at = '2000-01-01T00:00:00Z', git_commit = 'the-writer'")
             con.commit()
             con.close()
             run_bench(TINY, db)
             con = sqlite3.connect(db)
-            self.assertEqual(con.execute("SELECT finished_at FROM experiments").fetchone()[0], "2000-01-01T00:00:00Z")
+            self.assertEqual(con.execute("SELECT finished_at, git_commit FROM experiments").fetchone(),
+                             ("2000-01-01T00:00:00Z", "the-writer"))
             con.close()
 
     def test_stopped_run_resumes_to_the_same_database(self):

@@ -2,8 +2,8 @@
 """The closure stress set against the exact referee (experiment
 `closure_stress`; the computation is stress.py): per grasp family and
 test, the grasps decided by both, the disagreements, their rate with a
-one-sided 95 % Clopper-Pearson upper bound, the largest |t*| of the
-referee (its LP margin) on a disagreement, and contradictions of an answer
+one-sided Clopper-Pearson upper bound at the level stress.UPPER_LEVEL, the
+largest |t*| of the referee (its LP margin) on a disagreement, and contradictions of an answer
 fixed by construction.
 
 Writes closure_stress_table.tex and closure_stress.tsv.
@@ -16,7 +16,8 @@ import stress as st
 def draw(conn, exp_id, args):
     by_grasp, known = st.decisions(conn, exp_id)
     cells = st.agreement(by_grasp, known)
-    table = pl.tabular_head("llrrrrrl", r"family & test & decided & disagree & rate & 95\,\% upper & "
+    table = pl.tabular_head("llrrrrrl", rf"family & test & decided & disagree & rate & "
+                                        rf"{100.0 * st.UPPER_LEVEL:g}\,\% upper & "
                                         r"max $|t^\ast|$ & known wrong")
     tsv = ["family\ttest\tdecided\tdisagree\trate\tupper\tworst_margin\tknown\tcontradicted\tundecided"]
     family = None

@@ -21,7 +21,14 @@ SELECT family, grasp, test, decision, known, margin FROM stress_decisions WHERE 
 """
 
 
-def upper_bound(failures, trials, level=0.95):
+# The confidence of the one-sided upper bound on every disagreement rate
+# (the report quotes it as \res{StressUpperLevelPercent}). The stress set
+# has no JSON config (bench/closure_stress writes its own): its analysis
+# level lives here, once.
+UPPER_LEVEL = 0.95
+
+
+def upper_bound(failures, trials, level=UPPER_LEVEL):
     """One-sided Clopper-Pearson upper confidence bound on a binomial rate:
     the p with P(X <= failures | trials, p) = 1 - level (1 when no trial)."""
     from scipy.stats import beta
@@ -51,7 +58,7 @@ def decisions(conn, exp_id):
     return pl.require(by_grasp, "stress decisions"), known
 
 
-def agreement(by_grasp, known, level=0.95):
+def agreement(by_grasp, known, level=UPPER_LEVEL):
     """Per (family, test) other than the referee: grasps both decided,
     disagreements, their rate and upper bound, the largest |referee margin|
     of a disagreement, and contradictions of a known answer; plus the
@@ -87,6 +94,7 @@ def results(conn, res):
     by_grasp, known = decisions(conn, exp_id)
     cells = agreement(by_grasp, known)
     res.put("StressGrasps", len(by_grasp))
+    res.put("StressUpperLevelPercent", f"{100.0 * UPPER_LEVEL:g}")
     res.put("StressFamilies", len({f for f, _ in by_grasp}))
     res.put("StressRefereeDecided", sum(1 for tests in by_grasp.values() if tests.get(REFEREE, (None,))[0] is not None))
     res.put("StressKnown", len(known))

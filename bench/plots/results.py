@@ -499,8 +499,14 @@ def describe_generators(res, runs, scores, summaries):
         res.put(f"Gen{key}BestAtSmall", float(np.median([v["small"] for v in mine])))
         res.put(f"Gen{key}BestAtFull", float(np.median([v["full"] for v in mine])))
         res.put(f"Gen{key}FirstFCRestricted", float(np.median([v["first_fc"] for v in mine])))
-        per_candidate = [1e3 * pl.seconds_per_candidate(r) for r in rs if r["planning_seconds"] and r["candidates"]]
-        res.put(f"Gen{key}MsPerCandidate", float(np.median(per_candidate)) if per_candidate else None)
+        # CPU time of plan() per candidate, median and interquartile range
+        # over the runs (each run is a repeat of its configuration).
+        per_candidate = [1e3 * r["cpu_seconds"] / r["candidates"] for r in rs if r["cpu_seconds"] and r["candidates"]]
+        if per_candidate:
+            res.put(f"Gen{key}MsPerCandidate", float(np.median(per_candidate)))
+            low, high = pl.quartiles(per_candidate)
+            res.put(f"Gen{key}MsPerCandidateQOne", low)
+            res.put(f"Gen{key}MsPerCandidateQThree", high)
 
 
 def inertia_failures(res, runs):

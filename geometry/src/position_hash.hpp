@@ -33,10 +33,10 @@ struct PositionHash {
 };
 
 /// The first index recorded at each position (bitwise-equal coordinates,
-/// -0 == +0), by open addressing over the indices themselves: a 4-byte slot
-/// per position where std::unordered_map allocated a node, and a probe that
-/// stays in one cache line. The positions live with the caller, which
-/// passes position(i) to read the one recorded for index i.
+/// -0 == +0), by linear probing over the indices themselves, at most half
+/// full: a 4-byte slot per position where std::unordered_map allocated a
+/// node. The positions live with the caller, which passes position(i) to
+/// read the one recorded for index i.
 class FirstAtPosition {
  public:
   /// Room for at most `capacity` distinct positions.

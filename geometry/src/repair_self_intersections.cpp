@@ -51,15 +51,15 @@ namespace inertigrasp::geometry::repair_detail {
 namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_3;
+using Point2 = Kernel::Point_2;
+using CgalBox = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::uint32_t,
+                                                          CGAL::Box_intersection_d::ID_FROM_BOX_ADDRESS>;
 
 // Parts the broad phase's traversal is cut into for TBB: enough for two to
 // a few dozen threads to balance, few enough that a part is thousands of
 // pairs.
 constexpr std::size_t kParallelParts = 64;
-using Point = Kernel::Point_3;
-using Point2 = Kernel::Point_2;
-using CgalBox = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::uint32_t,
-                                                          CGAL::Box_intersection_d::ID_FROM_BOX_ADDRESS>;
 
 /// The orientation of (p, q, r) when a double evaluation proves its sign
 /// (the error bound A of Shewchuk's orient2d, "Adaptive precision
@@ -67,8 +67,8 @@ using CgalBox = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::uint32
 /// else COLLINEAR. The projection test treats COLLINEAR as "cannot
 /// separate": an uncertain sign can only send a pair on to the exact 3-D
 /// predicates, never clear it. The triples the bound cannot decide are the
-/// collinear and nearly collinear ones (corners along a subdivided edge),
-/// where exact arithmetic cost more than the 3-D predicates it spares.
+/// collinear and nearly collinear ones (corners along a subdivided edge);
+/// sending them on keeps the 2-D test free of exact arithmetic.
 CGAL::Orientation proven_orientation(const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r) {
   constexpr double kEpsilon = 0x1p-53;  // Shewchuk's epsilon: half an ulp of 1
   constexpr double kBound = (3.0 + 16.0 * kEpsilon) * kEpsilon;

@@ -273,21 +273,13 @@ void BM_Closest(benchmark::State& state, int level, double height) {
 int main(int argc, char** argv) {
   if (argc == 3 && std::string(argv[1]) == "--load") return inertigrasp::load_and_report(argv[2]);
   benchmark::Initialize(&argc, argv);
-  for (int level : inertigrasp::kLevels) {
-    const std::string x = inertigrasp::label(level);
-    benchmark::RegisterBenchmark(("Preprocess/" + x).c_str(),
-                                 [level](benchmark::State& s) { inertigrasp::BM_Preprocess(s, level, 1); })
-        ->Unit(benchmark::kMillisecond)
-        ->UseRealTime()
-        ->Iterations(level >= 3 ? 1 : 5);
-  }
-  for (int level : inertigrasp::kLevels) {
-    const std::string x = inertigrasp::label(level);
-    benchmark::RegisterBenchmark(("Preprocess2T/" + x).c_str(),
-                                 [level](benchmark::State& s) { inertigrasp::BM_Preprocess(s, level, 2); })
-        ->Unit(benchmark::kMillisecond)
-        ->UseRealTime()
-        ->Iterations(level >= 3 ? 1 : 5);
+  for (int threads : {1, 2}) {
+    for (int level : inertigrasp::kLevels) {
+      const std::string name = (threads == 1 ? "Preprocess/" : "Preprocess2T/") + inertigrasp::label(level);
+      benchmark::RegisterBenchmark(name.c_str(), [level, threads](benchmark::State& s) {
+        inertigrasp::BM_Preprocess(s, level, threads);
+      })->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(level >= 3 ? 1 : 5);
+    }
   }
   for (int level : inertigrasp::kLevels) {
     const std::string x = inertigrasp::label(level);
